@@ -1,0 +1,1 @@
+export function findChromium(): { path: string | undefined; source: string } | null;
