@@ -1,0 +1,17 @@
+// Public face of src/anim: framework-agnostic interpolation math. Typed arrays
+// and numbers in, numbers out; no three.js, no DOM, no other src/ folder.
+// Angles are DEGREES in the Euler API and quaternions are [x, y, z, w].
+export { bracket } from './bracket.ts';
+export { catmullRom } from './catmull-rom.ts';
+export { eulerToQuat, quatToEuler } from './euler.ts';
+export {
+  alignQuatHemispheres,
+  normalizeQuat,
+  quatDot,
+  quatMultiply,
+  slerp,
+  slerpFlat,
+} from './quat.ts';
+export { sampleTrack } from './sample.ts';
+export { createTrack, type Track } from './track.ts';
+export type { InterpolationMode, NumberBuffer } from './types.ts';

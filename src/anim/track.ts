@@ -1,0 +1,99 @@
+// A keyframe track: flat typed arrays with a stride, validated once on load.
+
+/**
+ * K keys of `stride` numbers each. `times` are frame numbers (fractional
+ * allowed), strictly increasing; key i's value is
+ * values[i·stride .. i·stride + stride − 1] (`values.length === times.length ·
+ * stride`). For 'slerp' sampling the stride is 4 (or a multiple of 4) and each
+ * group of 4 is a quaternion x, y, z, w.
+ *
+ * `cursor` is a cache, not data: the index of the interval `sampleTrack` used
+ * last, so that playback finds the next interval in O(1). `createTrack` sets it
+ * to 0 (so every track has the same object shape); a hand-built track may omit
+ * it, and then gets it on the first sample. Any value is safe: an out-of-range
+ * or stale cursor only costs a binary search. Hence track objects must stay
+ * writable (not frozen); share the arrays, not the object, across threads of
+ * playback that jump around independently if you want each to stay O(1).
+ */
+export type Track = {
+  times: Float64Array;
+  values: Float64Array;
+  stride: number;
+  cursor?: number;
+};
+
+function showValue(value: unknown): string {
+  return typeof value === 'number' ? String(value) : `${typeof value} ${String(value)}`;
+}
+
+function whereValue(j: number, stride: number): string {
+  return `values[${j}] (key ${Math.floor(j / stride)}, component ${j % stride})`;
+}
+
+function isArrayLike(value: unknown): value is ArrayLike<unknown> {
+  return (
+    value !== null &&
+    typeof value === 'object' &&
+    typeof (value as { length?: unknown }).length === 'number'
+  );
+}
+
+/**
+ * Validating constructor. Copies `times` (frame numbers) and `values` (K·stride
+ * numbers, key-major) from any array-like into fresh Float64Arrays and sets
+ * `cursor` to 0. Throws TypeError when an argument is not an array-like or an
+ * entry is not a number, and RangeError (naming the offending index) for: no
+ * keys, stride not an integer ≥ 1, values.length ≠ times.length·stride, a
+ * non-finite time or value, times not strictly increasing (unsorted or
+ * duplicate).
+ */
+export function createTrack(
+  times: ArrayLike<number>,
+  values: ArrayLike<number>,
+  stride: number,
+): Track {
+  if (!isArrayLike(times))
+    throw new TypeError('createTrack: times must be an array-like of numbers');
+  if (!isArrayLike(values)) {
+    throw new TypeError('createTrack: values must be an array-like of numbers');
+  }
+  if (typeof stride !== 'number' || !Number.isInteger(stride) || stride < 1) {
+    throw new RangeError(`createTrack: stride must be an integer >= 1, got ${showValue(stride)}`);
+  }
+  const keyCount = times.length;
+  if (keyCount === 0) throw new RangeError('createTrack: a track needs at least one key');
+  if (values.length !== keyCount * stride) {
+    throw new RangeError(
+      `createTrack: values.length is ${values.length}, expected times.length * stride = ${keyCount} * ${stride} = ${keyCount * stride}`,
+    );
+  }
+  const timesCopy = new Float64Array(keyCount);
+  for (let i = 0; i < keyCount; i++) {
+    const time: unknown = times[i];
+    if (typeof time !== 'number') {
+      throw new TypeError(`createTrack: times[${i}] is not a number (${showValue(time)})`);
+    }
+    if (!Number.isFinite(time)) throw new RangeError(`createTrack: times[${i}] is ${time}`);
+    if (i > 0 && !(time > timesCopy[i - 1])) {
+      const kind = time === timesCopy[i - 1] ? 'duplicates' : 'is before';
+      throw new RangeError(
+        `createTrack: times[${i}] = ${time} ${kind} times[${i - 1}] = ${timesCopy[i - 1]}; times must be strictly increasing`,
+      );
+    }
+    timesCopy[i] = time;
+  }
+  const valuesCopy = new Float64Array(values.length);
+  for (let j = 0; j < values.length; j++) {
+    const value: unknown = values[j];
+    if (typeof value !== 'number') {
+      throw new TypeError(
+        `createTrack: ${whereValue(j, stride)} is not a number (${showValue(value)})`,
+      );
+    }
+    if (!Number.isFinite(value)) {
+      throw new RangeError(`createTrack: ${whereValue(j, stride)} is ${value}`);
+    }
+    valuesCopy[j] = value;
+  }
+  return { times: timesCopy, values: valuesCopy, stride, cursor: 0 };
+}
