@@ -1,5 +1,46 @@
 // Public face of the scene document (src/scene). Imports src/anim only —
 // never three.js or the DOM — so it runs headless in Node.
-export * from './types.ts';
+
 // --- model, ids, keyframes, evaluation, compile (scene core) ---
+export { type CompiledScene, compileScene, LIGHT_STRIDE, POSE_STRIDE } from './compile.ts';
+export { evaluateNode, evaluateScene, stateAt } from './evaluate.ts';
+export { newId, newIds, slugify } from './ids.ts';
+export {
+  hasKey,
+  keyAll,
+  keyframeList,
+  keyNode,
+  moveKey,
+  moveKeyframe,
+  removeKeyframe,
+  unkeyNode,
+} from './keys.ts';
+export {
+  completeFrameZeroKey,
+  createGroup,
+  createLight,
+  createMesh,
+  createScene,
+  defaultLightParams,
+  defaultMaterial,
+  defaultPrimitive,
+  defaultState,
+  nodeChannels,
+  ROOT_ID,
+  type SceneInit,
+} from './model.ts';
+export {
+  addNode,
+  cloneNode,
+  cloneScene,
+  findNode,
+  findParent,
+  moveNode,
+  nodePath,
+  removeNode,
+  walkNodes,
+  walkSubtree,
+} from './tree.ts';
+export * from './types.ts';
+
 // --- JSON format, schema, legacy import (scene I/O) ---

@@ -1,0 +1,108 @@
+// Evaluating the document at any real frame: the pose of each node.
+//
+// Each channel interpolates over the keys that carry it (frames as times):
+// translation, scale, colour and intensity linearly or by Catmull-Rom (end
+// keys duplicated for missing neighbours), rotation by quaternion slerp in
+// both modes (the original modeler's rule). Before a channel's first key it
+// holds the first value, after its last key the last one.
+//
+// This path builds tracks on every call: fine for the inspector, a key
+// snapshot or a test; playback uses compileScene, which builds them once.
+
+import { type InterpolationMode, quatToEuler, sampleTrack, type Track } from '../anim/index.ts';
+import { searchKeys } from './frames.ts';
+import { buildNodeTracks } from './tracks.ts';
+import { walkNodes } from './tree.ts';
+import type {
+  Interpolation,
+  Key,
+  NodePose,
+  NodeState,
+  Quat,
+  Scene,
+  SceneNode,
+  Vec3,
+} from './types.ts';
+
+// One sample of any channel lands here before being copied into plain arrays.
+const scratch = new Float64Array(4);
+
+function sampleToArray(track: Track, frame: number, mode: InterpolationMode): number[] {
+  sampleTrack(track, frame, mode, scratch, 0);
+  return Array.from(scratch.subarray(0, track.stride));
+}
+
+/**
+ * The Euler angles to report for `frame`: the user's own numbers (e.g. 200°,
+ * not the equivalent -160°) wherever the rotation equals a key's value — on a
+ * key that carries rotation, or held before the first / after the last such
+ * key — otherwise undefined (the caller converts the slerped quaternion).
+ */
+function keyedEuler(node: SceneNode, frame: number): Vec3 | undefined {
+  let first: Key | undefined;
+  let last: Key | undefined;
+  for (const key of node.keys) {
+    if (key.rotation === undefined) continue;
+    first ??= key;
+    last = key;
+  }
+  if (first === undefined || last === undefined) return undefined;
+  if (frame <= first.frame) return [...first.rotation!];
+  if (frame >= last.frame) return [...last.rotation!];
+  if (!Number.isInteger(frame)) return undefined;
+  const i = searchKeys(node.keys, frame);
+  const rotation = i >= 0 ? node.keys[i].rotation : undefined;
+  return rotation === undefined ? undefined : [...rotation];
+}
+
+function assertFiniteFrame(frame: number): void {
+  if (!Number.isFinite(frame)) throw new RangeError(`Frame must be a finite number, got ${frame}`);
+}
+
+/** The pose of one node at `frame` (any finite real number), in its parent's space. */
+export function evaluateNode(
+  node: SceneNode,
+  frame: number,
+  interpolation: Interpolation,
+): NodePose {
+  assertFiniteFrame(frame);
+  const tracks = buildNodeTracks(node);
+  const quaternion = sampleToArray(tracks.rotation, frame, 'slerp') as Quat;
+  const rotation =
+    keyedEuler(node, frame) ?? (Array.from(quatToEuler(quaternion)).slice(0, 3) as Vec3);
+  const pose: NodePose = {
+    translation: sampleToArray(tracks.translation, frame, interpolation) as Vec3,
+    rotation,
+    quaternion,
+    scale: sampleToArray(tracks.scale, frame, interpolation) as Vec3,
+  };
+  if (tracks.color !== undefined && tracks.intensity !== undefined) {
+    pose.color = sampleToArray(tracks.color, frame, interpolation) as Vec3;
+    pose.intensity = sampleToArray(tracks.intensity, frame, interpolation)[0];
+  }
+  return pose;
+}
+
+/** Every node's pose at `frame`, by id, in walkNodes order; interpolation defaults to the scene's. */
+export function evaluateScene(
+  scene: Scene,
+  frame: number,
+  interpolation: Interpolation = scene.interpolation,
+): Map<string, NodePose> {
+  const poses = new Map<string, NodePose>();
+  for (const node of walkNodes(scene)) poses.set(node.id, evaluateNode(node, frame, interpolation));
+  return poses;
+}
+
+/** A node's full state at `frame` (every channel, rotation as Euler degrees): what keyAll snapshots. */
+export function stateAt(node: SceneNode, frame: number, interpolation: Interpolation): NodeState {
+  const pose = evaluateNode(node, frame, interpolation);
+  const state: NodeState = {
+    translation: pose.translation,
+    rotation: pose.rotation,
+    scale: pose.scale,
+  };
+  if (pose.color !== undefined) state.color = pose.color;
+  if (pose.intensity !== undefined) state.intensity = pose.intensity;
+  return state;
+}

@@ -1,0 +1,185 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  addNode,
+  compileScene,
+  createGroup,
+  createLight,
+  createMesh,
+  createScene,
+  evaluateScene,
+  type Interpolation,
+  keyNode,
+  LIGHT_STRIDE,
+  type NodeState,
+  POSE_STRIDE,
+  type Scene,
+  type SceneNode,
+  walkNodes,
+} from '../../../src/scene/index.ts';
+
+const vec = (min: number, max: number) =>
+  fc.tuple(
+    fc.double({ min, max, noNaN: true }),
+    fc.double({ min, max, noNaN: true }),
+    fc.double({ min, max, noNaN: true }),
+  );
+
+/** A key at a random frame carrying a random (possibly empty) subset of channels. */
+const keyArb = fc.record(
+  {
+    frame: fc.integer({ min: 1, max: 60 }),
+    translation: vec(-100, 100),
+    rotation: vec(-400, 400),
+    scale: vec(0.1, 5),
+    color: vec(0, 1),
+    intensity: fc.double({ min: 0, max: 5, noNaN: true }),
+  },
+  { requiredKeys: ['frame'] },
+);
+
+const nodeArb = fc.record({
+  parentPick: fc.nat(),
+  type: fc.constantFrom('group', 'mesh', 'light'),
+  keys: fc.array(keyArb, { maxLength: 6 }),
+});
+
+type NodeSpec = typeof nodeArb extends fc.Arbitrary<infer T> ? T : never;
+
+function buildScene(specs: NodeSpec[]): Scene {
+  const scene = createScene();
+  const nodes: SceneNode[] = [scene.root];
+  for (const spec of specs) {
+    const node =
+      spec.type === 'group'
+        ? createGroup(scene)
+        : spec.type === 'mesh'
+          ? createMesh(scene, 'sphere')
+          : createLight(scene, 'spot');
+    addNode(scene, nodes[spec.parentPick % nodes.length].id, node);
+    nodes.push(node);
+    for (const { frame, ...channels } of spec.keys) {
+      const state: Partial<NodeState> = { ...channels };
+      if (node.type !== 'light') {
+        delete state.color;
+        delete state.intensity;
+      }
+      if (Object.keys(state).length > 0) keyNode(node, frame, state);
+    }
+  }
+  return scene;
+}
+
+function expectMatchesEvaluation(
+  scene: Scene,
+  frame: number,
+  mode: Interpolation,
+  buf: Float64Array,
+) {
+  const compiled = compileScene(scene);
+  const poses = evaluateScene(scene, frame, mode);
+  const out = compiled.sample(frame, mode, buf);
+  compiled.nodeIds.forEach((id, i) => {
+    const pose = poses.get(id)!;
+    const expected = [...pose.translation, ...pose.quaternion, ...pose.scale];
+    for (let c = 0; c < POSE_STRIDE; c++) {
+      expect(out[i * POSE_STRIDE + c]).toBeCloseTo(expected[c], 9);
+    }
+  });
+  const lights = compiled.sampleLights(frame, mode);
+  compiled.lightIds.forEach((id, j) => {
+    const pose = poses.get(id)!;
+    const expected = [...pose.color!, pose.intensity!];
+    for (let c = 0; c < LIGHT_STRIDE; c++) {
+      expect(lights[j * LIGHT_STRIDE + c]).toBeCloseTo(expected[c], 9);
+    }
+  });
+}
+
+describe('compileScene', () => {
+  it('matches evaluateScene on random scenes and frames', () => {
+    const buf = new Float64Array(POSE_STRIDE * 40);
+    fc.assert(
+      fc.property(
+        fc.array(nodeArb, { maxLength: 30 }),
+        fc.array(fc.double({ min: -10, max: 80, noNaN: true }), { minLength: 1, maxLength: 8 }),
+        fc.constantFrom<Interpolation>('linear', 'catmull-rom'),
+        (specs, frames, mode) => {
+          const scene = buildScene(specs);
+          for (const frame of frames) expectMatchesEvaluation(scene, frame, mode, buf);
+        },
+      ),
+      { numRuns: 150 },
+    );
+  });
+
+  it('matches evaluateScene while one compiled scene plays forward and scrubs around', () => {
+    fc.assert(
+      fc.property(
+        fc.array(nodeArb, { minLength: 1, maxLength: 12 }),
+        fc.array(fc.double({ min: -5, max: 70, noNaN: true }), { minLength: 1, maxLength: 30 }),
+        (specs, scrubs) => {
+          const scene = buildScene(specs);
+          const compiled = compileScene(scene);
+          const frames = [...Array.from({ length: 70 }, (_, f) => f * 0.9), ...scrubs];
+          for (const frame of frames) {
+            const out = compiled.sample(frame, 'catmull-rom');
+            const poses = evaluateScene(scene, frame, 'catmull-rom');
+            compiled.nodeIds.forEach((id, i) => {
+              const pose = poses.get(id)!;
+              expect(out[i * POSE_STRIDE]).toBeCloseTo(pose.translation[0], 9);
+              expect(out[i * POSE_STRIDE + 6]).toBeCloseTo(pose.quaternion[3], 9);
+              expect(out[i * POSE_STRIDE + 9]).toBeCloseTo(pose.scale[2], 9);
+            });
+          }
+        },
+      ),
+      { numRuns: 60 },
+    );
+  });
+
+  it('lists nodes depth-first, root first, with parent indices and lights', () => {
+    const scene = createScene();
+    const a = createGroup(scene, 'A');
+    const lamp = createLight(scene, 'point', 'Lamp');
+    addNode(scene, 'root', a);
+    addNode(scene, 'a', createMesh(scene, 'box'));
+    addNode(scene, 'a', lamp);
+    addNode(scene, 'root', createMesh(scene, 'cone'));
+    const compiled = compileScene(scene);
+    expect(compiled.nodeIds).toEqual(['root', 'a', 'box', 'lamp', 'cone']);
+    expect(compiled.nodeIds).toEqual(walkNodes(scene).map((n) => n.id));
+    expect([...compiled.parentIndices]).toEqual([-1, 0, 1, 1, 0]);
+    expect(compiled.lightIds).toEqual(['lamp']);
+    expect([...compiled.lightNodeIndices]).toEqual([3]);
+  });
+
+  it('writes into the given buffer and reuses its own otherwise', () => {
+    const scene = createScene();
+    const box = createMesh(scene, 'box');
+    addNode(scene, 'root', box);
+    keyNode(box, 10, { translation: [10, 0, 0] });
+    const compiled = compileScene(scene);
+    const out = new Float64Array(2 * POSE_STRIDE);
+    expect(compiled.sample(5, 'linear', out)).toBe(out);
+    expect(out[POSE_STRIDE]).toBe(5);
+    const own = compiled.sample(2, 'linear');
+    expect(compiled.sample(4, 'linear')).toBe(own);
+    expect(own[POSE_STRIDE]).toBe(4);
+    expect(out[POSE_STRIDE]).toBe(5);
+    expect(() => compiled.sample(1, 'linear', new Float64Array(POSE_STRIDE))).toThrow(RangeError);
+    expect(() => compiled.sample(Number.NaN, 'linear')).toThrow(RangeError);
+    const lights = new Float64Array(0);
+    expect(compiled.sampleLights(1, 'linear', lights)).toBe(lights);
+  });
+
+  it('is a snapshot: later edits need a recompile', () => {
+    const scene = createScene();
+    const box = createMesh(scene, 'box');
+    addNode(scene, 'root', box);
+    const compiled = compileScene(scene);
+    keyNode(box, 0, { translation: [3, 0, 0] });
+    expect(compiled.sample(0, 'linear')[POSE_STRIDE]).toBe(0);
+    expect(compileScene(scene).sample(0, 'linear')[POSE_STRIDE]).toBe(3);
+  });
+});
