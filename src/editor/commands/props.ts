@@ -1,0 +1,102 @@
+// Field commands: a mesh's primitive and material, a light's parameters, and
+// the scene settings (name, fps, end frame, interpolation). Each replaces the
+// field with a new value object (never edits it in place), and carries a
+// merge key so dragging a number field or a colour picker is one undo step.
+
+import type {
+  Interpolation,
+  LightParams,
+  Material,
+  Primitive,
+  Scene,
+  SceneNode,
+} from '../../scene/index.ts';
+import type { Transaction } from './edits.ts';
+import { requireNode } from './nodes.ts';
+import { refuse } from './refusal.ts';
+import type { CommandInfo } from './types.ts';
+import { checkMaterial, checkPrimitive, isFiniteNumber, patchLightParams } from './validate.ts';
+
+/** Highest frame rate accepted; beyond it frames are shorter than any display refresh. */
+export const MAX_FPS = 1000;
+
+function sortedFields(patch: object): string {
+  return Object.keys(patch).sort().join(',');
+}
+
+function sameJson(a: unknown, b: unknown): boolean {
+  return JSON.stringify(a) === JSON.stringify(b);
+}
+
+export function setPrimitive(tx: Transaction, id: string, primitive: Primitive): CommandInfo {
+  const node = requireNode(tx, id);
+  if (node.type !== 'mesh') refuse(`${node.name} is not a mesh`);
+  checkPrimitive(primitive);
+  if (!sameJson(node.primitive, primitive)) tx.setNodeFields(node, { primitive });
+  return { label: `Change ${node.name} shape`, mergeKey: `primitive:${id}` };
+}
+
+export function setMaterial(tx: Transaction, id: string, patch: Partial<Material>): CommandInfo {
+  const node = requireNode(tx, id);
+  if (node.type !== 'mesh') refuse(`${node.name} is not a mesh`);
+  checkMaterial(patch);
+  const material: Material = { ...node.material, ...definedOnly(patch) };
+  if (!sameJson(node.material, material)) tx.setNodeFields(node, { material });
+  return { label: `Edit ${node.name} material`, mergeKey: `material:${id}:${sortedFields(patch)}` };
+}
+
+export function setLightParams(
+  tx: Transaction,
+  id: string,
+  patch: Partial<LightParams>,
+): CommandInfo {
+  const node: SceneNode = requireNode(tx, id);
+  if (node.type !== 'light') refuse(`${node.name} is not a light`);
+  const light = patchLightParams(node.light, definedOnly(patch));
+  if (!sameJson(node.light, light)) tx.setNodeFields(node, { light });
+  return { label: `Edit ${node.name} light`, mergeKey: `light:${id}:${sortedFields(patch)}` };
+}
+
+export function setInterpolation(tx: Transaction, mode: Interpolation): CommandInfo {
+  if (mode !== 'linear' && mode !== 'catmull-rom') refuse(`Unknown interpolation '${mode}'`);
+  if (mode !== tx.scene.interpolation) tx.setSceneFields({ interpolation: mode });
+  return { label: 'Set interpolation' };
+}
+
+export function setFps(tx: Transaction, fps: number): CommandInfo {
+  if (!(isFiniteNumber(fps) && fps > 0 && fps <= MAX_FPS)) {
+    refuse(`Frame rate must be a number between 0 and ${MAX_FPS} (exclusive of 0), got ${fps}`);
+  }
+  if (fps !== tx.scene.fps) tx.setSceneFields({ fps });
+  return { label: 'Set frame rate', mergeKey: 'scene:fps' };
+}
+
+/** End frame: a whole number >= 1. Keys past it are kept (they come back if the end grows again). */
+export function setEndFrame(tx: Transaction, endFrame: number): CommandInfo {
+  if (!(Number.isInteger(endFrame) && endFrame >= 1)) {
+    refuse(`End frame must be a whole number >= 1, got ${endFrame}`);
+  }
+  if (endFrame !== tx.scene.endFrame) tx.setSceneFields({ endFrame });
+  const lastKey = tx.store.keyframes().at(-1) ?? 0;
+  const info: CommandInfo = { label: 'Set end frame', mergeKey: 'scene:endFrame' };
+  if (lastKey > endFrame) {
+    info.warning = `Keyframes after frame ${endFrame} (up to ${lastKey}) are kept but out of the timeline`;
+  }
+  return info;
+}
+
+export function setSceneName(tx: Transaction, name: string): CommandInfo {
+  const trimmed = typeof name === 'string' ? name.trim() : '';
+  if (trimmed === '') refuse('The scene name cannot be empty');
+  if (trimmed !== tx.scene.name) tx.setSceneFields({ name: trimmed } satisfies Partial<Scene>);
+  return { label: 'Rename scene', mergeKey: 'scene:name' };
+}
+
+/** `patch` without keys whose value is undefined (so they do not erase a field). */
+function definedOnly<T extends object>(patch: T): Partial<T> {
+  const out: Partial<T> = {};
+  for (const [k, v] of Object.entries(patch)) {
+    if (v !== undefined) (out as Record<string, unknown>)[k] = v;
+  }
+  return out;
+}

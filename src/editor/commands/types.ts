@@ -1,0 +1,12 @@
+// What a command builder returns once it has made its edits through a Transaction.
+
+export interface CommandInfo {
+  /** The undo label, e.g. 'Move UpperArm'. */
+  label: string;
+  /** Steps with the same key in quick succession merge into one undo step. */
+  mergeKey?: string;
+  /** Ids the command created (addNode, groupNodes, duplicateNodes). */
+  ids?: string[];
+  /** Shown to the user (level warning) after the command went through. */
+  warning?: string;
+}

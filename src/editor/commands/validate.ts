@@ -1,0 +1,149 @@
+// Argument checks for UI-facing commands. Each returns nothing or throws a
+// Refusal with a message meant for the user, before the document is touched.
+
+import {
+  type Channel,
+  defaultLightParams,
+  type LightParams,
+  type Material,
+  type NodeState,
+  nodeChannels,
+  type Primitive,
+  type SceneNode,
+} from '../../scene/index.ts';
+import { refuse } from './refusal.ts';
+
+const LIGHT_KINDS = new Set(['point', 'directional', 'spot', 'ambient']);
+const CHANNELS: readonly Channel[] = ['translation', 'rotation', 'scale', 'color', 'intensity'];
+
+export function isFiniteNumber(value: unknown): value is number {
+  return typeof value === 'number' && Number.isFinite(value);
+}
+
+function isTriple(value: unknown, min = Number.NEGATIVE_INFINITY): boolean {
+  return (
+    Array.isArray(value) && value.length === 3 && value.every((v) => isFiniteNumber(v) && v >= min)
+  );
+}
+
+/** The channels present in `state` (defined values only). */
+export function stateChannels(state: Partial<NodeState>): Channel[] {
+  return CHANNELS.filter((c) => state[c] !== undefined);
+}
+
+/** A state edit must name at least one of the node's channels, each with finite values. */
+export function checkState(node: SceneNode, state: Partial<NodeState>): void {
+  const given = stateChannels(state);
+  if (given.length === 0) refuse(`Nothing to change on ${node.name}`);
+  const allowed = nodeChannels(node);
+  for (const channel of given) {
+    if (!allowed.includes(channel)) refuse(`${node.name} has no ${channel} (only lights do)`);
+    const value = state[channel];
+    const ok =
+      channel === 'intensity'
+        ? isFiniteNumber(value) && value >= 0
+        : isTriple(value, channel === 'color' ? 0 : Number.NEGATIVE_INFINITY);
+    if (!ok) refuse(`Invalid ${channel} for ${node.name}: ${JSON.stringify(value)}`);
+  }
+}
+
+function positive(value: unknown, what: string): void {
+  if (!(isFiniteNumber(value) && value > 0)) {
+    refuse(`${what} must be a number greater than 0, got ${JSON.stringify(value)}`);
+  }
+}
+
+export function checkPrimitive(primitive: Primitive): void {
+  switch (primitive?.kind) {
+    case 'box':
+      positive(primitive.width, 'Width');
+      positive(primitive.height, 'Height');
+      positive(primitive.depth, 'Depth');
+      return;
+    case 'sphere':
+      positive(primitive.radius, 'Radius');
+      return;
+    case 'cylinder':
+      // One radius may be 0 (a cone-like cylinder), not both.
+      for (const [v, what] of [
+        [primitive.radiusTop, 'Top radius'],
+        [primitive.radiusBottom, 'Bottom radius'],
+      ] as const) {
+        if (!(isFiniteNumber(v) && v >= 0)) refuse(`${what} must be a number >= 0, got ${v}`);
+      }
+      if (primitive.radiusTop === 0 && primitive.radiusBottom === 0) {
+        refuse('A cylinder needs a radius greater than 0');
+      }
+      positive(primitive.height, 'Height');
+      return;
+    case 'cone':
+      positive(primitive.radius, 'Radius');
+      positive(primitive.height, 'Height');
+      return;
+    case 'torus':
+      positive(primitive.radius, 'Radius');
+      positive(primitive.tube, 'Tube radius');
+      return;
+    case 'plane':
+      positive(primitive.width, 'Width');
+      positive(primitive.height, 'Height');
+      return;
+    case 'teapot':
+      positive(primitive.size, 'Size');
+      return;
+    case 'placeholder':
+      if (typeof primitive.sourceType !== 'string') refuse('A placeholder needs its source type');
+      return;
+    default:
+      refuse(`Unknown primitive ${JSON.stringify(primitive)}`);
+  }
+}
+
+export function checkMaterial(material: Partial<Material>): void {
+  for (const field of ['color', 'ambient', 'specular'] as const) {
+    const value = material[field];
+    if (value !== undefined && !isTriple(value, 0)) {
+      refuse(`Material ${field} needs three numbers >= 0, got ${JSON.stringify(value)}`);
+    }
+  }
+  const { shininess, opacity } = material;
+  if (shininess !== undefined && !(isFiniteNumber(shininess) && shininess >= 0)) {
+    refuse(`Shininess must be a number >= 0, got ${shininess}`);
+  }
+  if (opacity !== undefined && !(isFiniteNumber(opacity) && opacity >= 0 && opacity <= 1)) {
+    refuse(`Opacity must be between 0 and 1, got ${opacity}`);
+  }
+}
+
+/**
+ * The light parameters after applying `patch` to `current`. A change of kind
+ * starts from that kind's defaults (a point light turned spot gets a cone),
+ * keeping the scene ambient term the original format carries.
+ */
+export function patchLightParams(current: LightParams, patch: Partial<LightParams>): LightParams {
+  const kind = patch.kind ?? current.kind;
+  if (!LIGHT_KINDS.has(kind)) refuse(`Unknown light kind '${kind}'`);
+  const base: LightParams =
+    kind === current.kind ? { ...current } : { ...defaultLightParams(kind), kind };
+  if (kind !== current.kind && current.ambient !== undefined) base.ambient = current.ambient;
+  const next: LightParams = { ...base, ...patch, kind };
+  if (next.distance !== undefined && !(isFiniteNumber(next.distance) && next.distance >= 0)) {
+    refuse(`Range must be a number >= 0 (0 = infinite), got ${next.distance}`);
+  }
+  if (
+    next.angleDeg !== undefined &&
+    !(isFiniteNumber(next.angleDeg) && next.angleDeg > 0 && next.angleDeg <= 90)
+  ) {
+    refuse(`Spot angle must be in (0°, 90°], got ${next.angleDeg}`);
+  }
+  if (
+    next.penumbra !== undefined &&
+    !(isFiniteNumber(next.penumbra) && next.penumbra >= 0 && next.penumbra <= 1)
+  ) {
+    refuse(`Penumbra must be between 0 and 1, got ${next.penumbra}`);
+  }
+  if (next.ambient !== undefined && !isTriple(next.ambient, 0)) {
+    refuse(`Light ambient needs three numbers >= 0, got ${JSON.stringify(next.ambient)}`);
+  }
+  return next;
+}

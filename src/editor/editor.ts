@@ -1,0 +1,619 @@
+// The Editor: the one API the UI, the viewport, scripts and tests drive.
+// It owns no logic of its own beyond wiring and the editing rules; the parts
+// live next door: document.ts (the scene + derived caches), history.ts
+// (undo stacks), commands/* (what each command edits), pose.ts (pending
+// edits, drag preview, display sampling), selection.ts, playback.ts,
+// files.ts, events.ts.
+//
+// Three kinds of state, kept apart: the document (changed only by commands,
+// undoable), the preferences (saved by the UI, not undoable) and the
+// ephemeral state (frame, playback, selection, pending edits, drag).
+
+import {
+  type CompiledScene,
+  createScene,
+  evaluateNode,
+  type Interpolation,
+  type LightParams,
+  type Material,
+  type NodePose,
+  type NodeState,
+  type Primitive,
+  type Scene,
+  SceneFormatError,
+  type SceneNode,
+  serializeScene,
+  stateAt,
+} from '../scene/index.ts';
+import { systemClock } from './clock.ts';
+import { applyEdits, type Edit, mergeEdits, revertEdits, Transaction } from './commands/edits.ts';
+import {
+  keyEveryNode,
+  keyNodeState,
+  moveKeyframeTo,
+  removeKeyframeAt,
+  stateLabel,
+} from './commands/keys.ts';
+import * as nodes from './commands/nodes.ts';
+import * as props from './commands/props.ts';
+import { Refusal } from './commands/refusal.ts';
+import type { CommandInfo } from './commands/types.ts';
+import { checkState, stateChannels } from './commands/validate.ts';
+import { DocumentStore } from './document.ts';
+import { Emitter } from './events.ts';
+import { loadSceneFile, sceneFileName, warningSummary } from './files.ts';
+import { History } from './history.ts';
+import { Playback } from './playback.ts';
+import { DisplaySampler, overlayPose, PoseOverlay } from './pose.ts';
+import { Selection, type SelectMode } from './selection.ts';
+import {
+  type Clock,
+  DEFAULT_PREFS,
+  type EditorEvents,
+  type EditorPrefs,
+  type NewNodeKind,
+  type NoticeLevel,
+  type Unsubscribe,
+} from './types.ts';
+
+export interface EditorOptions {
+  /** The initial document (the editor takes ownership and edits it in place). Default: an empty scene. */
+  scene?: Scene;
+  /** Default: performance.now + requestAnimationFrame. */
+  clock?: Clock;
+  /** Name of the file the initial scene came from (see sourceName). */
+  fileName?: string;
+  /** Initial preferences (e.g. restored by the UI from localStorage). */
+  prefs?: Partial<EditorPrefs>;
+  /** Undo steps kept (default 1000). */
+  historyLimit?: number;
+}
+
+interface ChangeOptions {
+  /** Drop every pending edit (undo, redo, New, Open) instead of only those of vanished nodes. */
+  discardPending?: boolean;
+  /** Clear the selection and go to frame 0 (New, Open). */
+  reset?: boolean;
+  /** The new state is the saved one (New, Open). */
+  markSaved?: boolean;
+}
+
+const SELECT_MODES = new Set<SelectMode>(['replace', 'toggle', 'add']);
+
+export class Editor {
+  readonly #emitter = new Emitter();
+  readonly #clock: Clock;
+  readonly #store: DocumentStore;
+  readonly #history: History<Edit[]>;
+  readonly #selection = new Selection();
+  readonly #overlay = new PoseOverlay();
+  readonly #sampler: DisplaySampler;
+  readonly #playback: Playback;
+  #prefs: Readonly<EditorPrefs>;
+  #frame = 0;
+  #sourceName: string;
+  #lastFile = { name: '', dirty: false };
+
+  constructor(options: EditorOptions = {}) {
+    this.#clock = options.clock ?? systemClock();
+    this.#store = new DocumentStore(options.scene ?? createScene());
+    this.#history = new History<Edit[]>({ limit: options.historyLimit, merge: mergeEdits });
+    this.#sampler = new DisplaySampler(this.#store, this.#overlay);
+    this.#prefs = Object.freeze({ ...DEFAULT_PREFS, ...options.prefs });
+    this.#sourceName = options.fileName ?? this.fileName;
+    this.#lastFile = { name: this.fileName, dirty: false };
+    this.#playback = new Playback(this.#clock, {
+      fps: () => this.scene.fps,
+      endFrame: () => this.scene.endFrame,
+      loop: () => this.#prefs.loop,
+      advance: (frame) => this.#setFrame(frame),
+      finished: () => this.#emitter.emit('playback', { playing: false }),
+    });
+  }
+
+  on<K extends keyof EditorEvents>(type: K, handler: (e: EditorEvents[K]) => void): Unsubscribe {
+    return this.#emitter.on(type, handler);
+  }
+
+  // ------------------------------------------------------------ document (read-only views)
+
+  get scene(): Scene {
+    return this.#store.scene;
+  }
+
+  get compiled(): CompiledScene {
+    return this.#store.compiled;
+  }
+
+  node(id: string): SceneNode | undefined {
+    return this.#store.node(id);
+  }
+
+  parentOf(id: string): string | undefined {
+    return this.#store.parentOf(id);
+  }
+
+  keyframes(): readonly number[] {
+    return this.#store.keyframes();
+  }
+
+  // ------------------------------------------------------------ frame / display
+
+  get frame(): number {
+    return this.#frame;
+  }
+
+  get displayFrame(): number {
+    return Math.min(Math.max(Math.round(this.#frame), 0), this.scene.endFrame);
+  }
+
+  goToFrame(frame: number): void {
+    if (!Number.isFinite(frame)) {
+      this.#notice('warning', `Frame must be a number, got ${frame}`);
+      return;
+    }
+    this.stop();
+    this.cancelDrag();
+    this.#setFrame(Math.min(Math.max(Math.round(frame), 0), this.scene.endFrame));
+  }
+
+  isKeyframe(frame: number = this.#frame): boolean {
+    return this.keyframes().includes(Math.round(frame));
+  }
+
+  poseOf(id: string): NodePose {
+    const node = this.#store.node(id);
+    if (node === undefined) throw new RangeError(`There is no node '${id}'`);
+    return overlayPose(
+      evaluateNode(node, this.#frame, this.scene.interpolation),
+      this.#overlay.overlayOf(id),
+    );
+  }
+
+  sampleDisplay(out?: Float64Array): Float64Array {
+    return this.#sampler.sample(this.#frame, this.scene.interpolation, out);
+  }
+
+  /** Lights' colour and intensity (compiled.lightIds order, 4 per light) incl. previews/pending. */
+  sampleDisplayLights(out?: Float64Array): Float64Array {
+    return this.#sampler.sampleLights(this.#frame, this.scene.interpolation, out);
+  }
+
+  get pendingIds(): readonly string[] {
+    return this.#overlay.pendingIds;
+  }
+
+  // ------------------------------------------------------------ selection
+
+  get selection(): readonly string[] {
+    return this.#selection.ids;
+  }
+
+  select(ids: string | readonly string[] | null, mode: SelectMode = 'replace'): void {
+    if (!SELECT_MODES.has(mode)) {
+      this.#notice('warning', `Unknown selection mode '${mode}'`);
+      return;
+    }
+    if (this.#selection.select(ids, mode, (id) => this.#store.has(id))) this.#emitSelection();
+  }
+
+  // ------------------------------------------------------------ editing node state
+
+  editState(id: string, state: Partial<NodeState>, label?: string): void {
+    this.stop();
+    const node = this.#checkedState(id, state);
+    if (node === undefined) return;
+    const channels = stateChannels(state).join(',');
+    const mergeKey = `state:${id}:${channels}:${this.displayFrame}`;
+    this.#applyState(node, state, label ?? stateLabel(node, state), mergeKey);
+  }
+
+  beginDrag(id: string, label: string): void {
+    this.stop();
+    this.cancelDrag();
+    const node = this.#store.node(id);
+    if (node === undefined) {
+      this.#notice('warning', `There is no node '${id}'`);
+      return;
+    }
+    this.#overlay.beginDrag(id, label);
+  }
+
+  previewDrag(state: Partial<NodeState>): void {
+    const drag = this.#overlay.drag;
+    if (drag === null) return;
+    if (this.#checkedState(drag.id, state) === undefined) return;
+    this.#overlay.previewDrag(state);
+    this.#emitter.emit('pose', { ids: [drag.id] });
+  }
+
+  commitDrag(): void {
+    const drag = this.#overlay.endDrag();
+    if (drag === null) return;
+    const node = this.#store.node(drag.id);
+    if (node === undefined || stateChannels(drag.state).length === 0) return;
+    // No merge key: every drag is its own undo step.
+    this.#applyState(node, drag.state, drag.label || stateLabel(node, drag.state), undefined);
+  }
+
+  cancelDrag(): void {
+    const drag = this.#overlay.endDrag();
+    if (drag !== null && stateChannels(drag.state).length > 0) {
+      this.#emitter.emit('pose', { ids: [drag.id] });
+    }
+  }
+
+  /** The node, if it exists and `state` is a valid edit of it; otherwise a notice and undefined. */
+  #checkedState(id: string, state: Partial<NodeState>): SceneNode | undefined {
+    const node = this.#store.node(id);
+    if (node === undefined) {
+      this.#notice('warning', `There is no node '${id}'`);
+      return undefined;
+    }
+    try {
+      checkState(node, state ?? {});
+    } catch (error) {
+      this.#report(error);
+      return undefined;
+    }
+    return node;
+  }
+
+  /**
+   * The editing rules of the original modeler. On a keyframe: the node's key
+   * there takes the edited channels (with its pending ones). Off a keyframe:
+   * with auto-key, the node is keyed there with its whole displayed state;
+   * otherwise the edit stays pending until Keyframe It or a frame change.
+   */
+  #applyState(
+    node: SceneNode,
+    state: Partial<NodeState>,
+    label: string,
+    mergeKey: string | undefined,
+  ): void {
+    const frame = this.displayFrame;
+    const id = node.id;
+    if (!this.isKeyframe() && !this.#prefs.autoKey) {
+      this.#overlay.addPending(id, state);
+      this.#emitter.emit('pending', { ids: this.pendingIds });
+      this.#emitter.emit('pose', { ids: [id] });
+      return;
+    }
+    const keyed = this.isKeyframe()
+      ? { ...this.#overlay.pendingOf(id), ...state }
+      : { ...this.#displayedState(node), ...state };
+    const done = this.#run((tx) => {
+      keyNodeState(tx, node, frame, keyed);
+      return { label, mergeKey };
+    });
+    if (done !== null && this.#overlay.takePending(id) !== undefined) {
+      this.#emitter.emit('pending', { ids: this.pendingIds });
+    }
+  }
+
+  /** Evaluated state at the current frame with the pending edit and drag preview on top. */
+  #displayedState(node: SceneNode): NodeState {
+    return {
+      ...stateAt(node, this.#frame, this.scene.interpolation),
+      ...this.#overlay.overlayOf(node.id),
+    };
+  }
+
+  // ------------------------------------------------------------ keyframe commands
+
+  keyframeIt(): void {
+    this.stop();
+    this.cancelDrag();
+    const frame = this.displayFrame;
+    const done = this.#run((tx) => keyEveryNode(tx, frame, (node) => this.#displayedState(node)));
+    if (done !== null && this.#overlay.clearPending().length > 0) {
+      this.#emitter.emit('pending', { ids: this.pendingIds });
+    }
+  }
+
+  removeKeyframe(frame: number): void {
+    this.#run((tx) => removeKeyframeAt(tx, frame));
+  }
+
+  moveKeyframe(from: number, to: number): void {
+    this.#run((tx) => moveKeyframeTo(tx, from, to));
+  }
+
+  // ------------------------------------------------------------ node commands
+
+  addNode(kind: NewNodeKind, parentId?: string): string {
+    const parent = parentId ?? this.#selection.primary ?? this.scene.root.id;
+    const id = this.#run((tx) => nodes.addNodeUnder(tx, kind, parent))?.ids?.[0];
+    if (id === undefined) return '';
+    this.select(id);
+    return id;
+  }
+
+  removeNodes(ids: readonly string[]): void {
+    this.#run((tx) => nodes.removeNodes(tx, ids));
+  }
+
+  renameNode(id: string, name: string): void {
+    this.#run((tx) => nodes.renameNode(tx, id, name));
+  }
+
+  moveNode(id: string, newParentId: string, index?: number): void {
+    this.#run((tx) => nodes.reparentNode(tx, id, newParentId, index));
+  }
+
+  groupNodes(ids: readonly string[]): string {
+    const id = this.#run((tx) => nodes.groupNodes(tx, ids))?.ids?.[0];
+    if (id === undefined) return '';
+    this.select(id);
+    return id;
+  }
+
+  duplicateNodes(ids: readonly string[]): readonly string[] {
+    const created = this.#run((tx) => nodes.duplicateNodes(tx, ids))?.ids ?? [];
+    if (created.length > 0) this.select(created);
+    return created;
+  }
+
+  setPrimitive(id: string, primitive: Primitive): void {
+    this.#run((tx) => props.setPrimitive(tx, id, primitive));
+  }
+
+  setMaterial(id: string, material: Partial<Material>): void {
+    this.#run((tx) => props.setMaterial(tx, id, material));
+  }
+
+  setLightParams(id: string, params: Partial<LightParams>): void {
+    this.#run((tx) => props.setLightParams(tx, id, params));
+  }
+
+  setInterpolation(mode: Interpolation): void {
+    this.#run((tx) => props.setInterpolation(tx, mode));
+  }
+
+  setFps(fps: number): void {
+    this.#run((tx) => props.setFps(tx, fps));
+  }
+
+  setEndFrame(frame: number): void {
+    this.#run((tx) => props.setEndFrame(tx, frame));
+  }
+
+  setSceneName(name: string): void {
+    this.#run((tx) => props.setSceneName(tx, name));
+  }
+
+  // ------------------------------------------------------------ history
+
+  undo(): void {
+    this.cancelDrag();
+    const entry = this.#history.undo();
+    if (entry === undefined) return;
+    revertEdits(this.#store, entry.payload);
+    this.#documentChanged(`Undo ${entry.label}`, { discardPending: true });
+  }
+
+  redo(): void {
+    this.cancelDrag();
+    const entry = this.#history.redo();
+    if (entry === undefined) return;
+    applyEdits(this.#store, entry.payload);
+    this.#documentChanged(`Redo ${entry.label}`, { discardPending: true });
+  }
+
+  get undoLabel(): string | null {
+    return this.#history.undoLabel;
+  }
+
+  get redoLabel(): string | null {
+    return this.#history.redoLabel;
+  }
+
+  /** Steps that undo() can take. */
+  get undoDepth(): number {
+    return this.#history.undoDepth;
+  }
+
+  /** Steps that redo() can take. */
+  get redoDepth(): number {
+    return this.#history.redoDepth;
+  }
+
+  // ------------------------------------------------------------ files
+
+  newScene(): void {
+    this.#replaceDocument(createScene(), 'New scene');
+  }
+
+  openFile(name: string, text: string): void {
+    let loaded: ReturnType<typeof loadSceneFile>;
+    try {
+      loaded = loadSceneFile(name, text);
+    } catch (error) {
+      if (error instanceof SceneFormatError) throw error;
+      // A reader bug must not escape as something the UI does not expect.
+      throw new SceneFormatError(
+        [{ path: '', message: `could not read the file: ${(error as Error)?.message ?? error}` }],
+        { cause: error },
+      );
+    }
+    this.#replaceDocument(loaded.scene, `Open ${name}`);
+    this.#sourceName = name;
+    const summary = warningSummary(name, loaded.warnings);
+    if (summary !== null) this.#notice('warning', summary);
+  }
+
+  save(): { fileName: string; text: string } {
+    const text = serializeScene(this.scene);
+    this.#history.markSaved();
+    this.#emitFile();
+    return { fileName: this.fileName, text };
+  }
+
+  get fileName(): string {
+    return sceneFileName(this.scene.name);
+  }
+
+  /** The name of the file last opened (or given to the constructor), for display. */
+  get sourceName(): string {
+    return this.#sourceName;
+  }
+
+  get dirty(): boolean {
+    return this.#history.dirty;
+  }
+
+  #replaceDocument(scene: Scene, label: string): void {
+    this.stop();
+    this.cancelDrag();
+    this.#run(
+      (tx) => {
+        tx.replaceDocument(scene);
+        return { label };
+      },
+      { discardPending: true, reset: true, markSaved: true },
+    );
+  }
+
+  // ------------------------------------------------------------ playback
+
+  get playing(): boolean {
+    return this.#playback.playing;
+  }
+
+  play(): void {
+    if (this.playing) return;
+    this.cancelDrag();
+    const start = this.displayFrame >= this.scene.endFrame ? 0 : this.#frame;
+    this.#setFrame(start);
+    // Playing discards pending edits even before the first frame moves.
+    if (this.#overlay.clearPending().length > 0) {
+      this.#emitter.emit('pending', { ids: this.pendingIds });
+      this.#emitter.emit('pose', { ids: 'all' });
+    }
+    this.#playback.start(start);
+    this.#emitter.emit('playback', { playing: true });
+  }
+
+  stop(): void {
+    if (!this.playing) return;
+    this.#playback.stop();
+    this.#setFrame(this.displayFrame);
+    this.#emitter.emit('playback', { playing: false });
+  }
+
+  togglePlay(): void {
+    if (this.playing) this.stop();
+    else this.play();
+  }
+
+  // ------------------------------------------------------------ preferences
+
+  get prefs(): EditorPrefs {
+    return this.#prefs;
+  }
+
+  setPrefs(patch: Partial<EditorPrefs>): void {
+    const next = { ...this.#prefs };
+    const check = <K extends keyof EditorPrefs>(key: K, ok: (v: EditorPrefs[K]) => boolean) => {
+      const value = patch[key];
+      if (value === undefined) return;
+      if (ok(value as EditorPrefs[K])) next[key] = value as EditorPrefs[K];
+      else this.#notice('warning', `Invalid preference ${key}: ${JSON.stringify(value)}`);
+    };
+    check('autoKey', (v) => typeof v === 'boolean');
+    check('loop', (v) => typeof v === 'boolean');
+    check('gizmoMode', (v) => v === 'translate' || v === 'rotate' || v === 'scale');
+    check('gizmoSpace', (v) => v === 'local' || v === 'world');
+    const prefs = this.#prefs;
+    if ((Object.keys(next) as (keyof EditorPrefs)[]).every((k) => next[k] === prefs[k])) return;
+    this.#prefs = Object.freeze(next);
+    this.#emitter.emit('prefs', { prefs: this.#prefs });
+  }
+
+  dispose(): void {
+    this.#playback.stop();
+    this.#emitter.clear();
+  }
+
+  // ------------------------------------------------------------ internals
+
+  /**
+   * Runs a command builder in a transaction. A refusal (bad arguments) or any
+   * error rolls back and becomes a notice; a builder that changed nothing
+   * leaves no undo step. Returns the builder's info, or null if it failed.
+   */
+  #run(build: (tx: Transaction) => CommandInfo, options: ChangeOptions = {}): CommandInfo | null {
+    const tx = new Transaction(this.#store);
+    let info: CommandInfo;
+    try {
+      info = build(tx);
+    } catch (error) {
+      tx.rollback();
+      this.#report(error);
+      return null;
+    }
+    if (tx.edits.length > 0) {
+      this.#history.push(info.label, tx.edits, info.mergeKey, this.#clock.now());
+      if (options.markSaved) this.#history.markSaved();
+      this.#documentChanged(info.label, options);
+    }
+    if (info.warning !== undefined) this.#notice('warning', info.warning);
+    return info;
+  }
+
+  /** After the document changed: keep the ephemeral state consistent with it, then tell everyone. */
+  #documentChanged(reason: string, options: ChangeOptions): void {
+    const exists = (id: string) => this.#store.has(id);
+    const drag = this.#overlay.drag;
+    if (drag !== null && !exists(drag.id)) this.#overlay.endDrag();
+    const pendingBefore = this.pendingIds.length;
+    if (options.discardPending) this.#overlay.clearPending();
+    else this.#overlay.prunePending(exists);
+    const selectionChanged = options.reset
+      ? this.#selection.select(null, 'replace', exists)
+      : this.#selection.prune(exists);
+    const frame = options.reset ? 0 : Math.min(this.#frame, this.scene.endFrame);
+    const frameChanged = frame !== this.#frame;
+    this.#frame = frame;
+    if (this.playing) this.#playback.rebase(frame);
+
+    this.#emitter.emit('document', { reason });
+    if (selectionChanged) this.#emitSelection();
+    if (this.pendingIds.length !== pendingBefore) {
+      this.#emitter.emit('pending', { ids: this.pendingIds });
+    }
+    if (frameChanged) this.#emitter.emit('frame', { frame });
+    this.#emitter.emit('history', { undoLabel: this.undoLabel, redoLabel: this.redoLabel });
+    this.#emitFile();
+  }
+
+  /** Moves the current frame; a move to another frame discards pending edits (the original's rule). */
+  #setFrame(frame: number): void {
+    if (frame === this.#frame) return;
+    this.#frame = frame;
+    const discarded = this.#overlay.clearPending();
+    this.#emitter.emit('frame', { frame });
+    if (discarded.length > 0) this.#emitter.emit('pending', { ids: this.pendingIds });
+    this.#emitter.emit('pose', { ids: 'all' });
+  }
+
+  #emitSelection(): void {
+    this.#emitter.emit('selection', { ids: this.#selection.ids });
+  }
+
+  #emitFile(): void {
+    const file = { name: this.fileName, dirty: this.dirty };
+    if (file.name === this.#lastFile.name && file.dirty === this.#lastFile.dirty) return;
+    this.#lastFile = file;
+    this.#emitter.emit('file', file);
+  }
+
+  #notice(level: NoticeLevel, message: string): void {
+    this.#emitter.emit('notice', { level, message });
+  }
+
+  #report(error: unknown): void {
+    if (error instanceof Refusal) this.#notice('warning', error.message);
+    else this.#notice('error', error instanceof Error ? error.message : String(error));
+  }
+}

@@ -1,0 +1,13 @@
+// Public face of the headless editor core (src/editor): see CONTRACT.md.
+export { ManualClock, systemClock } from './clock.ts';
+export { Editor, type EditorOptions } from './editor.ts';
+export type { SelectMode } from './selection.ts';
+export {
+  type Clock,
+  DEFAULT_PREFS,
+  type EditorEvents,
+  type EditorPrefs,
+  type NewNodeKind,
+  type NoticeLevel,
+  type Unsubscribe,
+} from './types.ts';
