@@ -1,0 +1,281 @@
+// The Animation panel (bottom): the original CS 4621 modeler's panel — frame
+// slider, frame box, "Keyframe it", keyframe list, Play/Stop and the
+// cubic-spline toggle — plus transport buttons, Loop, Auto-key, the scene's
+// fps and end frame, and a "Not keyed" indicator while edits are pending.
+//
+//   [|◀ ◆◀ ▶Play ▶◆ ▶|] [Frame 12] / 300  1.67 s  [◆ Keyframe it] (Not keyed…)   [Cubic] [Loop] [Auto-key]  FPS End
+//   ┌ timeline (slider "Frame") ─────────────────────────────────┐┌ Keyframes ┐
+
+import type { Editor, Unsubscribe } from '../editor/index.ts';
+import './animation-panel.css';
+import { h } from './dom.ts';
+import { KeyframeList } from './keyframe-list.ts';
+import { NumberField } from './number-field.ts';
+import { formatFixed, formatTrimmed } from './parse-number.ts';
+import { Timeline } from './timeline.ts';
+import { lowerBound } from './timeline-draw.ts';
+import { type TransportIconName, transportIcon } from './transport-icons.ts';
+
+function iconButton(
+  name: string,
+  iconName: TransportIconName,
+  title: string,
+  onClick: () => void,
+): HTMLButtonElement {
+  const button = h('button', 'ap-icon-button', { type: 'button', 'aria-label': name, title }, [
+    transportIcon(iconName),
+  ]);
+  button.addEventListener('click', onClick);
+  return button;
+}
+
+/** A checkbox styled as a compact toggle chip; `name` is its accessible name. */
+function toggleChip(name: string, text: string, title: string, onChange: (on: boolean) => void) {
+  const input = h('input', 'ap-chip-input', { type: 'checkbox', 'aria-label': name });
+  input.addEventListener('change', () => onChange(input.checked));
+  const el = h('label', 'ap-chip', { title }, [input, h('span', '', {}, [text])]);
+  return {
+    el,
+    input,
+    set(on: boolean) {
+      if (input.checked !== on) input.checked = on;
+      el.classList.toggle('ap-chip-on', on);
+    },
+  };
+}
+
+export class AnimationPanel {
+  readonly dom: HTMLElement;
+  readonly timeline: Timeline;
+  readonly keyframeList: KeyframeList;
+  private readonly editor: Editor;
+  private readonly unsubscribes: Unsubscribe[] = [];
+  private readonly frameField: NumberField;
+  private readonly fpsField: NumberField;
+  private readonly endField: NumberField;
+  private readonly playButton: HTMLButtonElement;
+  private readonly playLabel: HTMLElement;
+  private readonly prevButton: HTMLButtonElement;
+  private readonly nextButton: HTMLButtonElement;
+  private readonly endLabel: HTMLElement;
+  private readonly timeLabel: HTMLElement;
+  private readonly pending: HTMLElement;
+  private readonly cubic: ReturnType<typeof toggleChip>;
+  private readonly loop: ReturnType<typeof toggleChip>;
+  private readonly autoKey: ReturnType<typeof toggleChip>;
+  private shownPlaying: boolean | null = null;
+
+  constructor(editor: Editor) {
+    this.editor = editor;
+
+    // --- transport ---
+    this.playLabel = h('span', 'ap-play-label');
+    this.playButton = h('button', 'ap-play', { type: 'button', title: 'Play / Stop (Space)' }, [
+      this.playLabel,
+    ]);
+    this.playButton.addEventListener('click', () => editor.togglePlay());
+    this.prevButton = iconButton('Previous keyframe', 'prevKey', 'Previous keyframe (↓)', () =>
+      this.stepKey(-1),
+    );
+    this.nextButton = iconButton('Next keyframe', 'nextKey', 'Next keyframe (↑)', () =>
+      this.stepKey(1),
+    );
+    const transport = h(
+      'div',
+      'ap-group ap-transport',
+      { role: 'group', 'aria-label': 'Playback' },
+      [
+        iconButton('Go to start', 'toStart', 'Go to start', () => editor.goToFrame(0)),
+        this.prevButton,
+        this.playButton,
+        this.nextButton,
+        iconButton('Go to end', 'toEnd', 'Go to end', () =>
+          editor.goToFrame(editor.scene.endFrame),
+        ),
+      ],
+    );
+
+    // --- frame box ---
+    this.frameField = new NumberField({
+      label: 'Current frame',
+      decimals: 0,
+      step: 0.25,
+      min: 0,
+      title: 'Current frame: type a frame and press Enter, or drag the label',
+      onCommit: (value) => {
+        editor.goToFrame(Math.round(value));
+        this.update();
+      },
+      scrub: {
+        begin: () => {},
+        preview: (value) => editor.goToFrame(Math.round(value)),
+        end: () => this.update(),
+      },
+    });
+    const frameLabel = h('span', 'ap-field-label', {}, ['Frame']);
+    this.frameField.addScrubHandle(frameLabel);
+    this.endLabel = h('span', 'ap-dim ap-end-label');
+    this.timeLabel = h('span', 'ap-dim ap-time', { title: 'Time at the current frame' });
+    const frameBox = h('div', 'ap-group ap-frame', {}, [
+      frameLabel,
+      this.frameField.dom,
+      this.endLabel,
+      this.timeLabel,
+    ]);
+
+    // --- keying ---
+    const keyButton = h(
+      'button',
+      'ap-key',
+      { type: 'button', title: 'Key every node at the current frame (I)' },
+      [transportIcon('key', 12), 'Keyframe it'],
+    );
+    keyButton.addEventListener('click', () => editor.keyframeIt());
+    this.pending = h(
+      'span',
+      'ap-not-keyed',
+      { role: 'status', title: 'Moving to another frame discards unkeyed edits' },
+      ['Not keyed', h('span', 'ap-not-keyed-hint', {}, [' — press Keyframe it (I)'])],
+    );
+    this.pending.hidden = true;
+    const keying = h('div', 'ap-group ap-keying', {}, [keyButton, this.pending]);
+
+    // --- options and settings ---
+    this.cubic = toggleChip(
+      'Cubic spline interpolation',
+      'Cubic spline',
+      'Cubic spline (Catmull-Rom) interpolation between keys; off = linear. Saved with the scene.',
+      (on) => editor.setInterpolation(on ? 'catmull-rom' : 'linear'),
+    );
+    this.loop = toggleChip('Loop', 'Loop', 'Playback wraps from the end frame to 0', (on) =>
+      editor.setPrefs({ loop: on }),
+    );
+    this.autoKey = toggleChip(
+      'Auto-key',
+      'Auto-key',
+      'Edits off a keyframe key the node at once',
+      (on) => editor.setPrefs({ autoKey: on }),
+    );
+    this.autoKey.el.classList.add('ap-chip-record');
+    this.fpsField = new NumberField({
+      label: 'Frames per second',
+      decimals: 3,
+      step: 0.1,
+      min: 0.001,
+      format: (v) => formatTrimmed(v, 3),
+      title: 'Frames per second',
+      onCommit: (value) => {
+        editor.setFps(value);
+        this.update();
+      },
+    });
+    this.endField = new NumberField({
+      label: 'End frame',
+      decimals: 0,
+      step: 0.5,
+      min: 0,
+      title: 'Last frame of the timeline',
+      onCommit: (value) => {
+        editor.setEndFrame(Math.round(value));
+        this.update();
+      },
+    });
+    const fpsLabel = h('span', 'ap-field-label', {}, ['FPS']);
+    const endLabel = h('span', 'ap-field-label', {}, ['End']);
+    this.fpsField.addScrubHandle(fpsLabel);
+    this.endField.addScrubHandle(endLabel);
+    const options = h('div', 'ap-group ap-options', {}, [
+      this.cubic.el,
+      this.loop.el,
+      this.autoKey.el,
+    ]);
+    const settings = h('div', 'ap-group ap-settings', {}, [
+      fpsLabel,
+      this.fpsField.dom,
+      endLabel,
+      this.endField.dom,
+    ]);
+    this.fpsField.dom.classList.add('ap-fps');
+    this.endField.dom.classList.add('ap-endframe');
+    this.frameField.dom.classList.add('ap-current');
+
+    const toolbar = h('div', 'ap-toolbar', {}, [
+      transport,
+      frameBox,
+      keying,
+      h('div', 'ap-spacer'),
+      options,
+      settings,
+    ]);
+
+    this.timeline = new Timeline(editor);
+    this.keyframeList = new KeyframeList(editor);
+    this.dom = h('section', 'ap', { 'aria-label': 'Animation' }, [
+      toolbar,
+      h('div', 'ap-main', {}, [this.timeline.dom, this.keyframeList.dom]),
+    ]);
+
+    const update = (): void => this.update();
+    for (const type of ['frame', 'document', 'playback', 'pending', 'prefs'] as const) {
+      this.unsubscribes.push(editor.on(type, update));
+    }
+    this.update();
+  }
+
+  /** Re-reads the editor; writes only what changed. */
+  update(): void {
+    const { editor } = this;
+    const { scene } = editor;
+    const frame = editor.displayFrame;
+    this.frameField.setValue(frame);
+    this.fpsField.setValue(scene.fps);
+    this.endField.setValue(scene.endFrame);
+    setText(this.endLabel, `/ ${scene.endFrame}`);
+    setText(this.timeLabel, `${formatFixed(editor.frame / scene.fps, 2)} s`);
+
+    const playing = editor.playing;
+    if (playing !== this.shownPlaying) {
+      this.shownPlaying = playing;
+      this.playLabel.replaceChildren(
+        transportIcon(playing ? 'stop' : 'play'),
+        playing ? 'Stop' : 'Play',
+      );
+      this.playButton.classList.toggle('ap-playing', playing);
+    }
+
+    const frames = editor.keyframes();
+    const i = lowerBound(frames, frame);
+    this.prevButton.disabled = i === 0;
+    this.nextButton.disabled = (frames[i] === frame ? i + 1 : i) >= frames.length;
+
+    this.pending.hidden = editor.pendingIds.length === 0;
+    this.cubic.set(scene.interpolation === 'catmull-rom');
+    this.loop.set(editor.prefs.loop);
+    this.autoKey.set(editor.prefs.autoKey);
+  }
+
+  dispose(): void {
+    for (const off of this.unsubscribes) off();
+    this.unsubscribes.length = 0;
+    this.timeline.dispose();
+    this.keyframeList.dispose();
+    this.frameField.dispose();
+    this.fpsField.dispose();
+    this.endField.dispose();
+    this.dom.remove();
+  }
+
+  /** Goes to the previous (-1) or next (+1) keyframe, if there is one. */
+  private stepKey(direction: -1 | 1): void {
+    const { editor } = this;
+    const frames = editor.keyframes();
+    const frame = editor.displayFrame;
+    const i = lowerBound(frames, frame);
+    const target = direction < 0 ? frames[i - 1] : frames[frames[i] === frame ? i + 1 : i];
+    if (target !== undefined) editor.goToFrame(target);
+  }
+}
+
+function setText(el: HTMLElement, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
+}

@@ -1,0 +1,162 @@
+// The inspector's animated-channel rows (translation, rotation, scale, light
+// intensity): they show the DISPLAYED pose (editor.poseOf: the evaluated
+// frame plus any pending edit or drag preview) and edit through the editing
+// rules (editState: on a key, off a key pending, or auto-keyed). A label
+// scrub is one drag: beginDrag / previewDrag / commitDrag, one undo step.
+
+import type { Editor } from '../editor/index.ts';
+import type { NodePose, NodeState, SceneNode, Vec3 } from '../scene/index.ts';
+import { h } from './dom.ts';
+import { NumberField } from './number-field.ts';
+import { type KeyState, keyDiamond, row, setKeyState } from './property-rows.ts';
+
+export type VectorChannel = 'translation' | 'rotation' | 'scale';
+type AnimatedChannel = VectorChannel | 'color' | 'intensity';
+
+/** Refreshable piece of the inspector. */
+export interface InspectorPart {
+  readonly el: HTMLElement;
+  refresh(): void;
+  dispose(): void;
+}
+
+const AXES = ['x', 'y', 'z'] as const;
+
+const CHANNEL_UI: Record<
+  VectorChannel,
+  { label: string; verb: string; step: number; suffix?: string }
+> = {
+  translation: { label: 'Translation', verb: 'Move', step: 0.01 },
+  rotation: { label: 'Rotation', verb: 'Rotate', step: 0.5, suffix: '°' },
+  scale: { label: 'Scale', verb: 'Scale', step: 0.01 },
+};
+
+/** Whether `node` has a key carrying `channel` at `frame`, or only elsewhere. */
+export function channelKeyState(
+  node: SceneNode,
+  channel: AnimatedChannel,
+  frame: number,
+): KeyState {
+  let count = 0;
+  for (const key of node.keys) {
+    if (key[channel] === undefined) continue;
+    if (key.frame === frame) return 'keyed';
+    count++;
+  }
+  return count > 1 ? 'animated' : 'static';
+}
+
+/** A row of three fields editing one vector channel of node `id`. */
+export function vectorRow(editor: Editor, id: string, channel: VectorChannel): InspectorPart {
+  const ui = CHANNEL_UI[channel];
+  const diamond = keyDiamond();
+  const name = (): string => editor.node(id)?.name ?? '';
+  // The vector the scrub started from; the other two axes stay at these values.
+  let dragBase: Vec3 | null = null;
+
+  const withAxis = (base: readonly number[], axis: number, value: number): Vec3 => {
+    const v = [base[0], base[1], base[2]] as Vec3;
+    v[axis] = value;
+    return v;
+  };
+
+  const fields = AXES.map((axis, i) => {
+    return new NumberField({
+      label: `${ui.label} ${axis.toUpperCase()}`,
+      text: axis.toUpperCase(),
+      axis,
+      step: ui.step,
+      ...(ui.suffix !== undefined ? { suffix: ui.suffix } : {}),
+      onCommit: (value) => {
+        const current = editor.poseOf(id)[channel];
+        if (current[i] === value) return;
+        const state: Partial<NodeState> = { [channel]: withAxis(current, i, value) };
+        editor.editState(id, state, `${ui.verb} ${name()}`);
+      },
+      scrub: {
+        begin: () => {
+          dragBase = [...editor.poseOf(id)[channel]] as Vec3;
+          editor.beginDrag(id, `${ui.verb} ${name()}`);
+        },
+        preview: (value) => {
+          if (dragBase === null) return;
+          editor.previewDrag({ [channel]: withAxis(dragBase, i, value) });
+        },
+        end: (commit) => {
+          if (dragBase === null) return;
+          dragBase = null;
+          if (commit) editor.commitDrag();
+          else editor.cancelDrag();
+        },
+      },
+    });
+  });
+
+  const el = row(
+    ui.label,
+    fields.map((f) => f.dom),
+    { diamond },
+  );
+  el.classList.add('ins-row-vec');
+
+  return {
+    el,
+    refresh() {
+      const node = editor.node(id);
+      if (node === undefined) return;
+      const v = editor.poseOf(id)[channel];
+      for (let i = 0; i < 3; i++) fields[i].setValue(v[i]);
+      setKeyState(diamond, channelKeyState(node, channel, editor.displayFrame));
+    },
+    dispose() {
+      for (const f of fields) f.dispose();
+    },
+  };
+}
+
+/** The light's animated intensity: a single field with the row label as its scrub handle. */
+export function intensityRow(editor: Editor, id: string): InspectorPart {
+  const diamond = keyDiamond();
+  const name = (): string => editor.node(id)?.name ?? '';
+  let dragging = false;
+  const field = new NumberField({
+    label: 'Intensity',
+    step: 0.01,
+    min: 0,
+    onCommit: (value) => {
+      if (editor.poseOf(id).intensity === value) return;
+      editor.editState(id, { intensity: value }, `Intensity ${name()}`);
+    },
+    scrub: {
+      begin: () => {
+        dragging = true;
+        editor.beginDrag(id, `Intensity ${name()}`);
+      },
+      preview: (value) => {
+        if (dragging) editor.previewDrag({ intensity: value });
+      },
+      end: (commit) => {
+        if (!dragging) return;
+        dragging = false;
+        if (commit) editor.commitDrag();
+        else editor.cancelDrag();
+      },
+    },
+  });
+  const label = h('span', '', {}, ['Intensity']);
+  field.addScrubHandle(label);
+  const el = row('Intensity', [field.dom], { diamond, labelEl: label });
+  return {
+    el,
+    refresh() {
+      const node = editor.node(id);
+      if (node === undefined) return;
+      const pose: NodePose = editor.poseOf(id);
+      field.setValue(pose.intensity ?? 0);
+      setKeyState(diamond, channelKeyState(node, 'intensity', editor.displayFrame));
+    },
+    dispose() {
+      field.dispose();
+    },
+  };
+}

@@ -1,0 +1,218 @@
+// The Inspector (right side): the primary selected node's name, transform
+// and type-specific properties, showing the DISPLAYED pose at the current
+// frame, so scrubbing to an in-between frame shows interpolated values.
+//
+// The sections are rebuilt only when the node, its type, primitive kind or
+// light kind changes; every other event just refreshes values, and fields
+// write the DOM only when their text changes (playback calls this per tick).
+
+import type { Editor, Unsubscribe } from '../editor/index.ts';
+import type { SceneNode } from '../scene/index.ts';
+import { h } from './dom.ts';
+import './inspector.css';
+import { type IconName, icon } from './icons.ts';
+import { type InspectorPart, vectorRow } from './inspector-channels.ts';
+import { lightSection, meshSections } from './inspector-object.ts';
+import { section } from './property-rows.ts';
+
+function nodeIcon(node: SceneNode): IconName {
+  switch (node.type) {
+    case 'group':
+      return 'group';
+    case 'mesh':
+      return node.primitive.kind;
+    case 'light':
+      return `${node.light.kind}Light` as IconName;
+    default:
+      return node satisfies never;
+  }
+}
+
+function typeCaption(node: SceneNode): string {
+  switch (node.type) {
+    case 'group':
+      return 'Group';
+    case 'mesh':
+      return node.primitive.kind === 'placeholder'
+        ? `Mesh · ${node.primitive.sourceType}`
+        : `Mesh · ${node.primitive.kind[0].toUpperCase()}${node.primitive.kind.slice(1)}`;
+    case 'light':
+      return `Light · ${node.light.kind[0].toUpperCase()}${node.light.kind.slice(1)}`;
+    default:
+      return node satisfies never;
+  }
+}
+
+/** Which sections a node needs: a change here means rebuilding them. */
+function structureKey(node: SceneNode): string {
+  const sub =
+    node.type === 'mesh' ? node.primitive.kind : node.type === 'light' ? node.light.kind : '';
+  return `${node.id}|${node.type}|${sub}`;
+}
+
+export class Inspector {
+  readonly dom: HTMLElement;
+  private readonly editor: Editor;
+  private readonly body: HTMLElement;
+  private readonly unsubscribes: Unsubscribe[] = [];
+  private structure = '';
+  private parts: InspectorPart[] = [];
+  private nodeId: string | null = null;
+  // Header pieces (live while a node is shown).
+  private nameInput: HTMLInputElement | null = null;
+  private caption: HTMLElement | null = null;
+  private badge: HTMLElement | null = null;
+  private multi: HTMLElement | null = null;
+  private nameShown = '';
+
+  constructor(editor: Editor) {
+    this.editor = editor;
+    this.body = h('div', 'ins-body');
+    this.dom = h('aside', 'ins', { 'aria-label': 'Inspector' }, [
+      h('div', 'ke-panel-header', {}, ['Inspector']),
+      this.body,
+    ]);
+    const update = (): void => this.update();
+    for (const type of ['document', 'selection', 'frame', 'pose', 'pending'] as const) {
+      this.unsubscribes.push(editor.on(type, update));
+    }
+    this.update();
+  }
+
+  /** Re-reads the editor: rebuilds when the shown node's shape changed, else refreshes values. */
+  update(): void {
+    const { editor } = this;
+    const selection = editor.selection;
+    const id = selection.length > 0 ? selection[selection.length - 1] : undefined;
+    const node = id === undefined ? undefined : editor.node(id);
+    const key = node === undefined ? '' : structureKey(node);
+    if (key !== this.structure) {
+      this.structure = key;
+      this.build(node);
+    }
+    if (node === undefined) return;
+
+    if (this.multi) {
+      const more = selection.length - 1;
+      this.multi.hidden = more <= 0;
+      this.multi.textContent = more > 0 ? `+${more} more selected` : '';
+    }
+    if (this.nameInput && document.activeElement !== this.nameInput) {
+      if (this.nameShown !== node.name) {
+        this.nameShown = node.name;
+        this.nameInput.value = node.name;
+      }
+    }
+    if (this.caption) {
+      const caption = typeCaption(node);
+      if (this.caption.textContent !== caption) this.caption.textContent = caption;
+    }
+    if (this.badge) this.badge.hidden = !editor.pendingIds.includes(node.id);
+    for (const part of this.parts) part.refresh();
+  }
+
+  dispose(): void {
+    for (const off of this.unsubscribes) off();
+    this.unsubscribes.length = 0;
+    this.clear();
+    this.dom.remove();
+  }
+
+  private clear(): void {
+    for (const part of this.parts) part.dispose();
+    this.parts = [];
+    this.body.replaceChildren();
+    this.nameInput = this.caption = this.badge = this.multi = null;
+    this.nodeId = null;
+    this.nameShown = '';
+  }
+
+  private build(node: SceneNode | undefined): void {
+    this.clear();
+    if (node === undefined) {
+      this.body.append(
+        h('div', 'ins-empty', {}, [
+          h('div', 'ins-empty-title', {}, ['Select a node']),
+          h('p', 'ins-empty-hint', {}, [
+            'Click an object in the viewport or the Scene tree to see and edit its properties.',
+          ]),
+        ]),
+      );
+      return;
+    }
+    const { editor } = this;
+    const id = node.id;
+    this.nodeId = id;
+    this.body.append(this.buildHeader(node));
+    const transform = [
+      vectorRow(editor, id, 'translation'),
+      vectorRow(editor, id, 'rotation'),
+      vectorRow(editor, id, 'scale'),
+    ];
+    this.parts.push(...transform);
+    this.body.append(
+      section(
+        'Transform',
+        transform.map((p) => p.el),
+      ),
+    );
+    if (node.type === 'mesh') this.parts.push(meshSections(editor, id));
+    if (node.type === 'light') this.parts.push(lightSection(editor, id));
+    for (const part of this.parts.slice(transform.length)) this.body.append(part.el);
+  }
+
+  private buildHeader(node: SceneNode): HTMLElement {
+    const iconBox = h('span', 'ins-node-icon', {}, [icon(nodeIcon(node))]);
+    const name = h('input', 'ins-name', {
+      type: 'text',
+      'aria-label': 'Name',
+      spellcheck: 'false',
+      autocomplete: 'off',
+    });
+    const commit = (): void => {
+      const current = this.nodeId === null ? undefined : this.editor.node(this.nodeId);
+      if (current === undefined) return;
+      if (name.value !== current.name) this.editor.renameNode(current.id, name.value);
+      // The core refuses an empty name with a notice: show the real name again.
+      const now = this.editor.node(current.id)?.name ?? '';
+      this.nameShown = now;
+      name.value = now;
+    };
+    name.addEventListener('keydown', (e) => {
+      if (e.key === 'Enter') {
+        e.preventDefault();
+        commit();
+        name.select();
+      } else if (e.key === 'Escape' && name.value !== this.nameShown) {
+        e.preventDefault();
+        e.stopPropagation();
+        name.value = this.nameShown;
+        name.select();
+      }
+    });
+    name.addEventListener('blur', commit);
+    name.addEventListener('focus', () => name.select());
+
+    const caption = h('span', 'ins-caption');
+    const badge = h(
+      'span',
+      'ins-not-keyed',
+      { role: 'status', title: 'This node has unkeyed edits: press Keyframe it (I) to keep them' },
+      ['Not keyed'],
+    );
+    badge.hidden = true;
+    const multi = h('span', 'ins-multi');
+    multi.hidden = true;
+    this.nameInput = name;
+    this.caption = caption;
+    this.badge = badge;
+    this.multi = multi;
+    return h('div', 'ins-header', {}, [
+      iconBox,
+      h('div', 'ins-header-main', {}, [
+        name,
+        h('div', 'ins-header-sub', {}, [caption, multi, badge]),
+      ]),
+    ]);
+  }
+}

@@ -1,0 +1,344 @@
+// A numeric field: type a value (Enter or blur commits, Escape reverts),
+// step it with Up/Down, or drag its label sideways to scrub it (Blender-style).
+//
+// The input is `type="text"` with role="spinbutton" rather than
+// `type="number"`: number inputs reject "1+2", reformat as you type, and
+// change value on a stray mouse wheel. aria-valuenow carries the number.
+//
+// The owner pushes model values in with setValue(); a field the user is
+// typing into ("dirty") is never overwritten, so playback or an event from
+// elsewhere cannot eat half-typed input.
+
+import './number-field.css';
+import { formatFixed, parseNumberExpression } from './parse-number.ts';
+
+export interface ScrubHandlers {
+  /** The scrub starts (first real movement after pointerdown). */
+  begin(): void;
+  /** Called with each new value during the scrub. */
+  preview(value: number): void;
+  /** The scrub ends: commit (pointer released) or cancel (Escape / pointer cancelled). */
+  end(commit: boolean): void;
+}
+
+export interface NumberFieldOptions {
+  /** Accessible name, e.g. "Translation X". */
+  label: string;
+  /** Short visible label inside the field, which is also a scrub handle, e.g. "X". */
+  text?: string;
+  /** Colours the field like Blender's axis fields. */
+  axis?: 'x' | 'y' | 'z';
+  /** Value change per pixel of scrubbing and per Up/Down press. Default 0.01. */
+  step?: number;
+  /** Decimals shown; values are rounded to them when scrubbed. Default 3. */
+  decimals?: number;
+  /** Custom display text (e.g. trimmed zeros); defaults to exactly `decimals` decimals. */
+  format?: (value: number) => string;
+  /** Unit drawn after the value, not part of it (e.g. "°"). */
+  suffix?: string;
+  min?: number;
+  max?: number;
+  /** Called with a new value that differs from the shown one. */
+  onCommit(value: number): void;
+  /** Live scrubbing. Without it a scrub previews in the field and commits once at the end. */
+  scrub?: ScrubHandlers;
+  /** Tooltip. */
+  title?: string;
+}
+
+/** Pixels of movement before a press on the label becomes a scrub rather than a click. */
+const SCRUB_THRESHOLD_PX = 3;
+const FINE = 0.1;
+const COARSE = 10;
+
+export class NumberField {
+  readonly dom: HTMLElement;
+  readonly input: HTMLInputElement;
+  private readonly options: NumberFieldOptions;
+  private readonly decimals: number;
+  private readonly step: number;
+  /** The last value pushed by the owner (or committed). */
+  private modelValue = 0;
+  /** The text that shows modelValue; anything else in the input is the user's edit. */
+  private shownText = '';
+  private dirty = false;
+  private disabled = false;
+  private scrubCleanup: (() => void) | null = null;
+  private flashTimer = 0;
+
+  constructor(options: NumberFieldOptions) {
+    this.options = options;
+    this.decimals = options.decimals ?? 3;
+    this.step = options.step ?? 0.01;
+
+    this.dom = document.createElement('div');
+    this.dom.className = 'nf';
+    if (options.axis) this.dom.classList.add(`nf-${options.axis}`);
+    if (options.title) this.dom.title = options.title;
+
+    if (options.text !== undefined) {
+      const handle = document.createElement('span');
+      handle.className = 'nf-handle';
+      handle.textContent = options.text;
+      handle.setAttribute('aria-hidden', 'true');
+      this.dom.append(handle);
+      this.addScrubHandle(handle);
+    }
+
+    this.input = document.createElement('input');
+    this.input.type = 'text';
+    this.input.inputMode = 'decimal';
+    this.input.autocomplete = 'off';
+    this.input.spellcheck = false;
+    this.input.className = 'nf-input';
+    this.input.setAttribute('role', 'spinbutton');
+    this.input.setAttribute('aria-label', options.label);
+    if (options.min !== undefined) this.input.setAttribute('aria-valuemin', String(options.min));
+    if (options.max !== undefined) this.input.setAttribute('aria-valuemax', String(options.max));
+    this.dom.append(this.input);
+
+    if (options.suffix) {
+      const suffix = document.createElement('span');
+      suffix.className = 'nf-suffix';
+      suffix.textContent = options.suffix;
+      suffix.setAttribute('aria-hidden', 'true');
+      this.dom.append(suffix);
+    }
+
+    this.input.addEventListener('input', this.onInput);
+    this.input.addEventListener('keydown', this.onKeyDown);
+    this.input.addEventListener('blur', this.onBlur);
+    this.input.addEventListener('focus', this.onFocus);
+    this.setValue(0);
+  }
+
+  /** The value the field shows (the model's, not half-typed text). */
+  get value(): number {
+    return this.modelValue;
+  }
+
+  /** Shows `value` unless the user is typing into the field; writes the DOM only when the text changes. */
+  setValue(value: number): void {
+    this.modelValue = value;
+    if (this.dirty || this.scrubCleanup !== null) return;
+    this.show(value);
+  }
+
+  setDisabled(disabled: boolean): void {
+    if (disabled === this.disabled) return;
+    this.disabled = disabled;
+    this.input.disabled = disabled;
+    this.dom.classList.toggle('nf-disabled', disabled);
+  }
+
+  /** Makes `el` (e.g. a row label) a scrub handle for this field: drag sideways to change the value. */
+  addScrubHandle(el: HTMLElement): void {
+    el.classList.add('nf-scrub');
+    el.addEventListener('pointerdown', (e) => this.onHandleDown(e, el));
+  }
+
+  dispose(): void {
+    this.scrubCleanup?.();
+    window.clearTimeout(this.flashTimer);
+    this.dom.remove();
+  }
+
+  private format(value: number): string {
+    return this.options.format ? this.options.format(value) : formatFixed(value, this.decimals);
+  }
+
+  private show(value: number): void {
+    const text = this.format(value);
+    this.shownText = text;
+    if (this.input.value !== text) this.input.value = text;
+    const now = String(value);
+    if (this.input.getAttribute('aria-valuenow') !== now) {
+      this.input.setAttribute('aria-valuenow', now);
+    }
+  }
+
+  private clamp(value: number): number {
+    const { min, max } = this.options;
+    if (min !== undefined && value < min) return min;
+    if (max !== undefined && value > max) return max;
+    return value;
+  }
+
+  private round(value: number): number {
+    const f = 10 ** this.decimals;
+    return Math.round(value * f) / f;
+  }
+
+  private readonly onFocus = (): void => {
+    // Select everything so typing replaces the value, as in every DCC tool.
+    this.input.select();
+  };
+
+  private readonly onInput = (): void => {
+    this.dirty = this.input.value !== this.shownText;
+    this.dom.classList.remove('nf-invalid');
+  };
+
+  private readonly onBlur = (): void => {
+    if (this.dirty) this.commitText();
+  };
+
+  private readonly onKeyDown = (e: KeyboardEvent): void => {
+    switch (e.key) {
+      case 'Enter':
+        e.preventDefault();
+        if (this.dirty) this.commitText();
+        this.input.select();
+        break;
+      case 'Escape':
+        if (!this.dirty) return; // let the app use Escape (e.g. to blur or deselect)
+        e.preventDefault();
+        e.stopPropagation();
+        this.revert();
+        this.input.select();
+        break;
+      case 'ArrowUp':
+      case 'ArrowDown': {
+        // Up/Down steps the value (spinbutton semantics) and must not reach the
+        // app's Up/Down (previous / next keyframe) shortcut.
+        e.preventDefault();
+        e.stopPropagation();
+        const base = this.dirty ? parseNumberExpression(this.input.value) : this.modelValue;
+        if (!Number.isFinite(base)) {
+          this.reject();
+          return;
+        }
+        const factor = e.shiftKey ? FINE : e.ctrlKey || e.metaKey ? COARSE : 1;
+        const sign = e.key === 'ArrowUp' ? 1 : -1;
+        this.dirty = false;
+        this.commitValue(this.clamp(this.round(base + sign * this.step * factor)));
+        this.input.select();
+        break;
+      }
+      default:
+        break;
+    }
+  };
+
+  /** Parses the typed text; commits a changed value, or flashes and reverts on invalid input. */
+  private commitText(): void {
+    const text = this.input.value;
+    this.dirty = false;
+    if (text === this.shownText) return;
+    const parsed = parseNumberExpression(text);
+    if (!Number.isFinite(parsed)) {
+      this.reject();
+      return;
+    }
+    this.commitValue(this.clamp(parsed));
+  }
+
+  private commitValue(value: number): void {
+    if (value === this.modelValue) {
+      this.show(this.modelValue);
+      return;
+    }
+    // Show the new value at once; the owner's next setValue() corrects it if
+    // the model refused or adjusted it (clamping, rounding, a notice).
+    this.modelValue = value;
+    this.show(value);
+    this.options.onCommit(value);
+  }
+
+  private revert(): void {
+    this.dirty = false;
+    this.show(this.modelValue);
+  }
+
+  /** Invalid input: back to the model value, with a short red flash. */
+  private reject(): void {
+    this.revert();
+    this.dom.classList.remove('nf-invalid');
+    // Restart the animation even when rejecting twice in a row.
+    void this.dom.offsetWidth;
+    this.dom.classList.add('nf-invalid');
+    window.clearTimeout(this.flashTimer);
+    this.flashTimer = window.setTimeout(() => this.dom.classList.remove('nf-invalid'), 700);
+  }
+
+  private onHandleDown(e: PointerEvent, handle: HTMLElement): void {
+    if (e.button !== 0 || this.disabled || this.scrubCleanup !== null) return;
+    e.preventDefault();
+    if (this.dirty) this.commitText();
+    const startX = e.clientX;
+    const startValue = this.modelValue;
+    const pointerId = e.pointerId;
+    let scrubbing = false;
+    let value = startValue;
+    // Integrate movement so that switching Shift/Ctrl mid-drag does not jump.
+    let accumulated = 0;
+    let lastX = startX;
+    handle.setPointerCapture(pointerId);
+    this.dom.classList.add('nf-scrubbing');
+
+    const finish = (commit: boolean): void => {
+      cleanup();
+      if (!scrubbing) {
+        if (commit) {
+          // A click on the label edits the field.
+          this.input.focus();
+        }
+        return;
+      }
+      const scrub = this.options.scrub;
+      if (scrub) {
+        scrub.end(commit);
+        if (!commit) this.show(this.modelValue);
+      } else if (commit && value !== startValue) {
+        this.modelValue = startValue;
+        this.commitValue(value);
+      } else {
+        this.show(this.modelValue);
+      }
+    };
+    const onMove = (ev: PointerEvent): void => {
+      if (ev.pointerId !== pointerId) return;
+      const dx = ev.clientX - lastX;
+      lastX = ev.clientX;
+      const factor = ev.shiftKey ? FINE : ev.ctrlKey || ev.metaKey ? COARSE : 1;
+      accumulated += dx * this.step * factor;
+      if (!scrubbing) {
+        if (Math.abs(ev.clientX - startX) < SCRUB_THRESHOLD_PX) return;
+        scrubbing = true;
+        this.options.scrub?.begin();
+      }
+      const next = this.clamp(this.round(startValue + accumulated));
+      if (next === value) return;
+      value = next;
+      // Show the scrubbed value directly (setValue is held off while scrubbing).
+      this.show(value);
+      this.options.scrub?.preview(value);
+    };
+    const onUp = (ev: PointerEvent): void => {
+      if (ev.pointerId === pointerId) finish(true);
+    };
+    const onCancel = (ev: PointerEvent): void => {
+      if (ev.pointerId === pointerId) finish(false);
+    };
+    const onKey = (ev: KeyboardEvent): void => {
+      if (ev.key !== 'Escape') return;
+      ev.preventDefault();
+      ev.stopPropagation();
+      finish(false);
+    };
+    const cleanup = (): void => {
+      handle.removeEventListener('pointermove', onMove);
+      handle.removeEventListener('pointerup', onUp);
+      handle.removeEventListener('pointercancel', onCancel);
+      document.removeEventListener('keydown', onKey, true);
+      if (handle.hasPointerCapture(pointerId)) handle.releasePointerCapture(pointerId);
+      this.dom.classList.remove('nf-scrubbing');
+      this.scrubCleanup = null;
+    };
+    handle.addEventListener('pointermove', onMove);
+    handle.addEventListener('pointerup', onUp);
+    handle.addEventListener('pointercancel', onCancel);
+    document.addEventListener('keydown', onKey, true);
+    this.scrubCleanup = () => finish(false);
+  }
+}

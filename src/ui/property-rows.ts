@@ -1,0 +1,57 @@
+// Building blocks of the inspector's layout: collapsible sections and
+// label | control rows on a shared grid, so every label lines up.
+
+import { h } from './dom.ts';
+
+export type KeyState = 'keyed' | 'animated' | 'static';
+
+/** A titled section whose header toggles it open / closed (aria-expanded). */
+export function section(title: string, content: readonly Node[]): HTMLElement {
+  const bodyId = `ins-sec-${title.toLowerCase().replace(/\W+/g, '-')}-${sectionCounter++}`;
+  const toggle = h('button', 'ins-section-toggle', {
+    type: 'button',
+    'aria-expanded': 'true',
+    'aria-controls': bodyId,
+  });
+  toggle.append(h('span', 'ins-chevron', { 'aria-hidden': 'true' }), title);
+  const body = h('div', 'ins-section-body', { id: bodyId }, content);
+  const el = h('section', 'ins-section', { 'aria-label': title }, [toggle, body]);
+  toggle.addEventListener('click', () => {
+    const open = toggle.getAttribute('aria-expanded') !== 'true';
+    toggle.setAttribute('aria-expanded', String(open));
+    body.hidden = !open;
+  });
+  return el;
+}
+let sectionCounter = 0;
+
+/** A row: the label column (text, optional key diamond) and the control column. */
+export function row(
+  label: string,
+  controls: readonly Node[],
+  options: { diamond?: HTMLElement; labelEl?: HTMLElement } = {},
+): HTMLElement {
+  const labelEl = options.labelEl ?? h('span', 'ins-label', {}, [label]);
+  labelEl.classList.add('ins-label');
+  const head = h('div', 'ins-row-head', {}, [labelEl]);
+  if (options.diamond) head.append(options.diamond);
+  return h('div', 'ins-row', {}, [head, h('div', 'ins-row-controls', {}, controls)]);
+}
+
+/** A small key-state diamond for a channel row: filled on a key, hollow when animated elsewhere. */
+export function keyDiamond(): HTMLElement {
+  const el = h('span', 'ins-diamond', { 'aria-hidden': 'true' });
+  setKeyState(el, 'static');
+  return el;
+}
+
+export function setKeyState(el: HTMLElement, state: KeyState): void {
+  if (el.dataset.state === state) return;
+  el.dataset.state = state;
+  el.title =
+    state === 'keyed'
+      ? 'Keyed at this frame'
+      : state === 'animated'
+        ? 'Animated (not keyed at this frame)'
+        : 'Not animated';
+}

@@ -1,0 +1,217 @@
+// Painting the timeline track on a canvas: the frame ruler, the summary row
+// with a diamond at every keyframe, and one row per selected node. All the
+// diamonds of a row are one path, filled once, so 1000 keyframes cost one
+// fill call rather than 1000 DOM nodes.
+
+/** Horizontal mapping between frames and CSS pixels for the visible frame range. */
+export interface FrameScale {
+  /** First / last visible frame (may be fractional when zoomed). */
+  start: number;
+  end: number;
+  /** CSS pixels where `start` and `end` are drawn. */
+  x0: number;
+  x1: number;
+}
+
+export function frameToX(s: FrameScale, frame: number): number {
+  const span = s.end - s.start;
+  return span <= 0 ? s.x0 : s.x0 + ((frame - s.start) / span) * (s.x1 - s.x0);
+}
+
+export function xToFrame(s: FrameScale, x: number): number {
+  const width = s.x1 - s.x0;
+  return width <= 0 ? s.start : s.start + ((x - s.x0) / width) * (s.end - s.start);
+}
+
+/** Spacing of labelled and unlabelled ticks: labels at least ~64 px apart, minor ticks at least ~7 px. */
+export function tickSteps(pxPerFrame: number): { major: number; minor: number } {
+  const nice = [1, 2, 5, 10, 20, 25, 50, 100, 200, 250, 500, 1000, 2000, 5000, 10000, 20000, 50000];
+  const major = nice.find((n) => n * pxPerFrame >= 64) ?? nice[nice.length - 1];
+  const divisions = [10, 5, 4, 2, 1];
+  let minor = major;
+  for (const d of divisions) {
+    const m = major / d;
+    if (Number.isInteger(m) && m * pxPerFrame >= 7) {
+      minor = m;
+      break;
+    }
+  }
+  return { major, minor };
+}
+
+export interface TrackColors {
+  ruler: string;
+  track: string;
+  rowAlt: string;
+  grid: string;
+  gridMajor: string;
+  text: string;
+  textDim: string;
+  accent: string;
+  accentDim: string;
+  outline: string;
+}
+
+export interface TrackRow {
+  label: string;
+  frames: readonly number[];
+  /** Half-diagonal of the diamonds in CSS px. */
+  size: number;
+  summary: boolean;
+}
+
+export interface TrackLayout {
+  width: number;
+  height: number;
+  rulerHeight: number;
+  rowHeight: number;
+  /** Left column with the row names. */
+  headerWidth: number;
+}
+
+/** Index of the first entry of sorted `frames` that is >= `frame`. */
+export function lowerBound(frames: readonly number[], frame: number): number {
+  let lo = 0;
+  let hi = frames.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >>> 1;
+    if (frames[mid] < frame) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+function diamondsPath(
+  ctx: CanvasRenderingContext2D,
+  scale: FrameScale,
+  frames: readonly number[],
+  cy: number,
+  r: number,
+): void {
+  ctx.beginPath();
+  // Only the visible ones; a diamond within r of the edge still shows partly.
+  const first = lowerBound(frames, scale.start - 1);
+  let lastX = Number.NEGATIVE_INFINITY;
+  for (let i = first; i < frames.length; i++) {
+    const x = Math.round(frameToX(scale, frames[i])) + 0.5;
+    if (x - r > scale.x1 + r) break;
+    // Keys closer than half a pixel draw as one.
+    if (x - lastX < 0.5) continue;
+    lastX = x;
+    ctx.moveTo(x, cy - r);
+    ctx.lineTo(x + r, cy);
+    ctx.lineTo(x, cy + r);
+    ctx.lineTo(x - r, cy);
+    ctx.closePath();
+  }
+}
+
+/** Paints the whole track. `current` is the integer frame shown (its keys are highlighted). */
+export function drawTrack(
+  ctx: CanvasRenderingContext2D,
+  layout: TrackLayout,
+  scale: FrameScale,
+  rows: readonly TrackRow[],
+  current: number,
+  c: TrackColors,
+): void {
+  const { width, height, rulerHeight, rowHeight, headerWidth } = layout;
+  ctx.clearRect(0, 0, width, height);
+  ctx.fillStyle = c.track;
+  ctx.fillRect(0, 0, width, height);
+  ctx.fillStyle = c.ruler;
+  ctx.fillRect(0, 0, width, rulerHeight);
+
+  // Alternate row shading and row separators.
+  for (let r = 0; r < rows.length; r++) {
+    const y = rulerHeight + r * rowHeight;
+    if (y >= height) break;
+    if (r % 2 === 1) {
+      ctx.fillStyle = c.rowAlt;
+      ctx.fillRect(0, y, width, rowHeight);
+    }
+  }
+
+  // Grid and ruler ticks.
+  const pxPerFrame = (scale.x1 - scale.x0) / Math.max(1e-9, scale.end - scale.start);
+  const { major, minor } = tickSteps(pxPerFrame);
+  const firstTick = Math.max(0, Math.ceil(scale.start / minor) * minor);
+  ctx.lineWidth = 1;
+  ctx.font = '10px ui-monospace, monospace';
+  ctx.textBaseline = 'middle';
+  ctx.textAlign = 'left';
+  const minorPath = new Path2D();
+  const majorPath = new Path2D();
+  const gridPath = new Path2D();
+  for (let f = firstTick; f <= scale.end + 1e-9; f += minor) {
+    const x = Math.round(frameToX(scale, f)) + 0.5;
+    if (x < headerWidth) continue;
+    const isMajor = Math.abs(f / major - Math.round(f / major)) < 1e-9;
+    if (isMajor) {
+      majorPath.moveTo(x, rulerHeight - 8);
+      majorPath.lineTo(x, rulerHeight);
+      gridPath.moveTo(x, rulerHeight);
+      gridPath.lineTo(x, height);
+      ctx.fillStyle = c.textDim;
+      ctx.fillText(String(Math.round(f)), x + 3, rulerHeight / 2 - 2);
+    } else {
+      minorPath.moveTo(x, rulerHeight - 4);
+      minorPath.lineTo(x, rulerHeight);
+    }
+  }
+  ctx.strokeStyle = c.grid;
+  ctx.stroke(minorPath);
+  ctx.stroke(gridPath);
+  ctx.strokeStyle = c.gridMajor;
+  ctx.stroke(majorPath);
+  ctx.fillStyle = c.gridMajor;
+  ctx.fillRect(0, rulerHeight - 1, width, 1);
+
+  // Keyframe rows.
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(headerWidth, rulerHeight, width - headerWidth, height - rulerHeight);
+  ctx.clip();
+  for (let r = 0; r < rows.length; r++) {
+    const row = rows[r];
+    const cy = Math.round(rulerHeight + r * rowHeight + rowHeight / 2) + 0.5;
+    if (cy > height) break;
+    diamondsPath(ctx, scale, row.frames, cy, row.size);
+    ctx.fillStyle = row.summary ? c.accent : c.accentDim;
+    ctx.fill();
+    ctx.strokeStyle = c.outline;
+    ctx.stroke();
+    // The key under the playhead: a light rim, like a selected key.
+    const i = lowerBound(row.frames, current);
+    if (row.frames[i] === current) {
+      diamondsPath(ctx, scale, [current], cy, row.size + 1);
+      ctx.strokeStyle = c.text;
+      ctx.lineWidth = 1.5;
+      ctx.stroke();
+      ctx.lineWidth = 1;
+    }
+  }
+  ctx.restore();
+
+  // Row names in the header column.
+  if (headerWidth > 0) {
+    ctx.fillStyle = c.ruler;
+    ctx.fillRect(0, rulerHeight, headerWidth, height - rulerHeight);
+    ctx.fillStyle = c.gridMajor;
+    ctx.fillRect(headerWidth - 1, 0, 1, height);
+    ctx.font = '11px system-ui, sans-serif';
+    for (let r = 0; r < rows.length; r++) {
+      const cy = rulerHeight + r * rowHeight + rowHeight / 2;
+      if (cy > height) break;
+      ctx.fillStyle = rows[r].summary ? c.text : c.textDim;
+      ctx.fillText(fitText(ctx, rows[r].label, headerWidth - 16), 10, cy);
+    }
+  }
+}
+
+function fitText(ctx: CanvasRenderingContext2D, text: string, maxWidth: number): string {
+  if (ctx.measureText(text).width <= maxWidth) return text;
+  let end = text.length;
+  while (end > 1 && ctx.measureText(`${text.slice(0, end)}…`).width > maxWidth) end--;
+  return `${text.slice(0, end)}…`;
+}

@@ -1,0 +1,473 @@
+// The frame slider: a timeline track (role="slider", name "Frame") with a
+// frame ruler, a diamond at every keyframe, rows for the selected nodes and
+// the playhead.
+//
+// - Click or drag on the track goes to that frame (editor.goToFrame).
+// - Drag a summary diamond to move that keyframe (editor.moveKeyframe on
+//   release, one undo step); right-click a diamond for its menu.
+// - Keyboard (the ARIA slider pattern): Left/Down -1, Right/Up +1,
+//   PageDown/PageUp ±10, Home / End. Handled keys stop here so the app's own
+//   arrow shortcuts do not step a second time.
+// - Wheel zooms around the pointer, Shift+wheel (or a horizontal wheel) pans;
+//   double-click the ruler to see the whole range again.
+//
+// The canvas is repainted (coalesced to one paint per animation frame) only
+// when keys, the integer frame, the selection, the zoom or the size change;
+// during playback the playhead is a DOM element moved with a transform.
+
+import type { Editor, Unsubscribe } from '../editor/index.ts';
+import { h } from './dom.ts';
+import { openKeyframeMenu } from './keyframe-menu.ts';
+import {
+  drawTrack,
+  type FrameScale,
+  frameToX,
+  lowerBound,
+  type TrackColors,
+  type TrackLayout,
+  type TrackRow,
+  xToFrame,
+} from './timeline-draw.ts';
+
+const RULER_HEIGHT = 22;
+const ROW_HEIGHT = 22;
+const HEADER_WIDTH = 104;
+/** Room right of the last frame so its diamond is not cut in half. */
+const PAD_RIGHT = 12;
+const PAD_LEFT = 12;
+/** How close (CSS px) a press must be to a diamond to grab it. */
+const HIT_RADIUS = 6;
+const MIN_VISIBLE_FRAMES = 10;
+/** Rows of selected nodes shown under the summary (more would not fit the panel). */
+const MAX_NODE_ROWS = 6;
+
+export class Timeline {
+  readonly dom: HTMLElement;
+  private readonly editor: Editor;
+  private readonly canvas: HTMLCanvasElement;
+  private readonly playhead: HTMLElement;
+  private readonly playheadLabel: HTMLElement;
+  private readonly hover: HTMLElement;
+  private readonly unsubscribes: Unsubscribe[] = [];
+  private readonly resizeObserver: ResizeObserver;
+  private width = 0;
+  private height = 0;
+  /** Visible frame range; null = the whole timeline. */
+  private view: { start: number; end: number } | null = null;
+  private colors: TrackColors | null = null;
+  private paintHandle = 0;
+  private painted = { frame: -1, endFrame: -1 };
+  /** A keyframe being dragged: its original frame and where it would land. */
+  private keyDrag: { from: number; to: number } | null = null;
+  private endCleanup: (() => void) | null = null;
+
+  constructor(editor: Editor) {
+    this.editor = editor;
+    this.canvas = h('canvas', 'tl-canvas', { 'aria-hidden': 'true' });
+    this.playheadLabel = h('span', 'tl-playhead-label');
+    this.playhead = h('div', 'tl-playhead', { 'aria-hidden': 'true' }, [this.playheadLabel]);
+    this.hover = h('div', 'tl-hover', { 'aria-hidden': 'true' });
+    this.hover.hidden = true;
+    this.dom = h(
+      'div',
+      'tl',
+      {
+        role: 'slider',
+        tabindex: '0',
+        'aria-label': 'Frame',
+        'aria-valuemin': '0',
+        'aria-orientation': 'horizontal',
+      },
+      [this.canvas, this.hover, this.playhead],
+    );
+
+    this.dom.addEventListener('pointerdown', this.onPointerDown);
+    this.dom.addEventListener('pointermove', this.onHoverMove);
+    this.dom.addEventListener('pointerleave', () => {
+      this.hover.hidden = true;
+    });
+    this.dom.addEventListener('keydown', this.onKeyDown);
+    this.dom.addEventListener('wheel', this.onWheel, { passive: false });
+    this.dom.addEventListener('dblclick', this.onDoubleClick);
+    this.dom.addEventListener('contextmenu', this.onContextMenu);
+
+    this.resizeObserver = new ResizeObserver(() => this.measure());
+    this.resizeObserver.observe(this.dom);
+
+    const repaint = (): void => this.requestPaint();
+    this.unsubscribes.push(
+      editor.on('frame', () => this.update()),
+      editor.on('document', () => this.update(true)),
+      editor.on('selection', repaint),
+    );
+    this.update(true);
+  }
+
+  /** Re-reads the frame and range; `force` repaints the canvas even if the frame did not change. */
+  update(force = false): void {
+    const { editor } = this;
+    const endFrame = editor.scene.endFrame;
+    const frame = editor.displayFrame;
+    this.setAttr('aria-valuemax', String(endFrame));
+    this.setAttr('aria-valuenow', String(frame));
+    this.setAttr('aria-valuetext', `Frame ${frame}`);
+    if (endFrame !== this.painted.endFrame) this.view = null;
+    this.followPlayhead(editor.frame);
+    this.placePlayhead();
+    if (force || frame !== this.painted.frame || endFrame !== this.painted.endFrame) {
+      this.requestPaint();
+    }
+  }
+
+  dispose(): void {
+    this.endCleanup?.();
+    for (const off of this.unsubscribes) off();
+    this.unsubscribes.length = 0;
+    this.resizeObserver.disconnect();
+    cancelAnimationFrame(this.paintHandle);
+    this.dom.remove();
+  }
+
+  private setAttr(name: string, value: string): void {
+    if (this.dom.getAttribute(name) !== value) this.dom.setAttribute(name, value);
+  }
+
+  private scale(): FrameScale {
+    const endFrame = this.editor.scene.endFrame;
+    const start = this.view?.start ?? 0;
+    const end = this.view?.end ?? Math.max(endFrame, 1);
+    return { start, end, x0: HEADER_WIDTH + PAD_LEFT, x1: Math.max(0, this.width - PAD_RIGHT) };
+  }
+
+  private frameAtClientX(clientX: number): number {
+    const rect = this.dom.getBoundingClientRect();
+    const frame = Math.round(xToFrame(this.scale(), clientX - rect.left));
+    return Math.min(this.editor.scene.endFrame, Math.max(0, frame));
+  }
+
+  /** Keeps the (fractional) frame in a zoomed view, paging like a DAW when it runs off the edge. */
+  private followPlayhead(frame: number): void {
+    if (this.view === null) return;
+    const span = this.view.end - this.view.start;
+    if (frame >= this.view.start && frame <= this.view.end) return;
+    const endFrame = this.editor.scene.endFrame;
+    const start = Math.min(Math.max(0, frame - span * 0.1), Math.max(0, endFrame - span));
+    this.view = { start, end: start + span };
+    this.requestPaint();
+  }
+
+  private placePlayhead(): void {
+    const x = frameToX(this.scale(), this.keyDrag?.to ?? this.editor.frame);
+    const visible = x >= HEADER_WIDTH && x <= this.width;
+    this.playhead.hidden = !visible;
+    this.playhead.style.transform = `translateX(${Math.round(x)}px)`;
+    const label = String(this.editor.displayFrame);
+    if (this.playheadLabel.textContent !== label) this.playheadLabel.textContent = label;
+  }
+
+  private measure(): void {
+    const rect = this.dom.getBoundingClientRect();
+    const width = Math.floor(rect.width);
+    const height = Math.floor(rect.height);
+    if (width === this.width && height === this.height) return;
+    this.width = width;
+    this.height = height;
+    const dpr = window.devicePixelRatio || 1;
+    this.canvas.width = Math.max(1, Math.round(width * dpr));
+    this.canvas.height = Math.max(1, Math.round(height * dpr));
+    this.canvas.style.width = `${width}px`;
+    this.canvas.style.height = `${height}px`;
+    this.placePlayhead();
+    this.paint();
+  }
+
+  private requestPaint(): void {
+    if (this.paintHandle !== 0) return;
+    this.paintHandle = requestAnimationFrame(() => {
+      this.paintHandle = 0;
+      this.paint();
+    });
+  }
+
+  private readColors(): TrackColors {
+    const css = getComputedStyle(this.dom);
+    const v = (name: string, fallback: string): string =>
+      css.getPropertyValue(name).trim() || fallback;
+    const accent = v('--accent', '#f2a93b');
+    return {
+      ruler: v('--panel', '#1f2229'),
+      track: '#1a1c22',
+      rowAlt: 'rgba(255,255,255,0.018)',
+      grid: 'rgba(255,255,255,0.06)',
+      gridMajor: v('--border', '#323743'),
+      text: v('--text', '#d7dae0'),
+      textDim: v('--text-dim', '#8b919e'),
+      accent,
+      accentDim: `color-mix(in srgb, ${accent} 65%, #1a1c22)`,
+      outline: '#121418',
+    };
+  }
+
+  private rows(): TrackRow[] {
+    const { editor } = this;
+    const frames = editor.keyframes();
+    const summary: TrackRow = {
+      label: 'Summary',
+      frames: this.keyDrag ? movedFrames(frames, this.keyDrag) : frames,
+      size: 5,
+      summary: true,
+    };
+    const rows = [summary];
+    const room = Math.floor((this.height - RULER_HEIGHT) / ROW_HEIGHT) - 1;
+    const ids = editor.selection.slice(-Math.min(MAX_NODE_ROWS, Math.max(0, room)));
+    for (const id of ids.reverse()) {
+      const node = editor.node(id);
+      if (node === undefined) continue;
+      rows.push({
+        label: node.name,
+        frames: node.keys.map((k) => k.frame),
+        size: 4,
+        summary: false,
+      });
+    }
+    return rows;
+  }
+
+  private paint(): void {
+    if (this.width === 0 || this.height === 0) return;
+    const ctx = this.canvas.getContext('2d');
+    if (ctx === null) return;
+    this.colors ??= this.readColors();
+    const dpr = window.devicePixelRatio || 1;
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const layout: TrackLayout = {
+      width: this.width,
+      height: this.height,
+      rulerHeight: RULER_HEIGHT,
+      rowHeight: ROW_HEIGHT,
+      headerWidth: HEADER_WIDTH,
+    };
+    const current = this.keyDrag?.to ?? this.editor.displayFrame;
+    drawTrack(ctx, layout, this.scale(), this.rows(), current, this.colors);
+    this.painted = { frame: this.editor.displayFrame, endFrame: this.editor.scene.endFrame };
+  }
+
+  /** The keyframe whose summary diamond is under the point, if any. */
+  private keyAt(clientX: number, clientY: number): number | undefined {
+    const rect = this.dom.getBoundingClientRect();
+    const y = clientY - rect.top;
+    if (y < RULER_HEIGHT || y > RULER_HEIGHT + ROW_HEIGHT) return undefined;
+    const scale = this.scale();
+    const frames = this.editor.keyframes();
+    const frame = xToFrame(scale, clientX - rect.left);
+    const i = lowerBound(frames, frame);
+    let best: number | undefined;
+    let bestDx = HIT_RADIUS + 1;
+    for (const j of [i - 1, i]) {
+      if (j < 0 || j >= frames.length) continue;
+      const dx = Math.abs(frameToX(scale, frames[j]) - (clientX - rect.left));
+      if (dx < bestDx) {
+        bestDx = dx;
+        best = frames[j];
+      }
+    }
+    return bestDx <= HIT_RADIUS ? best : undefined;
+  }
+
+  private readonly onPointerDown = (e: PointerEvent): void => {
+    if (e.button !== 0 || this.endCleanup !== null) return;
+    const rect = this.dom.getBoundingClientRect();
+    if (e.clientX - rect.left < HEADER_WIDTH) return;
+    e.preventDefault();
+    this.dom.focus({ preventScroll: true });
+    const key = this.keyAt(e.clientX, e.clientY);
+    if (key !== undefined && key !== 0) this.beginKeyDrag(e, key);
+    else this.beginScrub(e);
+  };
+
+  private capture(
+    e: PointerEvent,
+    onMove: (ev: PointerEvent) => void,
+    onEnd: (ok: boolean) => void,
+  ) {
+    const el = this.dom;
+    const pointerId = e.pointerId;
+    el.setPointerCapture(pointerId);
+    const move = (ev: PointerEvent): void => {
+      if (ev.pointerId === pointerId) onMove(ev);
+    };
+    const up = (ev: PointerEvent): void => {
+      if (ev.pointerId === pointerId) finish(true);
+    };
+    const cancel = (ev: PointerEvent): void => {
+      if (ev.pointerId === pointerId) finish(false);
+    };
+    const key = (ev: KeyboardEvent): void => {
+      if (ev.key !== 'Escape') return;
+      ev.preventDefault();
+      ev.stopPropagation();
+      finish(false);
+    };
+    const finish = (ok: boolean): void => {
+      el.removeEventListener('pointermove', move);
+      el.removeEventListener('pointerup', up);
+      el.removeEventListener('pointercancel', cancel);
+      document.removeEventListener('keydown', key, true);
+      if (el.hasPointerCapture(pointerId)) el.releasePointerCapture(pointerId);
+      this.endCleanup = null;
+      this.dom.classList.remove('tl-dragging');
+      onEnd(ok);
+    };
+    el.addEventListener('pointermove', move);
+    el.addEventListener('pointerup', up);
+    el.addEventListener('pointercancel', cancel);
+    document.addEventListener('keydown', key, true);
+    this.dom.classList.add('tl-dragging');
+    this.endCleanup = () => finish(false);
+  }
+
+  private beginScrub(e: PointerEvent): void {
+    this.editor.goToFrame(this.frameAtClientX(e.clientX));
+    this.capture(
+      e,
+      (ev) => {
+        const frame = this.frameAtClientX(ev.clientX);
+        if (frame !== this.editor.displayFrame || this.editor.frame !== frame) {
+          this.editor.goToFrame(frame);
+        }
+      },
+      () => {},
+    );
+  }
+
+  private beginKeyDrag(e: PointerEvent, from: number): void {
+    const startX = e.clientX;
+    let moved = false;
+    this.capture(
+      e,
+      (ev) => {
+        if (!moved && Math.abs(ev.clientX - startX) < 3) return;
+        moved = true;
+        // Frame 0 is the base key: nothing may land there.
+        const to = Math.max(1, this.frameAtClientX(ev.clientX));
+        if (this.keyDrag?.to === to) return;
+        this.keyDrag = { from, to };
+        this.dom.classList.add('tl-moving-key');
+        this.placePlayhead();
+        this.requestPaint();
+      },
+      (ok) => {
+        const drag = this.keyDrag;
+        this.keyDrag = null;
+        this.dom.classList.remove('tl-moving-key');
+        if (!moved) {
+          // A click on a diamond goes to its frame.
+          if (ok) this.editor.goToFrame(from);
+        } else if (ok && drag !== null && drag.to !== drag.from) {
+          this.editor.moveKeyframe(drag.from, drag.to);
+          this.editor.goToFrame(drag.to);
+        }
+        this.placePlayhead();
+        this.requestPaint();
+      },
+    );
+  }
+
+  private readonly onHoverMove = (e: PointerEvent): void => {
+    const rect = this.dom.getBoundingClientRect();
+    const x = e.clientX - rect.left;
+    if (x < HEADER_WIDTH || this.endCleanup !== null) {
+      this.hover.hidden = true;
+      return;
+    }
+    const frame = this.frameAtClientX(e.clientX);
+    this.hover.hidden = false;
+    this.hover.style.transform = `translateX(${Math.round(frameToX(this.scale(), frame))}px)`;
+    this.hover.dataset.frame = String(frame);
+    this.dom.classList.toggle('tl-over-key', this.keyAt(e.clientX, e.clientY) !== undefined);
+  };
+
+  private readonly onContextMenu = (e: MouseEvent): void => {
+    const key = this.keyAt(e.clientX, e.clientY);
+    if (key === undefined) return;
+    e.preventDefault();
+    openKeyframeMenu(this.editor, key, e.clientX, e.clientY, this.dom);
+  };
+
+  private readonly onKeyDown = (e: KeyboardEvent): void => {
+    if (e.altKey || e.ctrlKey || e.metaKey) return;
+    const { editor } = this;
+    const frame = editor.displayFrame;
+    const endFrame = editor.scene.endFrame;
+    let target: number;
+    switch (e.key) {
+      case 'ArrowLeft':
+      case 'ArrowDown':
+        target = frame - 1;
+        break;
+      case 'ArrowRight':
+      case 'ArrowUp':
+        target = frame + 1;
+        break;
+      case 'PageDown':
+        target = frame - 10;
+        break;
+      case 'PageUp':
+        target = frame + 10;
+        break;
+      case 'Home':
+        target = 0;
+        break;
+      case 'End':
+        target = endFrame;
+        break;
+      default:
+        return;
+    }
+    e.preventDefault();
+    e.stopPropagation();
+    editor.goToFrame(Math.min(endFrame, Math.max(0, target)));
+  };
+
+  private readonly onWheel = (e: WheelEvent): void => {
+    const endFrame = this.editor.scene.endFrame;
+    if (endFrame <= MIN_VISIBLE_FRAMES) return;
+    e.preventDefault();
+    const s = this.scale();
+    const span = s.end - s.start;
+    const rect = this.dom.getBoundingClientRect();
+    const horizontal = e.shiftKey || Math.abs(e.deltaX) > Math.abs(e.deltaY);
+    let start: number;
+    let end: number;
+    if (horizontal) {
+      const delta = ((e.shiftKey ? e.deltaY : e.deltaX) / Math.max(1, s.x1 - s.x0)) * span;
+      start = Math.min(Math.max(0, s.start + delta), endFrame - span);
+      end = start + span;
+    } else {
+      const pivot = xToFrame(s, e.clientX - rect.left);
+      const zoom = Math.exp(e.deltaY * 0.0015);
+      const newSpan = Math.min(endFrame, Math.max(MIN_VISIBLE_FRAMES, span * zoom));
+      const t = span > 0 ? (pivot - s.start) / span : 0;
+      start = Math.min(Math.max(0, pivot - t * newSpan), endFrame - newSpan);
+      end = start + newSpan;
+    }
+    this.view = start <= 0 && end >= endFrame ? null : { start, end };
+    this.placePlayhead();
+    this.requestPaint();
+  };
+
+  private readonly onDoubleClick = (e: MouseEvent): void => {
+    const rect = this.dom.getBoundingClientRect();
+    if (e.clientY - rect.top > RULER_HEIGHT || this.view === null) return;
+    this.view = null;
+    this.placePlayhead();
+    this.requestPaint();
+  };
+}
+
+/** The keyframe list as it would be with `from` moved to `to` (for drawing a drag). */
+function movedFrames(frames: readonly number[], drag: { from: number; to: number }): number[] {
+  const out = frames.filter((f) => f !== drag.from && f !== drag.to);
+  out.splice(lowerBound(out, drag.to), 0, drag.to);
+  return out;
+}
