@@ -1,0 +1,88 @@
+// The shell's user-level commands, shared by the menus and the keyboard
+// shortcuts so that both do exactly the same thing. Document changes go
+// through the editor core; view operations through whatever the viewport
+// offers (main.ts passes them in — ui never imports view).
+
+import type { Editor, NewNodeKind } from '../editor/index.ts';
+import type { SceneFiles } from './files.ts';
+import type { Outliner } from './outliner.ts';
+
+/** What the viewport offers the shell (wired in main.ts). Optional parts appear in the View menu only when present. */
+export interface ViewControls {
+  frameAll(): void;
+  frameSelection(): void;
+  cameraViews?: readonly { label: string; hint?: string; run(): void }[];
+  grid?: { readonly visible: boolean; setVisible(visible: boolean): void };
+}
+
+export class AppCommands {
+  readonly editor: Editor;
+  readonly files: SceneFiles;
+  readonly outliner: Outliner;
+  readonly view: ViewControls;
+
+  constructor(editor: Editor, files: SceneFiles, outliner: Outliner, view: ViewControls) {
+    this.editor = editor;
+    this.files = files;
+    this.outliner = outliner;
+    this.view = view;
+  }
+
+  /** The selected nodes that editing commands act on (the root is never deleted, grouped or duplicated). */
+  get editable(): readonly string[] {
+    const root = this.editor.scene.root.id;
+    return this.editor.selection.filter((id) => id !== root);
+  }
+
+  get hasEditableSelection(): boolean {
+    return this.editable.length > 0;
+  }
+
+  add(kind: NewNodeKind): void {
+    this.editor.addNode(kind);
+  }
+
+  deleteSelected(): void {
+    const ids = this.editable;
+    if (ids.length > 0) this.editor.removeNodes(ids);
+  }
+
+  duplicateSelected(): void {
+    const ids = this.editable;
+    if (ids.length > 0) this.editor.duplicateNodes(ids);
+  }
+
+  groupSelected(): void {
+    const ids = this.editable;
+    if (ids.length > 0) this.editor.groupNodes(ids);
+  }
+
+  renameSelected(): void {
+    const id = this.editable.at(-1);
+    if (id !== undefined) this.outliner.startRename(id);
+  }
+
+  undo(): void {
+    if (this.editor.undoLabel !== null) this.editor.undo();
+  }
+
+  redo(): void {
+    if (this.editor.redoLabel !== null) this.editor.redo();
+  }
+
+  /** Steps the current frame by `delta` (clamped by the core). */
+  stepFrame(delta: number): void {
+    this.editor.goToFrame(this.editor.displayFrame + delta);
+  }
+
+  /** Jumps to the previous (-1) or next (+1) keyframe, if there is one. */
+  jumpToKeyframe(direction: -1 | 1): void {
+    const keys = this.editor.keyframes();
+    const now = this.editor.displayFrame;
+    // keyframes() is sorted ascending.
+    let target: number | undefined;
+    if (direction > 0) target = keys.find((k) => k > now);
+    else for (const k of keys) if (k < now) target = k;
+    if (target !== undefined) this.editor.goToFrame(target);
+  }
+}

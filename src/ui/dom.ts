@@ -1,0 +1,42 @@
+// Tiny DOM helpers shared by the shell's widgets.
+
+type Attrs = Record<string, string | number | boolean | undefined>;
+
+/**
+ * A new element with a class name (may be '' for none), attributes and
+ * children. `true` sets an empty attribute, `false`/`undefined` leaves it out.
+ */
+export function h<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  className = '',
+  attrs: Attrs = {},
+  children: ReadonlyArray<Node | string> = [],
+): HTMLElementTagNameMap[K] {
+  const el = document.createElement(tag);
+  if (className) el.className = className;
+  for (const [name, value] of Object.entries(attrs)) {
+    if (value === undefined || value === false) continue;
+    el.setAttribute(name, value === true ? '' : String(value));
+  }
+  el.append(...children);
+  return el;
+}
+
+/** True when keyboard input at `target` belongs to a text field (typing must not trigger shortcuts). */
+export function isTextEntry(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  if (target.isContentEditable) return true;
+  if (target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement) return true;
+  if (target instanceof HTMLInputElement) {
+    // Checkboxes, buttons and sliders take no typing; everything else does.
+    return !['checkbox', 'radio', 'button', 'submit', 'reset', 'range', 'color', 'file'].includes(
+      target.type,
+    );
+  }
+  return false;
+}
+
+/** The platform's "command" modifier: Cmd on macOS, Ctrl elsewhere (either is accepted). */
+export function hasCommandModifier(e: KeyboardEvent | MouseEvent): boolean {
+  return e.ctrlKey || e.metaKey;
+}

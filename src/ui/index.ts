@@ -1,0 +1,27 @@
+// Public face of src/ui: the plain-DOM widgets and the application shell.
+// Importing it also installs the theme (CSS variables and base styles).
+import './theme.css';
+
+export { Alerts } from './alerts.ts';
+export { AppCommands, type ViewControls } from './commands.ts';
+export { confirmDialog, promptDialog } from './dialog.ts';
+export {
+  type SampleScene,
+  SCENE_FILE_ACCEPT,
+  SceneFiles,
+  sampleLabel,
+  sampleScenes,
+} from './files.ts';
+export { AppLayout } from './layout.ts';
+export { MenuBar, type MenuEntry, type MenuSpec } from './menubar.ts';
+export { appMenus } from './menus.ts';
+export { Outliner, ROW_HEIGHT } from './outliner.ts';
+export {
+  loadStoredPrefs,
+  PREFS_STORAGE_KEY,
+  parseStoredPrefs,
+  savePrefsOnChange,
+} from './prefs.ts';
+export { installShortcuts, type ShortcutScopes } from './shortcuts.ts';
+export { APP_NAME, bindDocumentTitle, documentTitle, SceneTitle } from './title.ts';
+export { ViewportToolbar } from './toolbar.ts';
