@@ -1,17 +1,19 @@
 // The per-frame sampler for playback: THE hot path.
 //
-// compileScene builds every channel's Track once (src/anim; each track keeps
-// its own cursor, so sequential playback finds its interval in O(1) and a
-// scrub in O(log K)) and keeps them in flat arrays indexed like nodeIds.
-// sample() is one tight loop over those arrays writing into a caller-owned
-// Float64Array: no Map, no closure, no allocation once a buffer exists.
+// compileScene builds every channel's Track once (src/anim createTrack,
+// validated there) and hands them, in nodeIds order, to segment-cache banks
+// that keep each track's current interval in one contiguous block: O(1) per
+// sample during playback, O(log K) when scrubbing. sample() runs one tight
+// loop per channel bank, writing into a caller-owned Float64Array: no Map, no
+// closure, no allocation once a buffer exists.
 //
 // The result is a SNAPSHOT of the document: it does not see later edits, so
-// recompile after any change to keys or to the tree. Values are exactly
-// those of evaluateScene (same tracks, same sampling); only the Euler angles,
-// which evaluateScene adds, are absent.
+// recompile after any change to keys or to the tree. Values are bit for bit
+// those of evaluateScene (same tracks, same arithmetic; see segment-cache.ts);
+// only the Euler angles, which evaluateScene adds, are absent.
 
-import { sampleTrack, type Track } from '../anim/index.ts';
+import type { Track } from '../anim/index.ts';
+import { RotationBank, VectorBank } from './segment-cache.ts';
 import { buildNodeTracks } from './tracks.ts';
 import { walkNodes } from './tree.ts';
 import type { Interpolation, Scene } from './types.ts';
@@ -41,8 +43,11 @@ export interface CompiledScene {
   sampleLights(frame: number, interpolation: Interpolation, out?: Float64Array): Float64Array;
 }
 
-function checkFrame(frame: number): void {
+function checkArgs(frame: number, interpolation: Interpolation): void {
   if (!Number.isFinite(frame)) throw new RangeError(`Frame must be a finite number, got ${frame}`);
+  if (interpolation !== 'linear' && interpolation !== 'catmull-rom') {
+    throw new TypeError(`Unknown interpolation '${String(interpolation)}'`);
+  }
 }
 
 function checkBuffer(out: Float64Array, length: number, what: string): void {
@@ -56,11 +61,11 @@ class CompiledSceneImpl implements CompiledScene {
   readonly parentIndices: Int32Array;
   readonly lightIds: string[] = [];
   readonly lightNodeIndices: Int32Array;
-  readonly #translation: Track[] = [];
-  readonly #rotation: Track[] = [];
-  readonly #scale: Track[] = [];
-  readonly #color: Track[] = [];
-  readonly #intensity: Track[] = [];
+  readonly #translation: VectorBank;
+  readonly #rotation: RotationBank;
+  readonly #scale: VectorBank;
+  readonly #color: VectorBank;
+  readonly #intensity: VectorBank;
   #poseBuffer: Float64Array | undefined;
   #lightBuffer: Float64Array | undefined;
 
@@ -69,20 +74,30 @@ class CompiledSceneImpl implements CompiledScene {
     const indexById = new Map<string, number>();
     this.parentIndices = new Int32Array(nodes.length).fill(-1);
     const lightIndices: number[] = [];
+    const translation: Track[] = [];
+    const rotation: Track[] = [];
+    const scale: Track[] = [];
+    const color: Track[] = [];
+    const intensity: Track[] = [];
     nodes.forEach((node, i) => {
       indexById.set(node.id, i);
       this.nodeIds.push(node.id);
       const tracks = buildNodeTracks(node);
-      this.#translation.push(tracks.translation);
-      this.#rotation.push(tracks.rotation);
-      this.#scale.push(tracks.scale);
+      translation.push(tracks.translation);
+      rotation.push(tracks.rotation);
+      scale.push(tracks.scale);
       if (tracks.color !== undefined && tracks.intensity !== undefined) {
         this.lightIds.push(node.id);
         lightIndices.push(i);
-        this.#color.push(tracks.color);
-        this.#intensity.push(tracks.intensity);
+        color.push(tracks.color);
+        intensity.push(tracks.intensity);
       }
     });
+    this.#translation = new VectorBank(translation, 3);
+    this.#rotation = new RotationBank(rotation);
+    this.#scale = new VectorBank(scale, 3);
+    this.#color = new VectorBank(color, 3);
+    this.#intensity = new VectorBank(intensity, 1);
     // Pre-order: a parent is indexed before its children are visited here.
     for (const node of nodes) {
       const parent = indexById.get(node.id)!;
@@ -92,34 +107,26 @@ class CompiledSceneImpl implements CompiledScene {
   }
 
   sample(frame: number, interpolation: Interpolation, out?: Float64Array): Float64Array {
-    checkFrame(frame);
+    checkArgs(frame, interpolation);
     const count = this.nodeIds.length;
     if (out === undefined) this.#poseBuffer ??= new Float64Array(count * POSE_STRIDE);
     const buf = out ?? this.#poseBuffer!;
     checkBuffer(buf, count * POSE_STRIDE, 'Pose');
-    const translation = this.#translation;
-    const rotation = this.#rotation;
-    const scale = this.#scale;
-    for (let i = 0, o = 0; i < count; i++, o += POSE_STRIDE) {
-      sampleTrack(translation[i], frame, interpolation, buf, o);
-      sampleTrack(rotation[i], frame, 'slerp', buf, o + 3);
-      sampleTrack(scale[i], frame, interpolation, buf, o + 7);
-    }
+    // Channel by channel: each bank streams through its own contiguous cache.
+    this.#translation.sampleAll(frame, interpolation, buf, 0, POSE_STRIDE);
+    this.#rotation.sampleAll(frame, buf, 3, POSE_STRIDE);
+    this.#scale.sampleAll(frame, interpolation, buf, 7, POSE_STRIDE);
     return buf;
   }
 
   sampleLights(frame: number, interpolation: Interpolation, out?: Float64Array): Float64Array {
-    checkFrame(frame);
+    checkArgs(frame, interpolation);
     const count = this.lightIds.length;
     if (out === undefined) this.#lightBuffer ??= new Float64Array(count * LIGHT_STRIDE);
     const buf = out ?? this.#lightBuffer!;
     checkBuffer(buf, count * LIGHT_STRIDE, 'Light');
-    const color = this.#color;
-    const intensity = this.#intensity;
-    for (let j = 0, o = 0; j < count; j++, o += LIGHT_STRIDE) {
-      sampleTrack(color[j], frame, interpolation, buf, o);
-      sampleTrack(intensity[j], frame, interpolation, buf, o + 3);
-    }
+    this.#color.sampleAll(frame, interpolation, buf, 0, LIGHT_STRIDE);
+    this.#intensity.sampleAll(frame, interpolation, buf, 3, LIGHT_STRIDE);
     return buf;
   }
 }

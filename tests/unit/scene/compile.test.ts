@@ -46,6 +46,12 @@ const nodeArb = fc.record({
 
 type NodeSpec = typeof nodeArb extends fc.Arbitrary<infer T> ? T : never;
 
+/** Frames on keys (integers) and between them, before 0 and past the last key. */
+const frameArb = fc.oneof(
+  fc.integer({ min: -5, max: 70 }),
+  fc.double({ min: -10, max: 80, noNaN: true }),
+);
+
 function buildScene(specs: NodeSpec[]): Scene {
   const scene = createScene();
   const nodes: SceneNode[] = [scene.root];
@@ -83,7 +89,7 @@ function expectMatchesEvaluation(
     const pose = poses.get(id)!;
     const expected = [...pose.translation, ...pose.quaternion, ...pose.scale];
     for (let c = 0; c < POSE_STRIDE; c++) {
-      expect(out[i * POSE_STRIDE + c]).toBeCloseTo(expected[c], 9);
+      expect(out[i * POSE_STRIDE + c]).toBe(expected[c]);
     }
   });
   const lights = compiled.sampleLights(frame, mode);
@@ -91,7 +97,7 @@ function expectMatchesEvaluation(
     const pose = poses.get(id)!;
     const expected = [...pose.color!, pose.intensity!];
     for (let c = 0; c < LIGHT_STRIDE; c++) {
-      expect(lights[j * LIGHT_STRIDE + c]).toBeCloseTo(expected[c], 9);
+      expect(lights[j * LIGHT_STRIDE + c]).toBe(expected[c]);
     }
   });
 }
@@ -102,7 +108,7 @@ describe('compileScene', () => {
     fc.assert(
       fc.property(
         fc.array(nodeArb, { maxLength: 30 }),
-        fc.array(fc.double({ min: -10, max: 80, noNaN: true }), { minLength: 1, maxLength: 8 }),
+        fc.array(frameArb, { minLength: 1, maxLength: 8 }),
         fc.constantFrom<Interpolation>('linear', 'catmull-rom'),
         (specs, frames, mode) => {
           const scene = buildScene(specs);
@@ -117,7 +123,7 @@ describe('compileScene', () => {
     fc.assert(
       fc.property(
         fc.array(nodeArb, { minLength: 1, maxLength: 12 }),
-        fc.array(fc.double({ min: -5, max: 70, noNaN: true }), { minLength: 1, maxLength: 30 }),
+        fc.array(frameArb, { minLength: 1, maxLength: 30 }),
         (specs, scrubs) => {
           const scene = buildScene(specs);
           const compiled = compileScene(scene);
@@ -127,9 +133,9 @@ describe('compileScene', () => {
             const poses = evaluateScene(scene, frame, 'catmull-rom');
             compiled.nodeIds.forEach((id, i) => {
               const pose = poses.get(id)!;
-              expect(out[i * POSE_STRIDE]).toBeCloseTo(pose.translation[0], 9);
-              expect(out[i * POSE_STRIDE + 6]).toBeCloseTo(pose.quaternion[3], 9);
-              expect(out[i * POSE_STRIDE + 9]).toBeCloseTo(pose.scale[2], 9);
+              expect(out[i * POSE_STRIDE]).toBe(pose.translation[0]);
+              expect(out[i * POSE_STRIDE + 6]).toBe(pose.quaternion[3]);
+              expect(out[i * POSE_STRIDE + 9]).toBe(pose.scale[2]);
             });
           }
         },
@@ -169,6 +175,7 @@ describe('compileScene', () => {
     expect(out[POSE_STRIDE]).toBe(5);
     expect(() => compiled.sample(1, 'linear', new Float64Array(POSE_STRIDE))).toThrow(RangeError);
     expect(() => compiled.sample(Number.NaN, 'linear')).toThrow(RangeError);
+    expect(() => compiled.sample(1, 'cubic' as never)).toThrow(TypeError);
     const lights = new Float64Array(0);
     expect(compiled.sampleLights(1, 'linear', lights)).toBe(lights);
   });
