@@ -1,0 +1,433 @@
+// The 3D viewport: renders the editor's document with three.js, lets the user
+// orbit / pan / zoom, pick nodes and drag them with a gizmo.
+//
+// Rendering is ON DEMAND: editor events and camera moves mark what is stale
+// and schedule one animation frame, which brings the three.js graph up to
+// date (structure, then poses, then selection) and renders once. An idle
+// editor draws nothing (the test machine renders on the CPU); during
+// playback the editor's per-tick `frame` events give one render per frame.
+//
+// The document is only ever read here; every change goes through the editor
+// (select, beginDrag / previewDrag / commitDrag / cancelDrag).
+
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import type { Editor, Unsubscribe } from '../editor/index.ts';
+import { LIGHT_STRIDE, POSE_STRIDE, type Scene } from '../scene/index.ts';
+import {
+  type CameraView,
+  fitClipPlanes,
+  frameBox,
+  setView,
+  VIEW_LABELS,
+  viewDirection,
+} from './camera.ts';
+import { Gizmo } from './gizmo.ts';
+import { SceneGraph } from './graph.ts';
+import { buildGrid, disposeGrid } from './grid.ts';
+import { NODE_ID } from './lights.ts';
+import { AxisNavigator } from './navigator.ts';
+import { ApplyTiming } from './perf.ts';
+import { SelectionHighlight } from './selection.ts';
+import './viewport.css';
+
+/** The viewport's clear colour: a shade below the shell's --panel. */
+const CLEAR_COLOR = 0x1b1e25;
+/** A press that moves less than this (CSS px) before release is a click, not an orbit. */
+const CLICK_SLOP_PX = 4;
+
+export class Viewport {
+  /** The root element (fills the container it is put in). */
+  readonly dom: HTMLElement;
+  readonly #editor: Editor;
+  readonly #renderer: THREE.WebGLRenderer;
+  readonly #scene = new THREE.Scene();
+  readonly #camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
+  readonly #orbit: OrbitControls;
+  readonly #gizmo: Gizmo;
+  readonly #graph: SceneGraph;
+  readonly #highlight: SelectionHighlight;
+  readonly #grid: THREE.Group;
+  readonly #navigator: AxisNavigator;
+  readonly #hud: HTMLElement;
+  readonly #hudView: HTMLElement;
+  readonly #hudInfo: HTMLElement;
+  readonly #timing = new ApplyTiming();
+  readonly #raycaster = new THREE.Raycaster();
+  readonly #pointer = new THREE.Vector2();
+  readonly #resizeObserver: ResizeObserver;
+  readonly #unsubscribe: Unsubscribe[] = [];
+
+  /** Reused by every apply (grown when the document grows): no allocation per frame. */
+  #poseBuffer: Float64Array = new Float64Array(0);
+  #lightBuffer: Float64Array = new Float64Array(0);
+  #view: CameraView = 'perspective';
+  #frameHandle = 0;
+  #structureDirty = true;
+  #poseDirty = true;
+  #selectionDirty = true;
+  #frameAllPending = true;
+  #lastScene: Scene | null = null;
+  #down: { x: number; y: number; onGizmo: boolean; id: number } | null = null;
+  #disposed = false;
+
+  constructor(editor: Editor, container: HTMLElement) {
+    this.#editor = editor;
+
+    this.dom = document.createElement('div');
+    this.dom.className = 'kf-viewport';
+
+    this.#renderer = new THREE.WebGLRenderer({
+      antialias: true,
+      powerPreference: 'high-performance',
+    });
+    this.#renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.#renderer.setClearColor(CLEAR_COLOR, 1);
+    const canvas = this.#renderer.domElement;
+    canvas.setAttribute('role', 'img');
+    canvas.setAttribute('aria-label', 'Viewport');
+    canvas.setAttribute(
+      'aria-description',
+      'Click to select, drag to orbit, right-drag to pan, wheel to zoom. F frames the selection, Home frames all.',
+    );
+    canvas.tabIndex = 0;
+    this.dom.append(canvas);
+
+    this.#hud = document.createElement('div');
+    this.#hud.className = 'kf-viewport-hud';
+    this.#hud.setAttribute('aria-hidden', 'true');
+    this.#hudView = document.createElement('div');
+    this.#hudView.className = 'kf-hud-view';
+    this.#hudInfo = document.createElement('div');
+    this.#hud.append(this.#hudView, this.#hudInfo);
+    this.dom.append(this.#hud);
+
+    this.#navigator = new AxisNavigator((view) => this.setCameraView(view));
+    this.dom.append(this.#navigator.dom);
+
+    this.#scene.add(this.#camera); // the fallback headlight rides on the camera
+    this.#grid = buildGrid();
+    this.#scene.add(this.#grid);
+    this.#graph = new SceneGraph(this.#camera);
+    this.#scene.add(this.#graph.root);
+    this.#highlight = new SelectionHighlight(this.#graph);
+    this.#scene.add(this.#highlight.root);
+
+    // The gizmo listens first, so a press on a handle disables orbiting before OrbitControls sees it.
+    this.#gizmo = new Gizmo(editor, this.#camera, canvas, (dragging) => {
+      this.#orbit.enabled = !dragging;
+    });
+    this.#gizmo.controls.addEventListener('change', () => this.requestRender());
+    this.#scene.add(this.#gizmo.helper);
+
+    this.#orbit = new OrbitControls(this.#camera, canvas);
+    this.#orbit.zoomToCursor = true;
+    this.#orbit.screenSpacePanning = true;
+    this.#orbit.addEventListener('change', () => this.#onCameraMoved(true));
+    this.#camera.position.copy(viewDirection('perspective')).multiplyScalar(8);
+    this.#orbit.update();
+
+    canvas.addEventListener('pointerdown', this.#onPointerDown);
+    canvas.addEventListener('pointerup', this.#onPointerUp);
+    canvas.addEventListener('pointercancel', this.#onPointerCancel);
+    canvas.addEventListener('keydown', this.#onKeyDown);
+    canvas.addEventListener('contextmenu', (e) => e.preventDefault());
+
+    const on = this.#unsubscribe;
+    on.push(editor.on('document', () => this.#invalidate('structure')));
+    on.push(editor.on('selection', () => this.#invalidate('selection')));
+    on.push(editor.on('frame', () => this.#invalidate('pose')));
+    on.push(editor.on('pose', () => this.#invalidate('pose')));
+    on.push(editor.on('pending', () => this.#invalidate('pose')));
+    on.push(editor.on('playback', () => this.requestRender()));
+    on.push(
+      editor.on('prefs', () => {
+        this.#gizmo.followPrefs();
+        this.requestRender();
+      }),
+    );
+
+    container.append(this.dom);
+    this.#resizeObserver = new ResizeObserver(() => this.resize());
+    this.#resizeObserver.observe(this.dom);
+    this.resize();
+  }
+
+  // --- public API ---
+
+  /** Frames every mesh of the document (all lights if there are none), keeping the view direction. */
+  frameAll(): void {
+    this.#sync();
+    frameBox(this.#camera, this.#orbit.target, this.#graph.bounds(undefined, scratchBox));
+    this.#orbit.update();
+  }
+
+  /** Frames the selected nodes (everything when nothing is selected). */
+  frameSelection(): void {
+    this.#sync();
+    const ids = this.#editor.selection;
+    if (ids.length === 0) {
+      this.frameAll();
+      return;
+    }
+    const box = scratchBox.makeEmpty();
+    for (const id of ids) box.union(this.#graph.bounds(id, scratchBox2));
+    frameBox(this.#camera, this.#orbit.target, box);
+    this.#orbit.update();
+  }
+
+  /** Looks at the orbit target from a standard direction ('perspective' = the default three-quarter view). */
+  setCameraView(view: CameraView): void {
+    setView(this.#camera, this.#orbit.target, view);
+    this.#orbit.update();
+    this.#view = view;
+    this.#onCameraMoved(false);
+  }
+
+  /** The current standard view, or 'perspective' once the user has orbited away from one. */
+  get cameraView(): CameraView {
+    return this.#view;
+  }
+
+  /** Shows or hides the floor grid; returns whether it is now shown. */
+  toggleGrid(visible = !this.#grid.visible): boolean {
+    this.#grid.visible = visible;
+    this.requestRender();
+    return visible;
+  }
+
+  get gridVisible(): boolean {
+    return this.#grid.visible;
+  }
+
+  /** Matches the drawing buffer to the element's size (called by a ResizeObserver; harmless to call). */
+  resize(): void {
+    const width = Math.max(1, this.dom.clientWidth);
+    const height = Math.max(1, this.dom.clientHeight);
+    const size = this.#renderer.getSize(scratchSize);
+    if (size.x === width && size.y === height) return;
+    this.#renderer.setSize(width, height, false);
+    this.#camera.aspect = width / height;
+    this.#camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  /** Schedules one render on the next animation frame (repeated calls coalesce). */
+  requestRender(): void {
+    if (this.#frameHandle !== 0 || this.#disposed) return;
+    this.#frameHandle = requestAnimationFrame(this.#renderFrame);
+  }
+
+  dispose(): void {
+    if (this.#disposed) return;
+    this.#disposed = true;
+    if (this.#frameHandle !== 0) cancelAnimationFrame(this.#frameHandle);
+    for (const off of this.#unsubscribe) off();
+    this.#resizeObserver.disconnect();
+    const canvas = this.#renderer.domElement;
+    canvas.removeEventListener('pointerdown', this.#onPointerDown);
+    canvas.removeEventListener('pointerup', this.#onPointerUp);
+    canvas.removeEventListener('pointercancel', this.#onPointerCancel);
+    canvas.removeEventListener('keydown', this.#onKeyDown);
+    this.#gizmo.dispose();
+    this.#orbit.dispose();
+    this.#highlight.dispose();
+    this.#graph.dispose();
+    disposeGrid(this.#grid);
+    this.#renderer.dispose();
+    this.dom.remove();
+  }
+
+  // --- update and render ---
+
+  #invalidate(what: 'structure' | 'pose' | 'selection'): void {
+    if (what === 'structure') this.#structureDirty = true;
+    else if (what === 'pose') this.#poseDirty = true;
+    else this.#selectionDirty = true;
+    this.requestRender();
+  }
+
+  #onCameraMoved(byUser: boolean): void {
+    // Orbiting away from a standard view makes it a free ("user") view again, as in Blender.
+    if (byUser && this.#view !== 'perspective' && this.#orbit.enabled) {
+      const expected = viewDirection(this.#view);
+      const actual = scratchVector
+        .subVectors(this.#camera.position, this.#orbit.target)
+        .normalize();
+      if (actual.dot(expected) < 0.9999) this.#view = 'perspective';
+    }
+    fitClipPlanes(this.#camera, this.#camera.position.distanceTo(this.#orbit.target));
+    this.requestRender();
+  }
+
+  /** Brings the three.js graph up to date with the editor (structure, poses, selection). */
+  #sync(): void {
+    const editor = this.#editor;
+    if (this.#structureDirty) {
+      this.#structureDirty = false;
+      this.#graph.sync(editor.scene);
+      this.#poseDirty = true;
+      this.#selectionDirty = true;
+      // A new or opened document gets a fresh view of itself.
+      if (editor.scene !== this.#lastScene) {
+        this.#lastScene = editor.scene;
+        this.#frameAllPending = true;
+      }
+    }
+    const compiled = editor.compiled;
+    if (!this.#graph.isBound(compiled)) {
+      this.#graph.bind(compiled);
+      this.#poseDirty = true;
+    }
+    if (this.#poseDirty) {
+      this.#poseDirty = false;
+      this.#applyPoses();
+      this.#highlight.update();
+    }
+    if (this.#selectionDirty) {
+      this.#selectionDirty = false;
+      const ids = editor.selection;
+      this.#highlight.set(ids);
+      const primary = ids.length > 0 ? ids[ids.length - 1] : null;
+      this.#gizmo.attach(primary, primary === null ? undefined : this.#graph.object(primary));
+    }
+    if (this.#frameAllPending) {
+      this.#frameAllPending = false;
+      this.#graph.root.updateMatrixWorld(true);
+      frameBox(
+        this.#camera,
+        this.#orbit.target,
+        this.#graph.bounds(undefined, scratchBox),
+        viewDirection(this.#view),
+      );
+      this.#orbit.update();
+    }
+  }
+
+  /** Samples the displayed poses into the existing objects (the per-frame hot path). */
+  #applyPoses(): void {
+    const editor = this.#editor;
+    this.#timing.start();
+    const compiled = editor.compiled;
+    const poses = compiled.nodeIds.length * POSE_STRIDE;
+    if (this.#poseBuffer.length < poses) this.#poseBuffer = new Float64Array(poses);
+    this.#graph.applyPoses(editor.sampleDisplay(this.#poseBuffer));
+    const lightCount = compiled.lightIds.length;
+    if (lightCount > 0) {
+      if (this.#lightBuffer.length < lightCount * LIGHT_STRIDE) {
+        this.#lightBuffer = new Float64Array(lightCount * LIGHT_STRIDE);
+      }
+      const lights = editor.sampleDisplayLights(this.#lightBuffer);
+      for (let j = 0, o = 0; j < lightCount; j++, o += LIGHT_STRIDE) {
+        this.#graph.applyLight(j, lights[o], lights[o + 1], lights[o + 2], lights[o + 3]);
+      }
+    }
+    this.#timing.end();
+  }
+
+  readonly #renderFrame = (): void => {
+    this.#frameHandle = 0;
+    if (this.#disposed) return;
+    this.#sync();
+    this.#renderer.render(this.#scene, this.#camera);
+    this.#navigator.update(this.#camera);
+    this.#updateHud();
+  };
+
+  #updateHud(): void {
+    const editor = this.#editor;
+    const view = VIEW_LABELS[this.#view];
+    if (this.#hudView.textContent !== view) this.#hudView.textContent = view;
+    const ids = editor.selection;
+    const primary = ids.length > 0 ? editor.node(ids[ids.length - 1]) : undefined;
+    const more = ids.length > 1 ? ` +${ids.length - 1}` : '';
+    const info = `(${editor.displayFrame}) ${primary?.name ?? editor.scene.name}${more}`;
+    if (this.#hudInfo.textContent !== info) this.#hudInfo.textContent = info;
+  }
+
+  // --- input ---
+
+  readonly #onPointerDown = (event: PointerEvent): void => {
+    this.#renderer.domElement.focus({ preventScroll: true });
+    if (event.button !== 0) {
+      this.#down = null;
+      return;
+    }
+    // The gizmo's own pointerdown ran first and knows whether a handle was hit.
+    this.#down = {
+      x: event.clientX,
+      y: event.clientY,
+      onGizmo: this.#gizmo.engaged,
+      id: event.pointerId,
+    };
+  };
+
+  readonly #onPointerUp = (event: PointerEvent): void => {
+    const down = this.#down;
+    this.#down = null;
+    if (down === null || event.button !== 0 || down.id !== event.pointerId || down.onGizmo) return;
+    if (Math.hypot(event.clientX - down.x, event.clientY - down.y) > CLICK_SLOP_PX) return;
+    const id = this.#pick(event.clientX, event.clientY);
+    const additive = event.shiftKey || event.ctrlKey || event.metaKey;
+    if (id !== null) this.#editor.select(id, additive ? 'toggle' : 'replace');
+    else if (!additive && this.#editor.selection.length > 0) this.#editor.select(null);
+  };
+
+  readonly #onPointerCancel = (): void => {
+    this.#down = null;
+  };
+
+  /** The id of the node drawn at a client position, or null. */
+  #pick(clientX: number, clientY: number): string | null {
+    this.#sync();
+    const rect = this.#renderer.domElement.getBoundingClientRect();
+    this.#pointer.set(
+      ((clientX - rect.left) / rect.width) * 2 - 1,
+      -((clientY - rect.top) / rect.height) * 2 + 1,
+    );
+    this.#scene.updateMatrixWorld();
+    this.#raycaster.setFromCamera(this.#pointer, this.#camera);
+    const hits = this.#raycaster.intersectObjects(this.#graph.pickables, false);
+    for (const hit of hits) {
+      const id = hit.object.userData[NODE_ID];
+      if (typeof id === 'string') return id;
+    }
+    return null;
+  }
+
+  readonly #onKeyDown = (event: KeyboardEvent): void => {
+    if (event.altKey || event.ctrlKey || event.metaKey) return;
+    let handled = true;
+    switch (event.code) {
+      case 'KeyF':
+        this.frameSelection();
+        break;
+      case 'Home':
+        this.frameAll();
+        break;
+      case 'Numpad1':
+        this.setCameraView('front');
+        break;
+      case 'Numpad3':
+        this.setCameraView('right');
+        break;
+      case 'Numpad7':
+        this.setCameraView('top');
+        break;
+      case 'Numpad0':
+        this.setCameraView('perspective');
+        break;
+      default:
+        handled = false;
+    }
+    if (handled) {
+      // Tells the shell's global shortcuts that the viewport has taken this key.
+      event.preventDefault();
+    }
+  };
+}
+
+const scratchBox = new THREE.Box3();
+const scratchBox2 = new THREE.Box3();
+const scratchSize = new THREE.Vector2();
+const scratchVector = new THREE.Vector3();

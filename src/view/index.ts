@@ -1,0 +1,30 @@
+// Public face of src/view: the three.js viewport of the editor.
+//
+//   const viewport = new Viewport(editor, container); // appends viewport.dom to container
+//   viewport.frameAll();                 // fit the whole document (done on open / new by itself)
+//   viewport.frameSelection();           // fit the selection (key F on the canvas)
+//   viewport.setCameraView('front');     // 'perspective' | 'front' | 'back' | 'left' | 'right' | 'top' | 'bottom'
+//   viewport.toggleGrid();               // show / hide the floor grid, returns the new state
+//   viewport.resize();                   // follows its element by itself (ResizeObserver)
+//   viewport.dispose();
+//
+// The viewport reads the document through the Editor and changes it only
+// through the Editor: clicking selects (Shift / Ctrl toggles, empty space
+// deselects), the gizmo follows editor.prefs.gizmoMode / gizmoSpace and turns
+// a drag into beginDrag / previewDrag / commitDrag (Escape cancels).
+//
+// Keys handled while the canvas has focus (the event's defaultPrevented is
+// set so that global shortcuts can skip them): F frame selection, Home frame
+// all, Numpad 1 / 3 / 7 / 0 front / right / top / perspective view.
+//
+// For tests and tools: the canvas has role "img" and the name "Viewport"; the
+// orientation widget's buttons are named "Front view", "Top view", …; every
+// pose apply leaves an `anim-apply` User Timing measure (see perf.ts).
+//
+// Lighting: the document's lights only (intensity × π, no distance decay, see
+// lights.ts), plus a faint sky light and a camera headlight only while the
+// document has no light at all. Material ambient × the lights' ambient terms
+// is added as emissive (see materials.ts).
+export type { CameraView } from './camera.ts';
+export { APPLY_MEASURE, MAX_MEASURES } from './perf.ts';
+export { Viewport } from './Viewport.ts';
