@@ -1,9 +1,10 @@
 // The Editor: the one API the UI, the viewport, scripts and tests drive.
-// It owns no logic of its own beyond wiring and the editing rules; the parts
-// live next door: document.ts (the scene + derived caches), history.ts
-// (undo stacks), commands/* (what each command edits), pose.ts (pending
-// edits, drag preview, display sampling), selection.ts, playback.ts,
-// files.ts, events.ts.
+// It is a facade: it wires the parts next door and keeps the ephemeral state
+// consistent after each document change. document.ts holds the scene and
+// derived caches, history.ts the undo stacks, commands/* what each command
+// edits, editing.ts the original's editing rules, pose.ts pending edits, the
+// drag preview and display sampling; selection.ts, playback.ts, files.ts,
+// prefs.ts and events.ts the rest.
 //
 // Three kinds of state, kept apart: the document (changed only by commands,
 // undoable), the preferences (saved by the UI, not undoable) and the
@@ -20,31 +21,24 @@ import {
   type NodeState,
   type Primitive,
   type Scene,
-  SceneFormatError,
   type SceneNode,
   serializeScene,
-  stateAt,
 } from '../scene/index.ts';
 import { systemClock } from './clock.ts';
 import { applyEdits, type Edit, mergeEdits, revertEdits, Transaction } from './commands/edits.ts';
-import {
-  keyEveryNode,
-  keyNodeState,
-  moveKeyframeTo,
-  removeKeyframeAt,
-  stateLabel,
-} from './commands/keys.ts';
+import { moveKeyframeTo, removeKeyframeAt } from './commands/keys.ts';
 import * as nodes from './commands/nodes.ts';
 import * as props from './commands/props.ts';
 import { Refusal } from './commands/refusal.ts';
 import type { CommandInfo } from './commands/types.ts';
-import { checkState, stateChannels } from './commands/validate.ts';
 import { DocumentStore } from './document.ts';
+import { StateEditing } from './editing.ts';
 import { Emitter } from './events.ts';
 import { loadSceneFile, sceneFileName, warningSummary } from './files.ts';
 import { History } from './history.ts';
 import { Playback } from './playback.ts';
 import { DisplaySampler, overlayPose, PoseOverlay } from './pose.ts';
+import { patchPrefs } from './prefs.ts';
 import { Selection, type SelectMode } from './selection.ts';
 import {
   type Clock,
@@ -89,17 +83,19 @@ export class Editor {
   readonly #overlay = new PoseOverlay();
   readonly #sampler: DisplaySampler;
   readonly #playback: Playback;
+  readonly #editing: StateEditing;
   #prefs: Readonly<EditorPrefs>;
   #frame = 0;
   #sourceName: string;
-  #lastFile = { name: '', dirty: false };
+  /** The last `file` event's content, so it is only emitted on a change. */
+  #lastFile: { name: string; dirty: boolean };
 
   constructor(options: EditorOptions = {}) {
     this.#clock = options.clock ?? systemClock();
     this.#store = new DocumentStore(options.scene ?? createScene());
     this.#history = new History<Edit[]>({ limit: options.historyLimit, merge: mergeEdits });
     this.#sampler = new DisplaySampler(this.#store, this.#overlay);
-    this.#prefs = Object.freeze({ ...DEFAULT_PREFS, ...options.prefs });
+    this.#prefs = patchPrefs(DEFAULT_PREFS, options.prefs ?? {}).prefs;
     this.#sourceName = options.fileName ?? this.fileName;
     this.#lastFile = { name: this.fileName, dirty: false };
     this.#playback = new Playback(this.#clock, {
@@ -108,6 +104,16 @@ export class Editor {
       loop: () => this.#prefs.loop,
       advance: (frame) => this.#setFrame(frame),
       finished: () => this.#emitter.emit('playback', { playing: false }),
+    });
+    this.#editing = new StateEditing({
+      store: this.#store,
+      overlay: this.#overlay,
+      emitter: this.#emitter,
+      frame: () => this.displayFrame,
+      autoKey: () => this.#prefs.autoKey,
+      stopPlayback: () => this.stop(),
+      run: (build) => this.#run(build),
+      report: (error) => this.#report(error),
     });
   }
 
@@ -197,118 +203,32 @@ export class Editor {
     if (this.#selection.select(ids, mode, (id) => this.#store.has(id))) this.#emitSelection();
   }
 
-  // ------------------------------------------------------------ editing node state
+  // ------------------------------------------------------------ editing node state (editing.ts)
 
   editState(id: string, state: Partial<NodeState>, label?: string): void {
-    this.stop();
-    const node = this.#checkedState(id, state);
-    if (node === undefined) return;
-    const channels = stateChannels(state).join(',');
-    const mergeKey = `state:${id}:${channels}:${this.displayFrame}`;
-    this.#applyState(node, state, label ?? stateLabel(node, state), mergeKey);
+    this.#editing.editState(id, state, label);
   }
 
   beginDrag(id: string, label: string): void {
-    this.stop();
-    this.cancelDrag();
-    const node = this.#store.node(id);
-    if (node === undefined) {
-      this.#notice('warning', `There is no node '${id}'`);
-      return;
-    }
-    this.#overlay.beginDrag(id, label);
+    this.#editing.beginDrag(id, label);
   }
 
   previewDrag(state: Partial<NodeState>): void {
-    const drag = this.#overlay.drag;
-    if (drag === null) return;
-    if (this.#checkedState(drag.id, state) === undefined) return;
-    this.#overlay.previewDrag(state);
-    this.#emitter.emit('pose', { ids: [drag.id] });
+    this.#editing.previewDrag(state);
   }
 
   commitDrag(): void {
-    const drag = this.#overlay.endDrag();
-    if (drag === null) return;
-    const node = this.#store.node(drag.id);
-    if (node === undefined || stateChannels(drag.state).length === 0) return;
-    // No merge key: every drag is its own undo step.
-    this.#applyState(node, drag.state, drag.label || stateLabel(node, drag.state), undefined);
+    this.#editing.commitDrag();
   }
 
   cancelDrag(): void {
-    const drag = this.#overlay.endDrag();
-    if (drag !== null && stateChannels(drag.state).length > 0) {
-      this.#emitter.emit('pose', { ids: [drag.id] });
-    }
-  }
-
-  /** The node, if it exists and `state` is a valid edit of it; otherwise a notice and undefined. */
-  #checkedState(id: string, state: Partial<NodeState>): SceneNode | undefined {
-    const node = this.#store.node(id);
-    if (node === undefined) {
-      this.#notice('warning', `There is no node '${id}'`);
-      return undefined;
-    }
-    try {
-      checkState(node, state ?? {});
-    } catch (error) {
-      this.#report(error);
-      return undefined;
-    }
-    return node;
-  }
-
-  /**
-   * The editing rules of the original modeler. On a keyframe: the node's key
-   * there takes the edited channels (with its pending ones). Off a keyframe:
-   * with auto-key, the node is keyed there with its whole displayed state;
-   * otherwise the edit stays pending until Keyframe It or a frame change.
-   */
-  #applyState(
-    node: SceneNode,
-    state: Partial<NodeState>,
-    label: string,
-    mergeKey: string | undefined,
-  ): void {
-    const frame = this.displayFrame;
-    const id = node.id;
-    if (!this.isKeyframe() && !this.#prefs.autoKey) {
-      this.#overlay.addPending(id, state);
-      this.#emitter.emit('pending', { ids: this.pendingIds });
-      this.#emitter.emit('pose', { ids: [id] });
-      return;
-    }
-    const keyed = this.isKeyframe()
-      ? { ...this.#overlay.pendingOf(id), ...state }
-      : { ...this.#displayedState(node), ...state };
-    const done = this.#run((tx) => {
-      keyNodeState(tx, node, frame, keyed);
-      return { label, mergeKey };
-    });
-    if (done !== null && this.#overlay.takePending(id) !== undefined) {
-      this.#emitter.emit('pending', { ids: this.pendingIds });
-    }
-  }
-
-  /** Evaluated state at the current frame with the pending edit and drag preview on top. */
-  #displayedState(node: SceneNode): NodeState {
-    return {
-      ...stateAt(node, this.#frame, this.scene.interpolation),
-      ...this.#overlay.overlayOf(node.id),
-    };
+    this.#editing.cancelDrag();
   }
 
   // ------------------------------------------------------------ keyframe commands
 
   keyframeIt(): void {
-    this.stop();
-    this.cancelDrag();
-    const frame = this.displayFrame;
-    const done = this.#run((tx) => keyEveryNode(tx, frame, (node) => this.#displayedState(node)));
-    if (done !== null && this.#overlay.clearPending().length > 0) {
-      this.#emitter.emit('pending', { ids: this.pendingIds });
-    }
+    this.#editing.keyframeIt();
   }
 
   removeKeyframe(frame: number): void {
@@ -425,17 +345,8 @@ export class Editor {
   }
 
   openFile(name: string, text: string): void {
-    let loaded: ReturnType<typeof loadSceneFile>;
-    try {
-      loaded = loadSceneFile(name, text);
-    } catch (error) {
-      if (error instanceof SceneFormatError) throw error;
-      // A reader bug must not escape as something the UI does not expect.
-      throw new SceneFormatError(
-        [{ path: '', message: `could not read the file: ${(error as Error)?.message ?? error}` }],
-        { cause: error },
-      );
-    }
+    // Throws SceneFormatError before anything changes.
+    const loaded = loadSceneFile(name, text);
     this.#replaceDocument(loaded.scene, `Open ${name}`);
     this.#sourceName = name;
     const summary = warningSummary(name, loaded.warnings);
@@ -513,21 +424,11 @@ export class Editor {
   }
 
   setPrefs(patch: Partial<EditorPrefs>): void {
-    const next = { ...this.#prefs };
-    const check = <K extends keyof EditorPrefs>(key: K, ok: (v: EditorPrefs[K]) => boolean) => {
-      const value = patch[key];
-      if (value === undefined) return;
-      if (ok(value as EditorPrefs[K])) next[key] = value as EditorPrefs[K];
-      else this.#notice('warning', `Invalid preference ${key}: ${JSON.stringify(value)}`);
-    };
-    check('autoKey', (v) => typeof v === 'boolean');
-    check('loop', (v) => typeof v === 'boolean');
-    check('gizmoMode', (v) => v === 'translate' || v === 'rotate' || v === 'scale');
-    check('gizmoSpace', (v) => v === 'local' || v === 'world');
-    const prefs = this.#prefs;
-    if ((Object.keys(next) as (keyof EditorPrefs)[]).every((k) => next[k] === prefs[k])) return;
-    this.#prefs = Object.freeze(next);
-    this.#emitter.emit('prefs', { prefs: this.#prefs });
+    const { prefs, changed, invalid } = patchPrefs(this.#prefs, patch ?? {});
+    for (const message of invalid) this.#notice('warning', message);
+    if (!changed) return;
+    this.#prefs = prefs;
+    this.#emitter.emit('prefs', { prefs });
   }
 
   dispose(): void {

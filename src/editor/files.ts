@@ -1,7 +1,7 @@
 // Reading and naming scene files: which reader a file goes to, the name a
 // save gets, and how loader warnings become one message for the user.
 
-import { importLegacyScene, parseScene, type Scene } from '../scene/index.ts';
+import { importLegacyScene, parseScene, type Scene, SceneFormatError } from '../scene/index.ts';
 
 /** How many loader warnings a notice quotes before "…and N more". */
 const QUOTED_WARNINGS = 3;
@@ -21,7 +21,8 @@ export function baseName(name: string): string {
 /**
  * JSON (by extension `.json`, or text starting with `{`) goes to parseScene;
  * anything else (`.txt`, `.yaml`, `.yml`, …) to the legacy CS 4621 importer,
- * named after the file. Throws the loader's SceneFormatError as is.
+ * named after the file. Throws the loader's SceneFormatError as is (and
+ * wraps anything else a reader might throw, so callers see one error type).
  */
 export function loadSceneFile(name: string, text: string): LoadedFile {
   const warnings: string[] = [];
@@ -29,10 +30,18 @@ export function loadSceneFile(name: string, text: string): LoadedFile {
     warnings.push(message);
   };
   const isJson = /\.json$/i.test(name) || text.trimStart().startsWith('{');
-  const scene = isJson
-    ? parseScene(text, { onWarning })
-    : importLegacyScene(text, { onWarning, name: baseName(name) });
-  return { scene, warnings };
+  try {
+    const scene = isJson
+      ? parseScene(text, { onWarning })
+      : importLegacyScene(text, { onWarning, name: baseName(name) });
+    return { scene, warnings };
+  } catch (error) {
+    if (error instanceof SceneFormatError) throw error;
+    const message = error instanceof Error ? error.message : String(error);
+    throw new SceneFormatError([{ path: '', message: `could not read the file: ${message}` }], {
+      cause: error,
+    });
+  }
 }
 
 /** One notice for all of a file's warnings, or null when there are none. */
