@@ -11,7 +11,7 @@ import type { Transaction } from './commands/edits.ts';
 import { keyEveryNode, keyNodeState, stateLabel } from './commands/keys.ts';
 import { Refusal, refuse } from './commands/refusal.ts';
 import type { CommandInfo } from './commands/types.ts';
-import { checkState, stateChannels } from './commands/validate.ts';
+import { checkState, pickState, stateChannels } from './commands/validate.ts';
 import type { DocumentStore } from './document.ts';
 import type { Emitter } from './events.ts';
 import type { PoseOverlay } from './pose.ts';
@@ -38,8 +38,9 @@ export class StateEditing {
     this.#host = host;
   }
 
-  editState(id: string, state: Partial<NodeState>, label?: string): void {
+  editState(id: string, edit: Partial<NodeState>, label?: string): void {
     this.#host.stopPlayback();
+    const state = pickState(edit);
     const node = this.#checkedState(id, state);
     if (node === undefined) return;
     // One undo step per run of edits to the same channels of one node at one frame.
@@ -57,7 +58,8 @@ export class StateEditing {
     this.#host.overlay.beginDrag(id, label);
   }
 
-  previewDrag(state: Partial<NodeState>): void {
+  previewDrag(edit: Partial<NodeState>): void {
+    const state = pickState(edit);
     const drag = this.#host.overlay.drag;
     if (drag === null || this.#checkedState(drag.id, state) === undefined) return;
     this.#host.overlay.previewDrag(state);
@@ -96,7 +98,7 @@ export class StateEditing {
     const node = this.#host.store.node(id);
     try {
       if (node === undefined) refuse(`There is no node '${id}'`);
-      checkState(node, state ?? {});
+      checkState(node, state);
     } catch (error) {
       this.#host.report(error);
       return undefined;

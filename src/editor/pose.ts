@@ -14,6 +14,7 @@ import {
   type NodeState,
   POSE_STRIDE,
 } from '../scene/index.ts';
+import { pickState } from './commands/validate.ts';
 import type { DocumentStore } from './document.ts';
 
 export interface Drag {
@@ -44,7 +45,7 @@ export class PoseOverlay {
 
   /** Adds channels to a node's pending edit (later values win). */
   addPending(id: string, state: Partial<NodeState>): void {
-    this.#pending.set(id, { ...this.#pending.get(id), ...copyState(state) });
+    this.#pending.set(id, { ...this.#pending.get(id), ...pickState(state) });
     this.#pendingChanged();
   }
 
@@ -83,7 +84,7 @@ export class PoseOverlay {
 
   previewDrag(state: Partial<NodeState>): void {
     if (this.#drag === null) return;
-    this.#drag.state = { ...this.#drag.state, ...copyState(state) };
+    this.#drag.state = { ...this.#drag.state, ...pickState(state) };
     this.version++;
   }
 
@@ -113,16 +114,6 @@ export class PoseOverlay {
     this.#pendingIds = Object.freeze([...this.#pending.keys()]);
     this.version++;
   }
-}
-
-function copyState(state: Partial<NodeState>): Partial<NodeState> {
-  const out: Partial<NodeState> = {};
-  if (state.translation !== undefined) out.translation = [...state.translation];
-  if (state.rotation !== undefined) out.rotation = [...state.rotation];
-  if (state.scale !== undefined) out.scale = [...state.scale];
-  if (state.color !== undefined) out.color = [...state.color];
-  if (state.intensity !== undefined) out.intensity = state.intensity;
-  return out;
 }
 
 const DEG_TO_RAD = Math.PI / 180;

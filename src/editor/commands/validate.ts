@@ -31,6 +31,16 @@ export function stateChannels(state: Partial<NodeState>): Channel[] {
   return CHANNELS.filter((c) => state[c] !== undefined);
 }
 
+/** A copy of the channels of `state` (vectors copied), dropping anything else a caller passed. */
+export function pickState(state: Partial<NodeState>): Partial<NodeState> {
+  const out: Partial<NodeState> = {};
+  for (const channel of stateChannels(state ?? {})) {
+    const value = state[channel];
+    (out as Record<string, unknown>)[channel] = Array.isArray(value) ? [...value] : value;
+  }
+  return out;
+}
+
 /** A state edit must name at least one of the node's channels, each with finite values. */
 export function checkState(node: SceneNode, state: Partial<NodeState>): void {
   const given = stateChannels(state);

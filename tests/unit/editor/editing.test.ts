@@ -201,6 +201,25 @@ describe('gizmo drags', () => {
   });
 });
 
+describe('state arguments', () => {
+  it('are copied (a caller reusing its arrays does not change the edit) and extra fields are ignored', () => {
+    const { editor } = makeEditor();
+    editor.goToFrame(10);
+    const t: [number, number, number] = [1, 2, 3];
+    editor.editState('box', { translation: t, quaternion: [0, 0, 0, 1] } as never);
+    t[0] = 99;
+    expect(editor.poseOf('box').translation).toEqual([1, 2, 3]);
+    editor.goToFrame(30);
+    editor.beginDrag('box', 'Move Box');
+    editor.previewDrag({ translation: t });
+    t[1] = 99;
+    editor.commitDrag();
+    expect(editor.node('box')!.keys[1]).toEqual({ frame: 30, translation: [99, 2, 3] });
+    editor.editState('wrist', { scale: [2, 2, 2], extra: true } as never); // on a keyframe
+    expect(editor.node('wrist')!.keys[1]).toEqual({ frame: 30, scale: [2, 2, 2] });
+  });
+});
+
 describe('invalid state edits', () => {
   it('give a notice and change nothing', () => {
     const { editor, events } = makeEditor();
