@@ -79,11 +79,12 @@ export class SceneGraph {
     // the scene's lights only, but a black viewport helps nobody.
     this.#fallback = new THREE.Group();
     this.#fallback.name = 'fallback-lights';
-    const hemisphere = new THREE.HemisphereLight(FALLBACK_SKY, FALLBACK_GROUND, 0.9 * Math.PI);
+    const hemisphere = new THREE.HemisphereLight(FALLBACK_SKY, FALLBACK_GROUND, 0.45 * Math.PI);
     this.#fallback.add(hemisphere);
     this.root.add(this.#fallback);
-    const headlight = new THREE.DirectionalLight(0xffffff, 0.9 * Math.PI);
-    headlight.position.set(0.3, 0.5, 0);
+    // From above left of and behind the viewer (camera space), so faces facing the camera still shade apart.
+    const headlight = new THREE.DirectionalLight(0xffffff, 0.8 * Math.PI);
+    headlight.position.set(-1, 1.5, 1);
     headlight.target.position.set(0, 0, -1);
     headlight.name = 'headlight';
     headlight.add(headlight.target);

@@ -43,15 +43,21 @@ export function buildGrid(): THREE.Group {
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
   geometry.setAttribute('color', new THREE.Float32BufferAttribute(colors, 4));
+  // Blended, yet in three's OPAQUE pass (transparent: false + custom blending)
+  // with renderOrder −1: drawn first and without writing depth, so every
+  // model, even a floor plane lying exactly at y = 0, covers it cleanly
+  // instead of z-fighting with it.
   const material = new THREE.LineBasicMaterial({
     vertexColors: true,
-    transparent: true,
+    transparent: false,
+    blending: THREE.CustomBlending,
+    blendSrc: THREE.SrcAlphaFactor,
+    blendDst: THREE.OneMinusSrcAlphaFactor,
     depthWrite: false,
     toneMapped: false,
   });
   const lines = new THREE.LineSegments(geometry, material);
   lines.name = 'grid';
-  // Drawn before the (opaque) models' transparent overlays; never picked.
   lines.renderOrder = -1;
   lines.raycast = () => {};
 

@@ -11,7 +11,7 @@ import { TeapotGeometry } from 'three/addons/geometries/TeapotGeometry.js';
 import type { Primitive } from '../scene/index.ts';
 
 /** Segments for round primitives: smooth under the default camera, cheap for SwiftShader. */
-const RADIAL_SEGMENTS = 40;
+const RADIAL_SEGMENTS = 32;
 const TEAPOT_SEGMENTS = 10;
 
 /**
