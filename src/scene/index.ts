@@ -4,6 +4,13 @@
 // --- model, ids, keyframes, evaluation, compile (scene core) ---
 export { type CompiledScene, compileScene, LIGHT_STRIDE, POSE_STRIDE } from './compile.ts';
 export { evaluateNode, evaluateScene, stateAt } from './evaluate.ts';
+export {
+  parseScene,
+  SceneFormatError,
+  type SceneFormatProblem,
+  type SceneReadOptions,
+  serializeScene,
+} from './format.ts';
 export { newId, newIds, slugify } from './ids.ts';
 export {
   hasKey,
@@ -15,6 +22,7 @@ export {
   removeKeyframe,
   unkeyNode,
 } from './keys.ts';
+export { importLegacyScene, type LegacyImportOptions } from './legacy.ts';
 export {
   completeFrameZeroKey,
   createGroup,
@@ -29,6 +37,16 @@ export {
   ROOT_ID,
   type SceneInit,
 } from './model.ts';
+export {
+  SCENE_FORMAT,
+  SCENE_FORMAT_VERSION,
+  SCENE_LIMITS,
+  type SceneFileInput,
+  SceneFileSchema,
+  SceneNodeSchema,
+  sceneJsonSchema,
+  sceneJsonSchemaText,
+} from './schema.ts';
 export {
   addNode,
   cloneNode,

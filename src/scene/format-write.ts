@@ -1,0 +1,165 @@
+// serializeScene: the scene as pretty JSON in the current format version.
+//
+// A dedicated writer rather than JSON.stringify(…, null, 2) because:
+// - number arrays stay on one line (`"rotation": [0, 90, 0]`): a key reads as
+//   five lines instead of fourteen, and files diff well;
+// - -0 is written as -0 (JSON.stringify writes 0), so parseScene(serializeScene(s))
+//   deep-equals s even under Object.is;
+// - fields come out in a fixed order and only the format's fields are
+//   written, whatever else an in-memory node carries;
+// - a non-finite number or a cyclic tree is an error naming the path, not a
+//   silent `null` or a stack overflow.
+// It is written for speed (plain string appends, no per-value path tracking):
+// the path of a bad number is found by a second walk only when one is met.
+
+import { formatPath, type PathSegment, SceneFormatError } from './format-errors.ts';
+import { SCENE_FORMAT, SCENE_FORMAT_VERSION, SCENE_LIMITS } from './schema.ts';
+import type { Key, Scene, SceneNode } from './types.ts';
+
+const WRITE_SUMMARY = 'Cannot save the scene';
+
+/** Thrown inside the writer; turned into a SceneFormatError with a path by serializeScene. */
+class BadNumber extends Error {}
+
+function num(n: number): string {
+  if (!Number.isFinite(n)) throw new BadNumber();
+  return Object.is(n, -0) ? '-0' : String(n);
+}
+
+function text(value: unknown): string {
+  return JSON.stringify(String(value));
+}
+
+/** Any JSON-shaped value (primitive, material, light params), objects multi-line. */
+function value(v: unknown, indent: string, fields?: readonly string[]): string {
+  if (typeof v === 'number') return num(v);
+  if (typeof v === 'string') return JSON.stringify(v);
+  if (typeof v === 'boolean') return String(v);
+  if (v === null || typeof v !== 'object') return 'null';
+  const inner = `${indent}  `;
+  if (Array.isArray(v)) {
+    if (v.length === 0) return '[]';
+    if (v.length <= 4 && v.every((x) => typeof x === 'number')) return `[${v.map(num).join(', ')}]`;
+    return `[\n${v.map((x) => inner + value(x, inner)).join(',\n')}\n${indent}]`;
+  }
+  const obj = v as Record<string, unknown>;
+  const names = (fields ?? Object.keys(obj)).filter(
+    (name) => obj[name] !== undefined && typeof obj[name] !== 'function',
+  );
+  if (names.length === 0) return '{}';
+  const body = names.map((name) => `${inner}${JSON.stringify(name)}: ${value(obj[name], inner)}`);
+  return `{\n${body.join(',\n')}\n${indent}}`;
+}
+
+const CHANNEL_FIELDS = ['translation', 'rotation', 'scale', 'color', 'intensity'] as const;
+
+/** A number array on one line; the hot path (every key channel). */
+function vector(v: readonly number[]): string {
+  let out = '[';
+  for (let i = 0; i < v.length; i++) {
+    if (i > 0) out += ', ';
+    out += num(v[i]);
+  }
+  return `${out}]`;
+}
+
+function key(k: Key, indent: string): string {
+  const inner = `${indent}  `;
+  let out = `{\n${inner}"frame": ${num(k.frame)}`;
+  for (const channel of CHANNEL_FIELDS) {
+    const v = k[channel];
+    if (v === undefined) continue;
+    out += `,\n${inner}"${channel}": ${typeof v === 'number' ? num(v) : vector(v)}`;
+  }
+  return `${out}\n${indent}}`;
+}
+
+const MATERIAL_FIELDS = ['color', 'ambient', 'specular', 'shininess', 'opacity'];
+const LIGHT_FIELDS = ['kind', 'distance', 'angleDeg', 'penumbra', 'ambient'];
+
+function node(n: SceneNode, indent: string, depth: number): string {
+  if (depth > SCENE_LIMITS.maxDepth) throw new TooDeep();
+  const inner = `${indent}  `;
+  const item = `${inner}  `;
+  let out = `{\n${inner}"id": ${text(n.id)},\n${inner}"name": ${text(n.name)},\n${inner}"type": ${text(n.type)}`;
+  if (n.type === 'mesh') {
+    const { kind, ...sizes } = n.primitive as unknown as Record<string, unknown>;
+    out += `,\n${inner}"primitive": ${value({ kind, ...sizes }, inner)}`;
+    out += `,\n${inner}"material": ${value(n.material, inner, MATERIAL_FIELDS)}`;
+  } else if (n.type === 'light') {
+    out += `,\n${inner}"light": ${value(n.light, inner, LIGHT_FIELDS)}`;
+  }
+  out += `,\n${inner}"keys": `;
+  if (n.keys.length === 0) out += '[]';
+  else {
+    out += '[\n';
+    for (let i = 0; i < n.keys.length; i++) {
+      if (i > 0) out += ',\n';
+      out += item + key(n.keys[i], item);
+    }
+    out += `\n${inner}]`;
+  }
+  out += `,\n${inner}"children": `;
+  if (n.children.length === 0) out += '[]';
+  else {
+    out += '[\n';
+    for (let i = 0; i < n.children.length; i++) {
+      if (i > 0) out += ',\n';
+      out += item + node(n.children[i], item, depth + 1);
+    }
+    out += `\n${inner}]`;
+  }
+  return `${out}\n${indent}}`;
+}
+
+class TooDeep extends Error {}
+
+/** Path of the first non-finite number in `v` (only called after the writer met one). */
+function findBadNumber(v: unknown, path: PathSegment[], depth = 0): string | undefined {
+  if (typeof v === 'number') return Number.isFinite(v) ? undefined : formatPath(path);
+  if (typeof v !== 'object' || v === null || depth > 4 * SCENE_LIMITS.maxDepth) return undefined;
+  for (const [k, x] of Object.entries(v)) {
+    const found = findBadNumber(x, [...path, Array.isArray(v) ? Number(k) : k], depth + 1);
+    if (found !== undefined) return found;
+  }
+  return undefined;
+}
+
+/**
+ * The scene as pretty JSON text (2-space indent, number arrays on one line,
+ * trailing newline) in the current format version. parseScene(serializeScene(s))
+ * deep-equals s for any valid s. Throws SceneFormatError for a non-finite
+ * number or a tree deeper than the format allows (e.g. a node inside itself).
+ */
+export function serializeScene(scene: Scene): string {
+  try {
+    return (
+      `{\n  "format": ${text(SCENE_FORMAT)},\n  "version": ${SCENE_FORMAT_VERSION},` +
+      `\n  "name": ${text(scene.name)},\n  "fps": ${num(scene.fps)},` +
+      `\n  "endFrame": ${num(scene.endFrame)},\n  "interpolation": ${text(scene.interpolation)},` +
+      `\n  "root": ${node(scene.root, '  ', 1)}\n}\n`
+    );
+  } catch (error) {
+    if (error instanceof BadNumber) {
+      const path = findBadNumber(scene, []) ?? '';
+      throw new SceneFormatError([{ path, message: 'not a finite number' }], {
+        summary: WRITE_SUMMARY,
+      });
+    }
+    if (error instanceof TooDeep) {
+      throw new SceneFormatError(
+        [
+          {
+            path: 'root',
+            message: `nodes nested more than ${SCENE_LIMITS.maxDepth} levels deep (is a node its own descendant?)`,
+          },
+        ],
+        { summary: WRITE_SUMMARY },
+      );
+    }
+    throw new SceneFormatError(
+      [{ path: '', message: error instanceof Error ? error.message : String(error) }],
+      { summary: WRITE_SUMMARY, cause: error },
+    );
+  }
+}

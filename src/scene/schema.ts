@@ -1,0 +1,264 @@
+// The zod definition of the JSON scene file (format "keyframe-editor-scene").
+//
+// This is the single source of truth for the file's structure: parseScene
+// (format.ts) validates with it, and scripts/gen-schema.ts turns it into
+// scenes/scene.schema.json with z.toJSONSchema. Rules a JSON Schema cannot say
+// (unique ids, sorted keys, the frame-0 key carrying every channel) are
+// checked or repaired in format.ts after this schema has passed, and are
+// described in scenes/README.md.
+//
+// Documentation lives in a private registry rather than zod's global one so
+// that re-evaluating this module (Vite HMR, two copies of the bundle) cannot
+// collide on a registered id.
+
+import { z } from 'zod';
+
+/** Value of the file's `format` field. */
+export const SCENE_FORMAT = 'keyframe-editor-scene';
+/** The newest format version this code reads and the one it writes. */
+export const SCENE_FORMAT_VERSION = 1;
+
+/** Hard limits of the loaders; everything beyond them is rejected with a SceneFormatError. */
+export const SCENE_LIMITS = {
+  /** Longest accepted text in characters (UTF-16 code units; = bytes for ASCII): 48 MB. Room for a 100 000-key scene pretty-printed with full-precision numbers. */
+  maxTextLength: 48_000_000,
+  /** Deepest node nesting; the root is level 1. */
+  maxDepth: 64,
+  /** Most nodes in one scene. */
+  maxNodes: 100_000,
+  /** Largest frame number (and endFrame). At 30 fps that is over nine hours. */
+  maxFrame: 1_000_000,
+  minFps: 1,
+  maxFps: 240,
+  maxNameLength: 1000,
+  maxIdLength: 256,
+} as const;
+
+/** Registry the JSON Schema generator reads `id` / `description` from. */
+export const sceneSchemaRegistry = z.registry<{ id?: string; description?: string }>();
+
+function doc<T extends z.ZodType>(schema: T, description: string, id?: string): T {
+  sceneSchemaRegistry.add(schema, id === undefined ? { description } : { id, description });
+  return schema;
+}
+
+// Messages of vector-valued fields. format.ts reports a bad element at the
+// field's own path (`…rotation`, not `…rotation[1]`), recognising these by
+// their shared prefix.
+export const VECTOR_MESSAGE_PREFIX = 'expected 3 ';
+const VEC3_MESSAGE = 'expected 3 finite numbers';
+const UNIT_COLOR_MESSAGE = 'expected 3 numbers in [0, 1]';
+const LIGHT_COLOR_MESSAGE = 'expected 3 finite numbers >= 0';
+
+function triple<T extends z.ZodType>(element: T, message: string) {
+  return z.tuple([element, element, element], { error: message });
+}
+
+const finite = (message: string) => z.number({ error: message });
+
+export const Vec3Schema = doc(triple(finite(VEC3_MESSAGE), VEC3_MESSAGE), 'x, y, z');
+/** Material colours: linear RGB in [0, 1]. */
+export const UnitColorSchema = doc(
+  triple(
+    finite(UNIT_COLOR_MESSAGE)
+      .min(0, { error: UNIT_COLOR_MESSAGE })
+      .max(1, { error: UNIT_COLOR_MESSAGE }),
+    UNIT_COLOR_MESSAGE,
+  ),
+  'Linear RGB, each component in [0, 1].',
+);
+/** Light colours: linear RGB >= 0 (values above 1 brighten). */
+export const LightColorSchema = doc(
+  triple(finite(LIGHT_COLOR_MESSAGE).min(0, { error: LIGHT_COLOR_MESSAGE }), LIGHT_COLOR_MESSAGE),
+  'Linear RGB, each component >= 0 (above 1 is allowed for lights).',
+);
+
+export const FrameSchema = doc(
+  z.number().int().min(0).max(SCENE_LIMITS.maxFrame),
+  `Frame number: an integer in [0, ${SCENE_LIMITS.maxFrame}].`,
+);
+
+export const KeySchema = doc(
+  z.object({
+    frame: FrameSchema,
+    translation: doc(Vec3Schema.optional(), 'Position in the parent frame, scene units.'),
+    rotation: doc(
+      Vec3Schema.optional(),
+      'Euler angles in DEGREES: a about X, then b about Y, then c about Z (R = Rz·Ry·Rx).',
+    ),
+    scale: doc(Vec3Schema.optional(), 'Scale factors along the local X, Y, Z axes.'),
+    color: doc(LightColorSchema.optional(), 'Lights only: emitted colour.'),
+    intensity: doc(z.number().min(0).optional(), 'Lights only: brightness multiplier, >= 0.'),
+  }),
+  'A key: the node channels set at one frame. Any subset of channels; the frame-0 key carries all of them.',
+  'Key',
+);
+
+const size = () => z.number().positive();
+
+export const PrimitiveSchema = doc(
+  z.discriminatedUnion('kind', [
+    z.object({ kind: z.literal('box'), width: size(), height: size(), depth: size() }),
+    z.object({ kind: z.literal('sphere'), radius: size() }),
+    doc(
+      z.object({
+        kind: z.literal('cylinder'),
+        radiusTop: z.number().min(0),
+        radiusBottom: z.number().min(0),
+        height: size(),
+      }),
+      'Axis Y, centred on the origin.',
+    ),
+    doc(
+      z.object({ kind: z.literal('cone'), radius: size(), height: size() }),
+      'Axis Y, apex up, centred on the origin.',
+    ),
+    doc(
+      z.object({ kind: z.literal('torus'), radius: size(), tube: size() }),
+      'Ring in the XY plane (axis Z); radius is the major radius, tube the minor.',
+    ),
+    doc(
+      z.object({ kind: z.literal('plane'), width: size(), height: size() }),
+      'In the XZ plane, facing +Y.',
+    ),
+    doc(
+      z.object({ kind: z.literal('teapot'), size: size() }),
+      'The classic teapot, up +Y, spout toward +X; size is its half-width in X.',
+    ),
+    doc(
+      z.object({
+        kind: z.literal('placeholder'),
+        sourceType: z.string().min(1).max(SCENE_LIMITS.maxIdLength),
+      }),
+      'A mesh type that cannot be built (e.g. the old modeler’s Spline); drawn as a wire box.',
+    ),
+  ]),
+  'Mesh shape and its sizes in scene units (all > 0).',
+  'Primitive',
+);
+
+export const MaterialSchema = doc(
+  z.object({
+    color: doc(UnitColorSchema, 'Diffuse colour.'),
+    ambient: UnitColorSchema,
+    specular: UnitColorSchema,
+    shininess: doc(z.number().min(0).max(10_000), 'Phong exponent.'),
+    opacity: z.number().min(0).max(1),
+  }),
+  'Phong material; not animated.',
+  'Material',
+);
+
+export const LightParamsSchema = doc(
+  z.object({
+    kind: z.enum(['point', 'directional', 'spot', 'ambient']),
+    distance: doc(
+      z.number().min(0).optional(),
+      'Point and spot: range in scene units, 0 = infinite.',
+    ),
+    angleDeg: doc(z.number().positive().max(90).optional(), 'Spot: cone half-angle in degrees.'),
+    penumbra: doc(z.number().min(0).max(1).optional(), 'Spot: soft edge, 0..1.'),
+    ambient: doc(
+      LightColorSchema.optional(),
+      'Scene-wide ambient term carried by the light (from the old modeler); not animated.',
+    ),
+  }),
+  'Static light parameters. Colour and intensity are animated and live in the keys.',
+  'LightParams',
+);
+
+const IdSchema = doc(
+  z.string().min(1).max(SCENE_LIMITS.maxIdLength),
+  'Stable identifier, unique within the scene.',
+);
+const NameSchema = doc(
+  z.string().max(SCENE_LIMITS.maxNameLength),
+  'Display name; need not be unique.',
+);
+const KeysSchema = doc(
+  z.array(KeySchema).default([]),
+  'Keys sorted by frame, strictly increasing; the first is at frame 0 and carries every channel of the node.',
+);
+
+// Each node variant spells out its `children` getter: a getter is how zod 4
+// expresses recursion, and spreading a shared object would call it too early.
+const GroupNodeSchema = z.object({
+  type: z.literal('group'),
+  id: IdSchema,
+  name: NameSchema,
+  keys: KeysSchema,
+  get children() {
+    return z.array(SceneNodeSchema).default([]);
+  },
+});
+
+const MeshNodeSchema = z.object({
+  type: z.literal('mesh'),
+  id: IdSchema,
+  name: NameSchema,
+  keys: KeysSchema,
+  primitive: PrimitiveSchema,
+  material: MaterialSchema,
+  get children() {
+    return z.array(SceneNodeSchema).default([]);
+  },
+});
+
+const LightNodeSchema = z.object({
+  type: z.literal('light'),
+  id: IdSchema,
+  name: NameSchema,
+  keys: KeysSchema,
+  light: LightParamsSchema,
+  get children() {
+    return z.array(SceneNodeSchema).default([]);
+  },
+});
+
+export const SceneNodeSchema = doc(
+  z.discriminatedUnion('type', [GroupNodeSchema, MeshNodeSchema, LightNodeSchema]),
+  'A node: a group, a mesh or a light, with its keys and its children in order. Local matrix T·Rz·Ry·Rx·S.',
+  'SceneNode',
+);
+
+/** The whole file. */
+export const SceneFileSchema = doc(
+  z.object({
+    $schema: z.string().optional(),
+    format: z.literal(SCENE_FORMAT),
+    version: doc(
+      z.literal(SCENE_FORMAT_VERSION),
+      'Format version. A reader rejects versions newer than it knows.',
+    ),
+    name: NameSchema,
+    fps: doc(
+      z.number().min(SCENE_LIMITS.minFps).max(SCENE_LIMITS.maxFps),
+      'Frames per second (may be fractional, e.g. 29.97).',
+    ),
+    endFrame: doc(FrameSchema, 'Last frame of the timeline, inclusive.'),
+    interpolation: doc(
+      z.enum(['linear', 'catmull-rom']),
+      'How keys are interpolated between frames.',
+    ),
+    root: SceneNodeSchema,
+  }),
+  'A keyframe-editor scene. Lengths in scene units, angles in degrees, colours linear RGB, frames integers.',
+);
+
+export type SceneFileInput = z.input<typeof SceneFileSchema>;
+
+/** The JSON Schema of the scene file, generated from SceneFileSchema (what scenes/scene.schema.json holds). */
+export function sceneJsonSchema(): Record<string, unknown> {
+  const generated = z.toJSONSchema(SceneFileSchema, {
+    io: 'input',
+    target: 'draft-2020-12',
+    metadata: sceneSchemaRegistry,
+  }) as Record<string, unknown>;
+  const { $schema, ...rest } = generated;
+  return { $schema, title: 'Keyframe-editor scene', ...rest };
+}
+
+/** sceneJsonSchema() as the exact text of scenes/scene.schema.json (2-space JSON, trailing newline). */
+export function sceneJsonSchemaText(): string {
+  return `${JSON.stringify(sceneJsonSchema(), null, 2)}\n`;
+}
