@@ -1,38 +1,115 @@
-// Placeholder entry until the editor lands: a lit three.js scene in a viewport.
-import * as THREE from 'three';
+// Entry point: builds the editor core, the viewport and the shell's widgets,
+// and wires them together. Wiring only — behaviour lives in the modules.
 
-const app = document.getElementById('app')!;
-document.body.style.margin = '0';
-document.body.style.background = '#16181d';
-const renderer = new THREE.WebGLRenderer({ antialias: true });
-renderer.setPixelRatio(window.devicePixelRatio);
-renderer.setSize(window.innerWidth, window.innerHeight);
-app.appendChild(renderer.domElement);
+import { Editor } from './editor/index.ts';
+import {
+  addNode,
+  createLight,
+  createMesh,
+  createScene,
+  parseScene,
+  ROOT_ID,
+  type Scene,
+} from './scene/index.ts';
+import {
+  Alerts,
+  AnimationPanel,
+  AppCommands,
+  AppLayout,
+  appMenus,
+  bindDocumentTitle,
+  Inspector,
+  installShortcuts,
+  loadStoredPrefs,
+  MenuBar,
+  Outliner,
+  SceneFiles,
+  SceneTitle,
+  sampleScenes,
+  savePrefsOnChange,
+  type ViewControls,
+  ViewportToolbar,
+} from './ui/index.ts';
+import { type CameraView, Viewport } from './view/index.ts';
 
-const scene = new THREE.Scene();
-scene.background = new THREE.Color('#1b1e26');
-const camera = new THREE.PerspectiveCamera(45, window.innerWidth / window.innerHeight, 0.1, 100);
-camera.position.set(4, 3, 6);
-camera.lookAt(0, 0.5, 0);
-scene.add(new THREE.HemisphereLight('#dfe8ff', '#30343c', 0.8));
-const sun = new THREE.DirectionalLight('#ffffff', 2);
-sun.position.set(3, 5, 2);
-scene.add(sun);
-scene.add(new THREE.GridHelper(10, 10, '#555b66', '#333842'));
-const box = new THREE.Mesh(
-  new THREE.BoxGeometry(1, 1, 1),
-  new THREE.MeshPhongMaterial({ color: '#e07a3f' }),
-);
-box.position.y = 0.5;
-scene.add(box);
+/** The sample open at start-up (scenes/robot-arm.json). */
+const STARTUP_SAMPLE = 'robot-arm';
 
-function render(): void {
-  renderer.render(scene, camera);
+/** Used only when the start-up sample is missing or unreadable: a box, a sphere and a light. */
+function fallbackScene(): Scene {
+  const scene = createScene({ name: 'Untitled' });
+  const box = createMesh(scene, 'box');
+  addNode(scene, ROOT_ID, box);
+  const sphere = createMesh(scene, 'sphere');
+  sphere.keys[0].translation = [1.5, 0, 0];
+  addNode(scene, ROOT_ID, sphere);
+  const light = createLight(scene, 'point');
+  light.keys[0].translation = [2, 3, 2];
+  addNode(scene, ROOT_ID, light);
+  return scene;
 }
-window.addEventListener('resize', () => {
-  camera.aspect = window.innerWidth / window.innerHeight;
-  camera.updateProjectionMatrix();
-  renderer.setSize(window.innerWidth, window.innerHeight);
-  render();
+
+async function startupScene(alerts: Alerts): Promise<{ scene: Scene; fileName?: string }> {
+  const sample = sampleScenes().find((s) => s.id === STARTUP_SAMPLE);
+  if (sample === undefined) return { scene: fallbackScene() };
+  try {
+    return { scene: parseScene(await sample.load()), fileName: sample.fileName };
+  } catch (error) {
+    alerts.error(`Could not open “${sample.fileName}”`, (error as Error).message);
+    return { scene: fallbackScene() };
+  }
+}
+
+const CAMERA_VIEWS: readonly { view: CameraView; label: string; hint?: string }[] = [
+  { view: 'perspective', label: 'Perspective', hint: 'Numpad 0' },
+  { view: 'front', label: 'Front', hint: 'Numpad 1' },
+  { view: 'right', label: 'Right', hint: 'Numpad 3' },
+  { view: 'top', label: 'Top', hint: 'Numpad 7' },
+  { view: 'back', label: 'Back' },
+  { view: 'left', label: 'Left' },
+  { view: 'bottom', label: 'Bottom' },
+];
+
+const layout = new AppLayout();
+document.getElementById('app')!.append(layout.dom);
+const alerts = new Alerts();
+layout.overlays.append(alerts.dom);
+
+const { scene, fileName } = await startupScene(alerts);
+const editor = new Editor({ scene, fileName, prefs: loadStoredPrefs() });
+savePrefsOnChange(editor);
+alerts.bind(editor);
+
+const viewport = new Viewport(editor, layout.viewport);
+layout.viewport.append(new ViewportToolbar(editor).dom);
+const outliner = new Outliner(editor);
+layout.fill(layout.outliner, outliner.dom);
+layout.fill(layout.inspector, new Inspector(editor).dom);
+layout.fill(layout.animation, new AnimationPanel(editor).dom);
+
+// The viewport frames the scene by itself after New / Open.
+const files = new SceneFiles(editor, alerts);
+layout.overlays.append(files.dom);
+const view: ViewControls = {
+  frameAll: () => viewport.frameAll(),
+  frameSelection: () => viewport.frameSelection(),
+  cameraViews: CAMERA_VIEWS.map((v) => ({ ...v, run: () => viewport.setCameraView(v.view) })),
+  grid: {
+    get visible() {
+      return viewport.gridVisible;
+    },
+    setVisible: (visible) => void viewport.toggleGrid(visible),
+  },
+};
+const app = new AppCommands(editor, files, outliner, view);
+layout.menubar.append(new MenuBar(appMenus(app)).dom);
+layout.title.append(new SceneTitle(editor).dom);
+bindDocumentTitle(editor);
+installShortcuts(app, { deleteScopes: [outliner.tree, layout.viewport] });
+
+// Leaving with unsaved changes: the browser asks first.
+window.addEventListener('beforeunload', (event) => {
+  if (!editor.dirty) return;
+  event.preventDefault();
+  event.returnValue = '';
 });
-render();

@@ -3,6 +3,7 @@
 import './theme.css';
 
 export { Alerts } from './alerts.ts';
+export { AnimationPanel } from './animation-panel.ts';
 export { AppCommands, type ViewControls } from './commands.ts';
 export { confirmDialog, promptDialog } from './dialog.ts';
 export {
@@ -12,6 +13,7 @@ export {
   sampleLabel,
   sampleScenes,
 } from './files.ts';
+export { Inspector } from './inspector.ts';
 export { AppLayout } from './layout.ts';
 export { MenuBar, type MenuEntry, type MenuSpec } from './menubar.ts';
 export { appMenus } from './menus.ts';

@@ -158,11 +158,19 @@ export function appMenus(app: AppCommands): MenuSpec[] {
             run: () => view.frameSelection(),
           },
         ];
-        if (view.cameraViews && view.cameraViews.length > 0) {
-          entries.push(SEPARATOR);
-          for (const v of view.cameraViews) {
-            entries.push({ kind: 'item', label: v.label, hint: v.hint, run: () => v.run() });
-          }
+        const cameraViews = view.cameraViews;
+        if (cameraViews && cameraViews.length > 0) {
+          entries.push(SEPARATOR, {
+            kind: 'submenu',
+            label: 'Camera view',
+            items: () =>
+              cameraViews.map((v) => ({
+                kind: 'item' as const,
+                label: v.label,
+                hint: v.hint,
+                run: () => v.run(),
+              })),
+          });
         }
         const grid = view.grid;
         if (grid) {
