@@ -30,12 +30,14 @@ const SQRT3_2 = Math.sqrt(3) / 2;
 /**
  * Below this ratio m / p (or p / m) the pair (w − y, x + z) (or (w + y, x − z))
  * is rounding noise: its direction, and so α + γ (α − γ), carries no
- * information (uncertain by more than 0.01 rad), while dropping it moves the
- * rotation by less than 1e-14. Only then is the pose treated as the pole
- * b = ±90° with c = 0. Quaternions built at the pole in floating point (e.g. by
- * three.js) have m ≈ 1e-16; 2^-47 ≈ 7e-15 leaves a wide margin above that.
+ * information, while dropping it moves the rotation by less than ~5e-15. Only
+ * then is the pose treated as the pole b = ±90° with c = 0; any larger m, however
+ * small, is a well-defined pose and goes through the general formulas.
+ * Quaternions built at the pole in floating point (three.js `setFromEuler`,
+ * products, slerps of pole poses) have m / p below ~4e-16; 2^-49 ≈ 1.8e-15 is
+ * a few times above that.
  */
-const POLE_RATIO = 2 ** -47;
+const POLE_RATIO = 2 ** -49;
 
 /**
  * Reduces an angle in degrees exactly (no rounding) to (−360, 360]. The
@@ -159,7 +161,7 @@ export function eulerToQuat(
  * same angles. At gimbal lock (b = ±90°, where only a ∓ c is defined) the
  * result is a = 2·atan2(x, w), c = 0; near it the general formulas are kept
  * until the free pair is pure rounding noise (see POLE_RATIO), so
- * `eulerToQuat(quatToEuler(q))` is q's rotation to ~1e-14 everywhere. Throws
+ * `eulerToQuat(quatToEuler(q))` is q's rotation to ~1e-15 everywhere. Throws
  * RangeError for a zero or non-finite quaternion. Writes into `out` when given.
  */
 export function quatToEuler(q: ArrayLike<number>): Float64Array;

@@ -1,5 +1,7 @@
 // A keyframe track: flat typed arrays with a stride, validated once on load.
 
+import { SLERP_PREPARED_LENGTH } from './slerp.ts';
+
 /**
  * K keys of `stride` numbers each. `times` are frame numbers (fractional
  * allowed), strictly increasing; key i's value is
@@ -7,20 +9,38 @@
  * stride`). For 'slerp' sampling the stride is 4 (or a multiple of 4) and each
  * group of 4 is a quaternion x, y, z, w.
  *
- * `cursor` is a cache, not data: the index of the interval `sampleTrack` used
- * last, so that playback finds the next interval in O(1). `createTrack` sets it
- * to 0 (so every track has the same object shape); a hand-built track may omit
- * it, and then gets it on the first sample. Any value is safe: an out-of-range
- * or stale cursor only costs a binary search. Hence track objects must stay
- * writable (not frozen); share the arrays, not the object, across threads of
- * playback that jump around independently if you want each to stay O(1).
+ * The two optional fields are caches that `sampleTrack` maintains, not data
+ * (`createTrack` sets both up front, so all tracks share one object shape; a
+ * hand-built track may omit them and gets them on its first sample):
+ * - `cursor`: index of the key interval sampled last, tried first next time,
+ *   which makes playback O(1) per sample. Any value is safe; a stale or
+ *   out-of-range cursor only costs a binary search.
+ * - `slerpCache`: for 'slerp', per quaternion group the last key pair's
+ *   values together with its angle and scale factors (`SLERP_CACHE_STRIDE`
+ *   numbers per group), reused while consecutive samples stay between the same
+ *   two key values. It is keyed by the values themselves, so editing `values`
+ *   in place can never make it stale.
+ * Hence a track object must stay writable (not frozen).
  */
 export type Track = {
   times: Float64Array;
   values: Float64Array;
   stride: number;
   cursor?: number;
+  slerpCache?: Float64Array | null;
 };
+
+/** Numbers per quaternion group in `Track.slerpCache`: 8 key values + 5 prepared. */
+export const SLERP_CACHE_STRIDE = 8 + SLERP_PREPARED_LENGTH;
+
+/**
+ * A fresh `slerpCache` for a stride (null unless a multiple of 4). Filled with
+ * NaN, which equals nothing, so the first sample always prepares.
+ */
+export function createSlerpCache(stride: number): Float64Array | null {
+  if (stride % 4 !== 0) return null;
+  return new Float64Array((stride / 4) * SLERP_CACHE_STRIDE).fill(Number.NaN);
+}
 
 function showValue(value: unknown): string {
   return typeof value === 'number' ? String(value) : `${typeof value} ${String(value)}`;
@@ -41,7 +61,7 @@ function isArrayLike(value: unknown): value is ArrayLike<unknown> {
 /**
  * Validating constructor. Copies `times` (frame numbers) and `values` (K·stride
  * numbers, key-major) from any array-like into fresh Float64Arrays and sets
- * `cursor` to 0. Throws TypeError when an argument is not an array-like or an
+ * up the sampling caches (`cursor` 0, `slerpCache`). Throws TypeError when an argument is not an array-like or an
  * entry is not a number, and RangeError (naming the offending index) for: no
  * keys, stride not an integer ≥ 1, values.length ≠ times.length·stride, a
  * non-finite time or value, times not strictly increasing (unsorted or
@@ -95,5 +115,11 @@ export function createTrack(
     }
     valuesCopy[j] = value;
   }
-  return { times: timesCopy, values: valuesCopy, stride, cursor: 0 };
+  return {
+    times: timesCopy,
+    values: valuesCopy,
+    stride,
+    cursor: 0,
+    slerpCache: createSlerpCache(stride),
+  };
 }

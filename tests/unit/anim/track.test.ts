@@ -1,0 +1,74 @@
+import { describe, expect, it } from 'vitest';
+import { createTrack } from '../../../src/anim/index.ts';
+
+describe('createTrack', () => {
+  it('copies array-likes into Float64Arrays and sets up the sampling caches', () => {
+    const times = [0, 1.5, 4];
+    const values = [1, 2, 3, 4, 5, 6];
+    const track = createTrack(times, values, 2);
+    expect(track.times).toBeInstanceOf(Float64Array);
+    expect(track.values).toBeInstanceOf(Float64Array);
+    expect(Array.from(track.times)).toEqual(times);
+    expect(Array.from(track.values)).toEqual(values);
+    expect(track.stride).toBe(2);
+    expect(track.cursor).toBe(0);
+    expect(track.slerpCache).toBeNull();
+    expect(createTrack([0], [0, 0, 0, 1], 4).slerpCache).toBeInstanceOf(Float64Array);
+    // A copy: later edits of the inputs do not reach the track.
+    times[1] = 99;
+    values[0] = 99;
+    expect(track.times[1]).toBe(1.5);
+    expect(track.values[0]).toBe(1);
+  });
+
+  it('accepts typed arrays and a single key', () => {
+    const track = createTrack(new Float32Array([3]), new Float32Array([0.5]), 1);
+    expect(Array.from(track.values)).toEqual([0.5]);
+  });
+
+  it('rejects an empty track', () => {
+    expect(() => createTrack([], [], 1)).toThrow(RangeError);
+    expect(() => createTrack([], [], 1)).toThrow(/at least one key/);
+  });
+
+  it('rejects unsorted and duplicate times, naming the index', () => {
+    expect(() => createTrack([0, 2, 1], [0, 0, 0], 1)).toThrow(RangeError);
+    expect(() => createTrack([0, 2, 1], [0, 0, 0], 1)).toThrow(
+      /times\[2\] = 1 is before times\[1\] = 2/,
+    );
+    expect(() => createTrack([0, 1, 1], [0, 0, 0], 1)).toThrow(
+      /times\[2\] = 1 duplicates times\[1\]/,
+    );
+  });
+
+  it('rejects a values length that does not match times.length · stride', () => {
+    expect(() => createTrack([0, 1], [0, 0, 0], 2)).toThrow(RangeError);
+    expect(() => createTrack([0, 1], [0, 0, 0], 2)).toThrow(/values.length is 3, expected .* = 4/);
+  });
+
+  it('rejects a stride that is not an integer >= 1', () => {
+    for (const stride of [0, -1, 1.5, Number.NaN, Number.POSITIVE_INFINITY]) {
+      expect(() => createTrack([0], [0], stride)).toThrow(RangeError);
+    }
+    expect(() => createTrack([0], [0], 0)).toThrow(/stride/);
+    expect(() => createTrack([0], [0], '1' as unknown as number)).toThrow(/stride/);
+  });
+
+  it('rejects non-finite times and values, naming the index', () => {
+    expect(() => createTrack([0, Number.NaN], [0, 0], 1)).toThrow(RangeError);
+    expect(() => createTrack([0, Number.NaN], [0, 0], 1)).toThrow(/times\[1\] is NaN/);
+    expect(() => createTrack([Number.NEGATIVE_INFINITY, 0], [0, 0], 1)).toThrow(/times\[0\]/);
+    expect(() => createTrack([0, 1], [0, 0, 0, Number.POSITIVE_INFINITY], 2)).toThrow(RangeError);
+    expect(() => createTrack([0, 1], [0, 0, 0, Number.POSITIVE_INFINITY], 2)).toThrow(
+      /values\[3\] \(key 1, component 1\) is Infinity/,
+    );
+  });
+
+  it('rejects entries that are not numbers and arguments that are not array-like', () => {
+    expect(() => createTrack([0, '1'] as unknown as number[], [0, 0], 1)).toThrow(TypeError);
+    expect(() => createTrack([0, '1'] as unknown as number[], [0, 0], 1)).toThrow(/times\[1\]/);
+    expect(() => createTrack([0], [null] as unknown as number[], 1)).toThrow(/values\[0\]/);
+    expect(() => createTrack(5 as unknown as number[], [0], 1)).toThrow(TypeError);
+    expect(() => createTrack([0], undefined as unknown as number[], 1)).toThrow(TypeError);
+  });
+});
