@@ -155,10 +155,14 @@ export class Viewport {
 
   // --- public API ---
 
-  /** Frames every mesh of the document (all lights if there are none), keeping the view direction. */
+  /**
+   * Frames the document's meshes, keeping the view direction. Ground planes
+   * (plane primitives) are left out when there is anything else, and lights
+   * count only when there is no mesh at all.
+   */
   frameAll(): void {
     this.#sync();
-    frameBox(this.#camera, this.#orbit.target, this.#graph.bounds(undefined, scratchBox));
+    frameBox(this.#camera, this.#orbit.target, this.#graph.bounds(undefined, scratchBox, true));
     this.#orbit.update();
   }
 
@@ -297,7 +301,7 @@ export class Viewport {
       frameBox(
         this.#camera,
         this.#orbit.target,
-        this.#graph.bounds(undefined, scratchBox),
+        this.#graph.bounds(undefined, scratchBox, true),
         viewDirection(this.#view),
       );
       this.#orbit.update();

@@ -33,7 +33,7 @@ export function viewDirection(view: CameraView): THREE.Vector3 {
 }
 
 /** Margin around a framed object: its bounding sphere just fits the smaller screen extent. */
-const FRAME_MARGIN = 1.05;
+const FRAME_MARGIN = 1.1;
 /** Smallest radius framed, so that a point (or an empty scene) gives a sensible view. */
 const MIN_RADIUS = 0.25;
 

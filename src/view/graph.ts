@@ -35,6 +35,8 @@ interface Entry {
   /** Placeholders: the wire box drawn instead of the (invisible, pickable) mesh. */
   wire: THREE.LineSegments | null;
   light: LightRig | null;
+  /** A plane primitive (see bounds' skipPlanes). */
+  plane: boolean;
   /** Pass number of the last sync that saw this node. */
   seen: number;
 }
@@ -174,7 +176,16 @@ export class SceneGraph {
     if (entry === undefined) {
       const group = new THREE.Group();
       group.userData[NODE_ID] = node.id;
-      entry = { id: node.id, type: node.type, group, mesh: null, wire: null, light: null, seen: 0 };
+      entry = {
+        id: node.id,
+        type: node.type,
+        group,
+        mesh: null,
+        wire: null,
+        light: null,
+        plane: false,
+        seen: 0,
+      };
       this.#entries.set(node.id, entry);
     }
     entry.seen = pass;
@@ -186,10 +197,11 @@ export class SceneGraph {
 
   #syncMesh(entry: Entry, node: MeshNode, sceneAmbient: Color): void {
     const placeholder = node.primitive.kind === 'placeholder';
+    entry.plane = node.primitive.kind === 'plane';
     const geometry = this.#geometries.get(node.primitive);
     const material = placeholder
       ? this.#hiddenMaterial
-      : this.#materials.get(node.material, sceneAmbient, node.primitive.kind === 'plane');
+      : this.#materials.get(node.material, sceneAmbient, entry.plane);
     let mesh = entry.mesh;
     if (mesh === null) {
       mesh = new THREE.Mesh(geometry, material);
@@ -277,15 +289,18 @@ export class SceneGraph {
   /**
    * The world-space bounds of what node `id` (the whole document when
    * undefined) draws: meshes only, because light icons far away would make
-   * "frame all" useless; lights only when the subtree has no mesh.
+   * "frame all" useless; lights only when the subtree has no mesh. With
+   * `skipPlanes`, plane primitives count only when nothing else is there: a
+   * 14-unit ground plane under a 3-unit robot is a stage, not the subject.
    * Returns `box` (empty when there is nothing).
    */
-  bounds(id: string | undefined, box: THREE.Box3): THREE.Box3 {
+  bounds(id: string | undefined, box: THREE.Box3, skipPlanes = false): THREE.Box3 {
     box.makeEmpty();
     const start = id === undefined ? this.root : this.object(id);
     if (start === undefined) return box;
     start.updateWorldMatrix(true, true);
-    const lightPoints: THREE.Vector3[] = [];
+    const planes = new THREE.Box3();
+    const lights = new THREE.Box3();
     start.traverse((object) => {
       if (!(object instanceof THREE.Group)) return;
       const entry = this.#entries.get(object.userData[NODE_ID] as string);
@@ -294,15 +309,13 @@ export class SceneGraph {
         const geometry = entry.mesh.geometry;
         if (geometry.boundingBox === null) geometry.computeBoundingBox();
         scratchBox.copy(geometry.boundingBox!).applyMatrix4(entry.mesh.matrixWorld);
-        box.union(scratchBox);
+        (skipPlanes && entry.plane ? planes : box).union(scratchBox);
       } else if (entry.light !== null) {
-        lightPoints.push(new THREE.Vector3().setFromMatrixPosition(object.matrixWorld));
+        lights.expandByPoint(scratchPoint.setFromMatrixPosition(object.matrixWorld));
       }
     });
-    if (box.isEmpty()) {
-      for (const p of lightPoints) box.expandByPoint(p);
-      if (!box.isEmpty()) box.expandByScalar(0.5);
-    }
+    if (box.isEmpty()) box.copy(planes);
+    if (box.isEmpty() && !lights.isEmpty()) box.copy(lights).expandByScalar(0.5);
     return box;
   }
 
@@ -320,3 +333,4 @@ export class SceneGraph {
 }
 
 const scratchBox = new THREE.Box3();
+const scratchPoint = new THREE.Vector3();
