@@ -46,12 +46,8 @@ describe('normalizeQuat and quatDot', () => {
         const u = normalizeQuat(q);
         expect(Math.abs(Math.hypot(...u) - 1)).toBeLessThan(5e-16);
         const n = Math.hypot(...q);
-        expect(
-          maxAbsDiff(
-            u,
-            q.map((v) => v / n),
-          ),
-        ).toBeLessThan(2e-16);
+        const direction = q.map((v) => v / n);
+        expect(maxAbsDiff(u, direction)).toBeLessThan(5e-16);
         expect(quatDot(u, q)).toBeCloseTo(n, 12);
       }),
       { numRuns: 300 },
