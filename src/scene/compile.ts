@@ -8,9 +8,10 @@
 // closure, no allocation once a buffer exists.
 //
 // The result is a SNAPSHOT of the document: it does not see later edits, so
-// recompile after any change to keys or to the tree. Values are bit for bit
-// those of evaluateScene (same tracks, same arithmetic; see segment-cache.ts);
-// only the Euler angles, which evaluateScene adds, are absent.
+// recompile after any change to keys or to the tree. Values are those of
+// evaluateScene (same tracks; keys copied exactly, in between equal to
+// rounding, see segment-cache.ts); only the Euler angles, which
+// evaluateScene adds, are absent.
 
 import type { Track } from '../anim/index.ts';
 import { RotationBank, VectorBank } from './segment-cache.ts';

@@ -13,11 +13,16 @@
 // per key during playback, O(log K) when scrubbing. (STYLE: "precompute what
 // depends only on the interval when the interval changes".)
 //
-// The per-segment arithmetic is sampleTrack's, expression for expression
-// (src/anim/sample.ts, and slerpFlat in src/anim/quat.ts, Kahan's angle
-// formula), so results are bit-identical to sampleTrack — and hence to
-// evaluateScene; tests/unit/scene/compile.test.ts checks equality exactly. A
-// change to those kernels must be mirrored here.
+// Linear and Catmull-Rom use sampleTrack's formulas (src/anim/sample.ts:
+// lerp v1 + (v2 − v1)·t, uniform Catmull-Rom weights, end keys duplicated).
+// Slerp takes the shorter arc with the angle from Kahan's formula
+//   θ/2 = atan2(‖ |b|a − |a|b ‖, ‖ |b|a + |a|b ‖)
+// (W. Kahan, "How Futile are Mindless Assessments of Roundoff in
+// Floating-Point Computation?", 2006, §12), accurate at every angle; only the
+// t-dependent sines are evaluated per sample. Keys are copied exactly, as
+// sampleTrack does. So results agree with sampleTrack — hence evaluateScene —
+// to rounding (~1e-15; tests/unit/scene/compile.test.ts checks 1e-12), not
+// necessarily bit for bit: src/anim is free to change its own rounding.
 //
 // Regions of a track with K keys: r = −1 is (−∞, times[0]) holding key 0;
 // r in 0..K−2 is [times[r], times[r+1]); r = K−1 is [times[K−1], +∞) holding
@@ -32,12 +37,13 @@ function copy(c: Float64Array, to: number, values: Float64Array, from: number, n
 }
 
 /**
- * The region holding `time`: the one after `previous` when playback has just
- * crossed into it (the common case, O(1)), else a binary search.
+ * The region holding `time`: a neighbour of `previous` when playback has just
+ * crossed into it, forwards or backwards (the common case, O(1)), else a
+ * binary search.
  */
 function locate(times: Float64Array, previous: number, time: number): number {
-  const next = previous + 1;
   const last = times.length - 1;
+  const next = previous + 1;
   if (
     next >= 0 &&
     next <= last &&
@@ -45,6 +51,15 @@ function locate(times: Float64Array, previous: number, time: number): number {
     (next === last || time < times[next + 1])
   ) {
     return next;
+  }
+  const before = previous - 1;
+  if (
+    before >= -1 &&
+    before < last &&
+    time < times[previous] &&
+    (before < 0 || time >= times[before])
+  ) {
+    return before;
   }
   return bracket(times, time);
 }
@@ -197,7 +212,7 @@ export class RotationBank {
       return;
     }
     c[base + HELD] = 0;
-    // slerpFlat's interval-only work (src/anim/quat.ts), same expressions.
+    // Everything of the slerp that does not depend on t (Kahan's angle, norms).
     const o1 = r * 4;
     const ax = values[o1];
     const ay = values[o1 + 1];
@@ -237,7 +252,7 @@ export class RotationBank {
     c[base + R_B + 3] = bw;
     c[base + R_NA] = na;
     c[base + R_NB] = nb;
-    // a = ±b to within 1e-150: slerpFlat returns a normalised.
+    // a = ±b to within 1e-150: the result is a normalised (and u2·v2 cannot underflow).
     c[base + R_SAME] = u2 < 1e-300 ? 1 : 0;
     c[base + R_THETA] = 2 * Math.atan2(Math.sqrt(u2), Math.sqrt(v2));
     c[base + R_INV_SIN] = (u2 + v2) / (2 * Math.sqrt(u2 * v2));
@@ -260,7 +275,7 @@ export class RotationBank {
       }
       const b = base + R_B;
       const t = (time - t0) / (c[base + T1] - t0);
-      // slerpFlat's order of cases: t = 0, t = 1, a = ±b, then the general arc.
+      // Exact ends (t = 0, t = 1) and a = ±b scale one quaternion; otherwise the arc.
       let k: number;
       let from: number;
       if (t === 0 || (t !== 1 && c[base + R_SAME] === 1)) {

@@ -76,6 +76,11 @@ function buildScene(specs: NodeSpec[]): Scene {
   return scene;
 }
 
+/** Equal to rounding: the compiled sampler and evaluateScene may round differently between keys. */
+function expectClose(actual: number, expected: number): void {
+  expect(Math.abs(actual - expected)).toBeLessThanOrEqual(1e-12 * Math.max(1, Math.abs(expected)));
+}
+
 function expectMatchesEvaluation(
   scene: Scene,
   frame: number,
@@ -89,7 +94,7 @@ function expectMatchesEvaluation(
     const pose = poses.get(id)!;
     const expected = [...pose.translation, ...pose.quaternion, ...pose.scale];
     for (let c = 0; c < POSE_STRIDE; c++) {
-      expect(out[i * POSE_STRIDE + c]).toBe(expected[c]);
+      expectClose(out[i * POSE_STRIDE + c], expected[c]);
     }
   });
   const lights = compiled.sampleLights(frame, mode);
@@ -97,7 +102,7 @@ function expectMatchesEvaluation(
     const pose = poses.get(id)!;
     const expected = [...pose.color!, pose.intensity!];
     for (let c = 0; c < LIGHT_STRIDE; c++) {
-      expect(lights[j * LIGHT_STRIDE + c]).toBe(expected[c]);
+      expectClose(lights[j * LIGHT_STRIDE + c], expected[c]);
     }
   });
 }
@@ -133,9 +138,9 @@ describe('compileScene', () => {
             const poses = evaluateScene(scene, frame, 'catmull-rom');
             compiled.nodeIds.forEach((id, i) => {
               const pose = poses.get(id)!;
-              expect(out[i * POSE_STRIDE]).toBe(pose.translation[0]);
-              expect(out[i * POSE_STRIDE + 6]).toBe(pose.quaternion[3]);
-              expect(out[i * POSE_STRIDE + 9]).toBe(pose.scale[2]);
+              expectClose(out[i * POSE_STRIDE], pose.translation[0]);
+              expectClose(out[i * POSE_STRIDE + 6], pose.quaternion[3]);
+              expectClose(out[i * POSE_STRIDE + 9], pose.scale[2]);
             });
           }
         },
