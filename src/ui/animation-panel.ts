@@ -135,7 +135,7 @@ export class AnimationPanel {
       'span',
       'ap-not-keyed',
       { role: 'status', title: 'Moving to another frame discards unkeyed edits' },
-      ['Not keyed', h('span', 'ap-not-keyed-hint', {}, [' — press Keyframe it (I)'])],
+      ['Not keyed', h('span', 'ap-not-keyed-hint', {}, ['— press Keyframe it (I)'])],
     );
     this.pending.hidden = true;
     const keying = h('div', 'ap-group ap-keying', {}, [keyButton, this.pending]);
@@ -161,7 +161,7 @@ export class AnimationPanel {
       label: 'Frames per second',
       decimals: 3,
       step: 0.1,
-      min: 0.001,
+      // No min: out-of-range values go to the core, which refuses them with a notice.
       format: (v) => formatTrimmed(v, 3),
       title: 'Frames per second',
       onCommit: (value) => {
@@ -173,7 +173,6 @@ export class AnimationPanel {
       label: 'End frame',
       decimals: 0,
       step: 0.5,
-      min: 0,
       title: 'Last frame of the timeline',
       onCommit: (value) => {
         editor.setEndFrame(Math.round(value));

@@ -92,11 +92,14 @@ export function vectorRow(editor: Editor, id: string, channel: VectorChannel): I
     });
   });
 
-  const el = row(
-    ui.label,
+  // Stacked X / Y / Z, Blender-style: room for values like "-123.456°".
+  const stack = h(
+    'div',
+    'ins-vec',
+    {},
     fields.map((f) => f.dom),
-    { diamond },
   );
+  const el = row(ui.label, [stack], { diamond });
   el.classList.add('ins-row-vec');
 
   return {

@@ -265,6 +265,10 @@ export class NumberField {
     if (e.button !== 0 || this.disabled || this.scrubCleanup !== null) return;
     e.preventDefault();
     if (this.dirty) this.commitText();
+    // A scrub is not typing: a text field still focused (this one or another,
+    // e.g. after Enter in the frame box) lets go, so Ctrl+Z etc. reach the app.
+    const active = document.activeElement;
+    if (active instanceof HTMLInputElement || active instanceof HTMLTextAreaElement) active.blur();
     const startX = e.clientX;
     const startValue = this.modelValue;
     const pointerId = e.pointerId;

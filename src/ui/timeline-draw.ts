@@ -152,8 +152,12 @@ export function drawTrack(
       majorPath.lineTo(x, rulerHeight);
       gridPath.moveTo(x, rulerHeight);
       gridPath.lineTo(x, height);
-      ctx.fillStyle = c.textDim;
-      ctx.fillText(String(Math.round(f)), x + 3, rulerHeight / 2 - 2);
+      const label = String(Math.round(f));
+      // A label that would run off the right edge is left out rather than cut.
+      if (x + 3 + ctx.measureText(label).width <= width) {
+        ctx.fillStyle = c.textDim;
+        ctx.fillText(label, x + 3, rulerHeight / 2 - 2);
+      }
     } else {
       minorPath.moveTo(x, rulerHeight - 4);
       minorPath.lineTo(x, rulerHeight);

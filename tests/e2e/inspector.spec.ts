@@ -1,0 +1,274 @@
+// The Inspector through the real app: it shows the displayed pose of the
+// selected node at the current frame, and edits follow the editing rules
+// (on a key: the key changes; off a key: pending until Keyframe it, discarded
+// on a frame change; Auto-key keys at once). Reference poses come from
+// evaluateScene on the sample file, run here in Node.
+
+import { expect, type Locator, type Page, test } from '@playwright/test';
+import {
+  animatedNode,
+  expectTransform,
+  field,
+  frameBox,
+  goToFrame,
+  hasUniqueName,
+  loadSample,
+  nodesOf,
+  openApp,
+  poseAt,
+  selectNode,
+  shown,
+} from './panels-helpers.ts';
+
+const sample = loadSample();
+const { node: animated, between } = animatedNode(sample);
+const keyframeSet = new Set(nodesOf(sample).flatMap((n) => n.keys.map((k) => k.frame)));
+/** Off-key frames to edit at: not keyframes of the sample. */
+const offKey = [between, between + 1, between + 2].filter((f) => !keyframeSet.has(f));
+
+function inspector(page: Page): Locator {
+  return page.getByRole('complementary', { name: 'Inspector' });
+}
+
+function option(page: Page, frame: number): Locator {
+  return page
+    .getByRole('listbox', { name: 'Keyframes' })
+    .getByRole('option', { name: `Frame ${frame}`, exact: true });
+}
+
+async function commit(page: Page, name: string, text: string): Promise<void> {
+  const input = field(page, name);
+  await input.fill(text);
+  await input.press('Enter');
+}
+
+test('nothing selected shows "Select a node"; selecting shows the node at the current frame', async ({
+  page,
+}) => {
+  const app = await openApp(page);
+  await selectNode(page, animated.name);
+  // A click on empty space in the viewport (the sky, top left) clears the selection.
+  const viewport = page.getByRole('img', { name: 'Viewport' });
+  const box = (await viewport.boundingBox())!;
+  await viewport.click({ position: { x: box.width * 0.06, y: box.height * 0.3 } });
+  await expect(inspector(page).getByText('Select a node')).toBeVisible();
+  await expect(field(page, 'Translation X')).toHaveCount(0);
+
+  await selectNode(page, animated.name);
+  await expect(inspector(page).getByText('Select a node')).toHaveCount(0);
+  await expectTransform(page, poseAt(sample, animated.id, 0));
+  // Exactly three decimals.
+  await expect(field(page, 'Translation X')).toHaveValue(
+    shown(poseAt(sample, animated.id, 0).translation[0]),
+  );
+  await goToFrame(page, between);
+  await expectTransform(page, poseAt(sample, animated.id, between));
+  app.expectNoErrors();
+});
+
+test('an edit on a keyframe sticks when you go away and come back', async ({ page }) => {
+  const app = await openApp(page);
+  await selectNode(page, animated.name);
+  await goToFrame(page, 0);
+  const original = poseAt(sample, animated.id, 0).translation[0];
+  const value = original + 1.25;
+  await commit(page, 'Translation X', String(value));
+  await expect(field(page, 'Translation X')).toHaveValue(shown(value));
+  await expect(inspector(page).getByText('Not keyed')).toBeHidden();
+
+  await goToFrame(page, between);
+  await goToFrame(page, 0);
+  await expect(field(page, 'Translation X')).toHaveValue(shown(value));
+  // Undo (Ctrl+Z) takes it back.
+  await page.getByRole('slider', { name: 'Frame' }).focus();
+  await page.keyboard.press('Control+z');
+  await expect(field(page, 'Translation X')).toHaveValue(shown(original));
+  app.expectNoErrors();
+});
+
+test('an edit off a keyframe shows "Not keyed" and is discarded on a frame change', async ({
+  page,
+}) => {
+  const app = await openApp(page);
+  const frame = offKey[0];
+  await selectNode(page, animated.name);
+  await goToFrame(page, frame);
+  const before = poseAt(sample, animated.id, frame);
+  await commit(page, 'Scale Y', String(before.scale[1] + 0.5));
+  await expect(field(page, 'Scale Y')).toHaveValue(shown(before.scale[1] + 0.5));
+  await expect(inspector(page).getByText('Not keyed')).toBeVisible();
+  await expect(
+    page.getByRole('region', { name: 'Animation' }).getByText('Not keyed'),
+  ).toBeVisible();
+  await expect(option(page, frame)).toHaveCount(0);
+
+  await goToFrame(page, frame + 1);
+  await goToFrame(page, frame);
+  await expectTransform(page, before);
+  await expect(inspector(page).getByText('Not keyed')).toBeHidden();
+  await expect(page.getByRole('region', { name: 'Animation' }).getByText('Not keyed')).toBeHidden();
+  app.expectNoErrors();
+});
+
+test('Keyframe it keeps an off-key edit: a new keyframe appears and the value sticks', async ({
+  page,
+}) => {
+  const app = await openApp(page);
+  const frame = offKey[0];
+  await selectNode(page, animated.name);
+  await goToFrame(page, frame);
+  await commit(page, 'Rotation Y', '33.5');
+  await expect(inspector(page).getByText('Not keyed')).toBeVisible();
+  await page.getByRole('button', { name: 'Keyframe it' }).click();
+  await expect(option(page, frame)).toBeVisible();
+  await expect(inspector(page).getByText('Not keyed')).toBeHidden();
+
+  await goToFrame(page, 0);
+  await goToFrame(page, frame);
+  await expect(field(page, 'Rotation Y')).toHaveValue('33.500');
+  app.expectNoErrors();
+});
+
+test('with Auto-key on, an off-key edit is keyed at once', async ({ page }) => {
+  const app = await openApp(page);
+  const frame = offKey[1] ?? offKey[0];
+  await page.getByRole('checkbox', { name: 'Auto-key' }).check();
+  await selectNode(page, animated.name);
+  await goToFrame(page, frame);
+  await commit(page, 'Translation Z', '-0.75');
+  await expect(option(page, frame)).toBeVisible();
+  await expect(inspector(page).getByText('Not keyed')).toBeHidden();
+  await goToFrame(page, 0);
+  await goToFrame(page, frame);
+  await expect(field(page, 'Translation Z')).toHaveValue('-0.750');
+  app.expectNoErrors();
+});
+
+test('typing: Escape reverts, arithmetic is evaluated, invalid input reverts', async ({ page }) => {
+  const app = await openApp(page);
+  await selectNode(page, animated.name);
+  await goToFrame(page, 0);
+  const x = field(page, 'Translation X');
+  const original = await x.inputValue();
+
+  await x.fill('42');
+  await x.press('Escape');
+  await expect(x).toHaveValue(original);
+
+  await commit(page, 'Translation X', '1+2*0.25');
+  await expect(x).toHaveValue('1.500');
+
+  await commit(page, 'Translation X', 'abc');
+  await expect(x).toHaveValue('1.500');
+  await x.fill('1,5');
+  await x.blur();
+  await expect(x).toHaveValue('1.500');
+  app.expectNoErrors();
+});
+
+test('dragging a field label scrubs the value as one undo step; Shift is finer', async ({
+  page,
+}) => {
+  const app = await openApp(page);
+  await selectNode(page, animated.name);
+  await goToFrame(page, 0);
+  const x = field(page, 'Translation X');
+  const original = Number(await x.inputValue());
+  // The axis letter in front of the value is the scrub handle.
+  const handle = x.locator('xpath=preceding-sibling::*[1]');
+  await expect(handle).toHaveCSS('cursor', 'ew-resize');
+  const box = (await handle.boundingBox())!;
+  const y = box.y + box.height / 2;
+  await page.mouse.move(box.x + box.width / 2, y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 30, y, { steps: 6 });
+  await page.mouse.move(box.x + box.width / 2 + 60, y, { steps: 6 });
+  await page.mouse.up();
+  const scrubbed = Number(await x.inputValue());
+  // 0.01 per pixel.
+  expect(scrubbed - original).toBeCloseTo(0.6, 2);
+
+  // Fine: a tenth of the speed.
+  await page.mouse.move(box.x + box.width / 2, y);
+  await page.keyboard.down('Shift');
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 50, y, { steps: 5 });
+  await page.mouse.up();
+  await page.keyboard.up('Shift');
+  expect(Number(await x.inputValue()) - scrubbed).toBeCloseTo(0.05, 2);
+
+  // Each scrub is one undo step.
+  await page.keyboard.press('Control+z');
+  await expect(x).toHaveValue(shown(scrubbed));
+  await page.keyboard.press('Control+z');
+  await expect(x).toHaveValue(shown(original));
+  app.expectNoErrors();
+});
+
+test('renaming through the Name field renames the tree item', async ({ page }) => {
+  const app = await openApp(page);
+  await selectNode(page, animated.name);
+  const name = page.getByRole('textbox', { name: 'Name', exact: true });
+  await name.fill('Renamed node');
+  await name.press('Enter');
+  await expect(
+    page.getByRole('tree', { name: 'Scene' }).getByRole('treeitem', { name: 'Renamed node' }),
+  ).toBeVisible();
+  // An empty name is refused and the field shows the name again.
+  await name.fill('   ');
+  await name.press('Enter');
+  await expect(name).toHaveValue('Renamed node');
+  app.expectNoErrors();
+});
+
+test('a mesh shows its primitive parameters and material colour', async ({ page }) => {
+  const app = await openApp(page);
+  const mesh = nodesOf(sample).find(
+    (n) => n.type === 'mesh' && n.primitive.kind !== 'placeholder' && hasUniqueName(sample, n),
+  );
+  expect(mesh, 'the sample has a mesh').toBeDefined();
+  if (mesh?.type !== 'mesh' || mesh.primitive.kind === 'placeholder') return;
+  await selectNode(page, mesh.name);
+  const labels: Record<string, string> = {
+    width: 'Width',
+    height: 'Height',
+    depth: 'Depth',
+    radius: 'Radius',
+    radiusTop: 'Radius top',
+    radiusBottom: 'Radius bottom',
+    tube: 'Tube',
+    size: 'Size',
+  };
+  const params = Object.entries(mesh.primitive).filter(([k]) => k !== 'kind');
+  for (const [key, value] of params) {
+    await expect(field(page, labels[key])).toHaveValue(shown(value as number));
+  }
+  await expect(inspector(page).getByLabel('Color', { exact: true })).toHaveAttribute(
+    'type',
+    'color',
+  );
+  // Editing a parameter changes it (one command), and undo restores it.
+  const [key, value] = params[0];
+  await commit(page, labels[key], String((value as number) * 2));
+  await expect(field(page, labels[key])).toHaveValue(shown((value as number) * 2));
+  await page.getByRole('slider', { name: 'Frame' }).focus();
+  await page.keyboard.press('Control+z');
+  await expect(field(page, labels[key])).toHaveValue(shown(value as number));
+  app.expectNoErrors();
+});
+
+test('a light shows colour and intensity at the current frame', async ({ page }) => {
+  const app = await openApp(page);
+  const light = nodesOf(sample).find((n) => n.type === 'light' && hasUniqueName(sample, n));
+  expect(light, 'the sample has a light').toBeDefined();
+  if (light === undefined) return;
+  await selectNode(page, light.name);
+  await goToFrame(page, between);
+  const pose = poseAt(sample, light.id, between);
+  await expect(field(page, 'Intensity')).toHaveValue(shown(pose.intensity!));
+  await expect(inspector(page).getByLabel('Color', { exact: true })).toBeVisible();
+  await commit(page, 'Intensity', '0.5');
+  await expect(field(page, 'Intensity')).toHaveValue('0.500');
+  await expect(frameBox(page)).toHaveValue(String(between));
+  app.expectNoErrors();
+});
