@@ -372,17 +372,17 @@ function makeRobotArm(): Scene {
     [0, GRASP, 0],
   );
 
-  // Poses. A is straight ahead (+X), B is 110° round to the left.
+  // Poses. A is straight ahead (+X), B is 110° round to the right.
   const reachA = 1.95;
   const reachB = 1.75;
   const pedestalA = 0.55;
   const pedestalB = 0.85;
-  const yawB = 110;
+  const yawB = -110; // B is round to the right, toward the default camera
   const downA = reachDown(reachA, pedestalA + BALL_RADIUS);
   const overA = reachDown(reachA, pedestalA + BALL_RADIUS + 0.5);
   const downB = reachDown(reachB, pedestalB + BALL_RADIUS);
   const overB = reachDown(reachB, pedestalB + BALL_RADIUS + 0.5);
-  const home: ArmPose = { yaw: -25, shoulder: 12, elbow: -38, wristPitch: -30, wristRoll: 0 };
+  const home: ArmPose = { yaw: 20, shoulder: 12, elbow: -38, wristPitch: -30, wristRoll: 0 };
   const at = (p: Omit<ArmPose, 'yaw' | 'wristRoll'>, yaw: number, wristRoll: number): ArmPose => ({
     ...p,
     yaw,
@@ -480,18 +480,20 @@ function makeRobotArm(): Scene {
   const shown: Vec3 = [1, 1, 1];
   // Not exactly 0: a singular matrix upsets normal matrices and picking downstream.
   const hidden: Vec3 = [0.001, 0.001, 0.001];
+  // Swaps happen while the arm holds still (50–60 at A, 145–155 at B), so the
+  // two balls of a swap are at the same spot on both frames.
   key(carried, 0, { scale: hidden });
-  key(carried, 60, { scale: hidden });
-  key(carried, 61, { scale: shown });
-  key(carried, 154, { scale: shown });
-  key(carried, 155, { scale: hidden });
-  key(ballOnA, 60, { scale: shown });
-  key(ballOnA, 61, { scale: hidden });
+  key(carried, 59, { scale: hidden });
+  key(carried, 60, { scale: shown });
+  key(carried, 145, { scale: shown });
+  key(carried, 146, { scale: hidden });
+  key(ballOnA, 59, { scale: shown });
+  key(ballOnA, 60, { scale: hidden });
   key(ballOnA, 239, { scale: hidden });
   key(ballOnA, 240, { scale: shown });
   key(ballOnB, 0, { scale: hidden });
-  key(ballOnB, 154, { scale: hidden });
-  key(ballOnB, 155, { scale: shown });
+  key(ballOnB, 145, { scale: hidden });
+  key(ballOnB, 146, { scale: shown });
   key(ballOnB, 239, { scale: shown });
   key(ballOnB, 240, { scale: hidden });
   return scene;
@@ -537,18 +539,19 @@ function makePendulumChain(): Scene {
     scene,
     ROOT_ID,
     'Gantry Beam',
-    { kind: 'box', width: 3, height: 0.16, depth: 0.3 },
+    { kind: 'box', width: 0.3, height: 0.16, depth: 3 },
     material('#30363f', 30, 0.3),
     [0, 5.6, 0],
   );
-  for (const x of [-1.4, 1.4]) {
+  // The beam runs along Z, so the chain swings (in the XY plane) between the posts, not into them.
+  for (const z of [-1.4, 1.4]) {
     mesh(
       scene,
       ROOT_ID,
-      x < 0 ? 'Left Post' : 'Right Post',
+      z < 0 ? 'Back Post' : 'Front Post',
       { kind: 'cylinder', radiusTop: 0.07, radiusBottom: 0.09, height: 5.6 },
       material('#30363f', 30, 0.3),
-      [x, 2.8, 0],
+      [0, 2.8, z],
     );
   }
 
@@ -597,7 +600,7 @@ function makePendulumChain(): Scene {
   for (let f = 0; f <= 240; f += 10) {
     const phase = (2 * Math.PI * f) / PERIOD;
     joints.forEach((joint, i) => {
-      const swing = (i === 0 ? 28 : 10 + 3 * i) * Math.sin(phase - 0.55 * i);
+      const swing = (i === 0 ? 22 : 6 + 2 * i) * Math.sin(phase - 0.55 * i);
       const sway = (i === 0 ? 8 : 3) * Math.sin((phase * 2) / 3 - 0.4 * i);
       key(joint, f, { rotation: [sway, 0, swing] });
     });

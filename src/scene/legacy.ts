@@ -451,7 +451,7 @@ function sceneFrames(value: unknown, problems: SceneFormatProblem[]): number[] {
   return frames.sort((a, b) => a - b);
 }
 
-function parseYaml(text: string): unknown {
+function parseYaml(text: string, warn: WarningHandler): unknown {
   const doc = parseDocument(text, {
     schema: 'core',
     uniqueKeys: false,
@@ -470,6 +470,12 @@ function parseYaml(text: string): unknown {
         });
     throw new SceneFormatError(problems, { summary: SUMMARY });
   }
+  for (const w of doc.warnings) {
+    const at = w.linePos?.[0];
+    warn(
+      `YAML${at ? ` line ${at.line}` : ''}: ${w.message.split('\n')[0].replace(/ at line \d+, column \d+:?$/, '')}`,
+    );
+  }
   try {
     return doc.toJS({ maxAliasCount: MAX_ALIAS_COUNT });
   } catch (error) {
@@ -485,7 +491,7 @@ function importDocument(text: unknown, options: LegacyImportOptions, warn: Warni
     fail('', `expected the file's text, got ${describeValue(text)}`, SUMMARY);
   checkTextSize(text, 'file');
   if (!/\S/.test(text)) fail('', 'the file is empty', SUMMARY);
-  const top = parseYaml(text);
+  const top = parseYaml(text, warn);
   if (!isRecord(top)) {
     fail('', `expected a YAML map at the top level, got ${describeValue(top)}`, SUMMARY);
   }

@@ -180,12 +180,13 @@ const KeysSchema = doc(
   'Keys sorted by frame, strictly increasing; the first is at frame 0 and carries every channel of the node.',
 );
 
+// Fields in the order serializeScene writes them, so problems are listed in file order.
 // Each node variant spells out its `children` getter: a getter is how zod 4
 // expresses recursion, and spreading a shared object would call it too early.
 const GroupNodeSchema = z.object({
-  type: z.literal('group'),
   id: IdSchema,
   name: NameSchema,
+  type: z.literal('group'),
   keys: KeysSchema,
   get children() {
     return z.array(SceneNodeSchema).default([]);
@@ -193,23 +194,23 @@ const GroupNodeSchema = z.object({
 });
 
 const MeshNodeSchema = z.object({
-  type: z.literal('mesh'),
   id: IdSchema,
   name: NameSchema,
-  keys: KeysSchema,
+  type: z.literal('mesh'),
   primitive: PrimitiveSchema,
   material: MaterialSchema,
+  keys: KeysSchema,
   get children() {
     return z.array(SceneNodeSchema).default([]);
   },
 });
 
 const LightNodeSchema = z.object({
-  type: z.literal('light'),
   id: IdSchema,
   name: NameSchema,
-  keys: KeysSchema,
+  type: z.literal('light'),
   light: LightParamsSchema,
+  keys: KeysSchema,
   get children() {
     return z.array(SceneNodeSchema).default([]);
   },
