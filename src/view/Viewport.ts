@@ -28,7 +28,7 @@ import { buildGrid, disposeGrid } from './grid.ts';
 import { NODE_ID } from './lights.ts';
 import { AxisNavigator } from './navigator.ts';
 import { ApplyTiming } from './perf.ts';
-import { SelectionHighlight } from './selection.ts';
+import { SelectionOutline } from './selection.ts';
 import './viewport.css';
 
 /** The viewport's clear colour: a shade below the shell's --panel. */
@@ -46,7 +46,9 @@ export class Viewport {
   readonly #orbit: OrbitControls;
   readonly #gizmo: Gizmo;
   readonly #graph: SceneGraph;
-  readonly #highlight: SelectionHighlight;
+  readonly #outline: SelectionOutline;
+  /** Drawn after the outline, so handles stay on top of it. */
+  readonly #overlay = new THREE.Scene();
   readonly #grid: THREE.Group;
   readonly #navigator: AxisNavigator;
   readonly #hud: HTMLElement;
@@ -110,15 +112,14 @@ export class Viewport {
     this.#scene.add(this.#grid);
     this.#graph = new SceneGraph(this.#camera);
     this.#scene.add(this.#graph.root);
-    this.#highlight = new SelectionHighlight(this.#graph);
-    this.#scene.add(this.#highlight.root);
+    this.#outline = new SelectionOutline(this.#graph);
 
     // The gizmo listens first, so a press on a handle disables orbiting before OrbitControls sees it.
     this.#gizmo = new Gizmo(editor, this.#camera, canvas, (dragging) => {
       this.#orbit.enabled = !dragging;
     });
     this.#gizmo.controls.addEventListener('change', () => this.requestRender());
-    this.#scene.add(this.#gizmo.helper);
+    this.#overlay.add(this.#gizmo.helper);
 
     this.#orbit = new OrbitControls(this.#camera, canvas);
     this.#orbit.zoomToCursor = true;
@@ -235,7 +236,7 @@ export class Viewport {
     canvas.removeEventListener('keydown', this.#onKeyDown);
     this.#gizmo.dispose();
     this.#orbit.dispose();
-    this.#highlight.dispose();
+    this.#outline.dispose();
     this.#graph.dispose();
     disposeGrid(this.#grid);
     this.#renderer.dispose();
@@ -286,12 +287,11 @@ export class Viewport {
     if (this.#poseDirty) {
       this.#poseDirty = false;
       this.#applyPoses();
-      this.#highlight.update();
     }
     if (this.#selectionDirty) {
       this.#selectionDirty = false;
       const ids = editor.selection;
-      this.#highlight.set(ids);
+      this.#outline.set(ids);
       const primary = ids.length > 0 ? ids[ids.length - 1] : null;
       this.#gizmo.attach(primary, primary === null ? undefined : this.#graph.object(primary));
     }
@@ -333,7 +333,14 @@ export class Viewport {
     this.#frameHandle = 0;
     if (this.#disposed) return;
     this.#sync();
-    this.#renderer.render(this.#scene, this.#camera);
+    const renderer = this.#renderer;
+    renderer.render(this.#scene, this.#camera);
+    this.#outline.render(renderer, this.#scene, this.#camera);
+    if (this.#gizmo.controls.object !== undefined) {
+      renderer.autoClear = false;
+      renderer.render(this.#overlay, this.#camera);
+      renderer.autoClear = true;
+    }
     this.#navigator.update(this.#camera);
     this.#updateHud();
   };

@@ -22,7 +22,7 @@ import {
   type Scene,
   type SceneNode,
 } from '../scene/index.ts';
-import { buildLightRig, type LightRig, lightKey, NODE_ID } from './lights.ts';
+import { buildLightRig, type LightRig, lightKey, NODE_ID, PICK_ONLY } from './lights.ts';
 import { MaterialCache } from './materials.ts';
 import { GeometryCache } from './primitives.ts';
 
@@ -213,6 +213,7 @@ export class SceneGraph {
       mesh.geometry = geometry;
       mesh.material = material;
     }
+    mesh.userData[PICK_ONLY] = placeholder;
     if (placeholder && entry.wire === null) {
       const wire = new THREE.LineSegments(
         this.#geometries.placeholderEdges(),

@@ -20,6 +20,8 @@ const DIRECTION_LENGTH = 0.8;
 
 /** The key under userData that marks an Object3D as standing for a document node. */
 export const NODE_ID = 'nodeId';
+/** The key under userData that marks an invisible pick proxy (never outlined or drawn). */
+export const PICK_ONLY = 'pickOnly';
 
 /** The parts of a light node's content the viewport updates every frame. */
 export interface LightRig {
@@ -153,6 +155,7 @@ export function buildLightRig(params: LightParams, nodeId: string): LightRig {
   const lines = new THREE.LineSegments(lineGeometry, lineMaterial);
   const pick = new THREE.Mesh(sharedPickGeometry, sharedPickMaterial);
   pick.userData[NODE_ID] = nodeId;
+  pick.userData[PICK_ONLY] = true;
   root.add(core, lines, pick);
 
   const shown = new THREE.Color();
