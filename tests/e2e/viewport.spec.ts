@@ -3,8 +3,8 @@
 // Scene tree, dragging the gizmo's X arrow moves the node by one undo step,
 // W / E / R switch the gizmo, scrubbing redraws.
 //
-// Screen positions are found from the picture itself — the selection box is
-// drawn in the accent colour and the gizmo's X handle in red — by comparing
+// Screen positions are found from the picture itself — the selection outline
+// is drawn in the accent colour and the gizmo's X handle in red — by comparing
 // screenshots before and after selecting (pixels that did not change, such as
 // the orange robot or the red grid axis, never count). The PNGs are decoded
 // in the page (see pixels.ts), so no image library is needed.
@@ -14,7 +14,7 @@ import { distinctColours } from './pixels.ts';
 
 type Rgb = readonly [number, number, number];
 
-/** The shell's --accent: the primary selection's box. */
+/** The shell's --accent: the primary selection's outline. */
 const ACCENT: Rgb = [0xf2, 0xa9, 0x3b];
 /** The gizmo's X handle (src/view/gizmo.ts AXIS_COLORS.x). */
 const GIZMO_X: Rgb = [0xe0, 0x47, 0x3f];
@@ -113,19 +113,19 @@ function centreOf(points: readonly Point[]): Point {
   };
 }
 
-/** Selects `name` in the tree and returns where its selection box is centred on screen. */
+/** Selects `name` in the tree and returns the centre of its selection outline on screen. */
 async function selectAndLocate(page: Page, canvas: Locator, name: string): Promise<Point> {
   const before = await canvas.screenshot();
   await treeItem(page, name).click();
   await expect(treeItem(page, name)).toHaveAttribute('aria-selected', 'true');
-  let box: Point[] = [];
+  let outline: Point[] = [];
   await expect
     .poll(async () => {
-      box = await newPixels(page, canvas, before, await canvas.screenshot(), ACCENT, 24);
-      return box.length;
+      outline = await newPixels(page, canvas, before, await canvas.screenshot(), ACCENT, 24);
+      return outline.length;
     })
     .toBeGreaterThan(20);
-  return centreOf(box);
+  return centreOf(outline);
 }
 
 test('the viewport draws the sample and fills its slot', async ({ page }) => {
