@@ -112,13 +112,10 @@ function sizeText(chars: number): string {
   return `${(chars / MB).toFixed(1)} MB (${chars.toLocaleString('en-US')} characters)`;
 }
 
-/** Rejects text over the size limit; shared with the legacy importer. */
-export function checkTextSize(text: string, what: string): void {
-  if (text.length > SCENE_LIMITS.maxTextLength) {
-    fail(
-      '',
-      `the ${what} is ${sizeText(text.length)}; the limit is ${SCENE_LIMITS.maxTextLength / MB} MB`,
-    );
+/** Rejects text over `limit` characters (the JSON limit by default); shared with the legacy importer. */
+export function checkTextSize(text: string, limit: number = SCENE_LIMITS.maxTextLength): void {
+  if (text.length > limit) {
+    fail('', `the file is ${sizeText(text.length)}; the limit is ${limit / MB} MB`);
   }
 }
 

@@ -94,7 +94,7 @@ function jsonSyntaxProblem(text: string, error: unknown): SceneFormatProblem {
 }
 
 function parseJsonText(text: string): unknown {
-  checkTextSize(text, 'file');
+  checkTextSize(text);
   const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
   if (!/\S/.test(body)) fail('', 'the file is empty');
   try {

@@ -24,7 +24,8 @@
 // its output exactly, while the `yaml` package's broader 1.1 schema would turn
 // a node named `y` or `n` into a boolean. Duplicate map keys (SnakeYAML wrote
 // some) are accepted, the last one wins. Aliases are capped against
-// expansion bombs; depth, node count and text size are capped as for JSON.
+// expansion bombs; depth and node count are capped as for JSON, the text at
+// SCENE_LIMITS.maxLegacyTextLength because YAML parses slowly.
 
 import { parseDocument } from 'yaml';
 import { parseScene, type SceneReadOptions } from './format.ts';
@@ -115,14 +116,14 @@ class Importer {
 
   // ------------------------------------------------------------ values
 
-  /** Three finite numbers from a list of 3 or more (a translation may be x, y, z, w). */
+  /** The first three of a list of 3 or more finite numbers (translations and colours come as 4). */
   private triple(value: unknown, path: string): Vec3 | undefined {
     if (
       Array.isArray(value) &&
       value.length >= 3 &&
-      value.length <= 4 &&
       value.slice(0, 3).every((x) => typeof x === 'number' && Number.isFinite(x))
     ) {
+      if (value.length > 4) this.warn(`${path}: ${value.length} numbers; used the first 3`);
       return [value[0], value[1], value[2]];
     }
     this.problem(path, `expected 3 numbers, got ${describeValue(value)}`);
@@ -441,14 +442,14 @@ function sceneFrames(value: unknown, problems: SceneFormatProblem[]): number[] {
     });
     return [];
   }
-  const frames: number[] = [];
+  const frames = new Set<number>();
   for (const label of labels) {
     const frame = frameNumber(label);
     if (frame === undefined) {
       problems.push({ path: 'frames', message: `${JSON.stringify(label)} is not a frame number` });
-    } else if (!frames.includes(frame)) frames.push(frame);
+    } else frames.add(frame);
   }
-  return frames.sort((a, b) => a - b);
+  return [...frames].sort((a, b) => a - b);
 }
 
 function parseYaml(text: string, warn: WarningHandler): unknown {
@@ -489,7 +490,7 @@ function parseYaml(text: string, warn: WarningHandler): unknown {
 function importDocument(text: unknown, options: LegacyImportOptions, warn: WarningHandler): Scene {
   if (typeof text !== 'string')
     fail('', `expected the file's text, got ${describeValue(text)}`, SUMMARY);
-  checkTextSize(text, 'file');
+  checkTextSize(text, SCENE_LIMITS.maxLegacyTextLength);
   if (!/\S/.test(text)) fail('', 'the file is empty', SUMMARY);
   const top = parseYaml(text, warn);
   if (!isRecord(top)) {
