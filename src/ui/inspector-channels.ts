@@ -16,7 +16,8 @@ type AnimatedChannel = VectorChannel | 'color' | 'intensity';
 /** Refreshable piece of the inspector. */
 export interface InspectorPart {
   readonly el: HTMLElement;
-  refresh(): void;
+  /** Shows the node's current values; `pose` is editor.poseOf(id), read once per update by the caller. */
+  refresh(pose: NodePose): void;
   dispose(): void;
 }
 
@@ -104,10 +105,10 @@ export function vectorRow(editor: Editor, id: string, channel: VectorChannel): I
 
   return {
     el,
-    refresh() {
+    refresh(pose) {
       const node = editor.node(id);
       if (node === undefined) return;
-      const v = editor.poseOf(id)[channel];
+      const v = pose[channel];
       for (let i = 0; i < 3; i++) fields[i].setValue(v[i]);
       setKeyState(diamond, channelKeyState(node, channel, editor.displayFrame));
     },
@@ -151,10 +152,9 @@ export function intensityRow(editor: Editor, id: string): InspectorPart {
   const el = row('Intensity', [field.dom], { diamond, labelEl: label });
   return {
     el,
-    refresh() {
+    refresh(pose) {
       const node = editor.node(id);
       if (node === undefined) return;
-      const pose: NodePose = editor.poseOf(id);
       field.setValue(pose.intensity ?? 0);
       setKeyState(diamond, channelKeyState(node, 'intensity', editor.displayFrame));
     },

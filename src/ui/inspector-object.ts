@@ -228,14 +228,13 @@ export function lightSection(editor: Editor, id: string): InspectorPart {
   const el = section('Light', rows);
   return {
     el,
-    refresh() {
+    refresh(pose) {
       const node = light();
       if (node === undefined) return;
       if (type.value !== node.light.kind) type.value = node.light.kind;
-      const pose = editor.poseOf(id);
       color.set(pose.color ?? [1, 1, 1]);
       setKeyState(colorDiamond, channelKeyState(node, 'color', editor.displayFrame));
-      intensity.refresh();
+      intensity.refresh(pose);
       distance?.setValue(node.light.distance ?? 0);
       angle?.setValue(node.light.angleDeg ?? 0);
       penumbra?.setValue(node.light.penumbra ?? 0);

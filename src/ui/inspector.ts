@@ -73,7 +73,8 @@ export class Inspector {
       this.body,
     ]);
     const update = (): void => this.update();
-    for (const type of ['document', 'selection', 'frame', 'pose', 'pending'] as const) {
+    // 'notice': a refused edit changes nothing else, and the field must show the model value again.
+    for (const type of ['document', 'selection', 'frame', 'pose', 'pending', 'notice'] as const) {
       this.unsubscribes.push(editor.on(type, update));
     }
     this.update();
@@ -108,7 +109,8 @@ export class Inspector {
       if (this.caption.textContent !== caption) this.caption.textContent = caption;
     }
     if (this.badge) this.badge.hidden = !editor.pendingIds.includes(node.id);
-    for (const part of this.parts) part.refresh();
+    const pose = editor.poseOf(node.id);
+    for (const part of this.parts) part.refresh(pose);
   }
 
   dispose(): void {

@@ -35,6 +35,8 @@ export class KeyframeList {
   /** The selected keyframe (the current frame when it is a keyframe), else null. */
   private selected: number | null = null;
   private renderHandle = 0;
+  /** A row index to scroll into view at the next render (the newly selected keyframe). */
+  private scrollTarget: number | null = null;
   // The visible window changes with the panel's height.
   private readonly resizeObserver = new ResizeObserver(() => this.requestRender());
 
@@ -96,10 +98,11 @@ export class KeyframeList {
       for (const el of this.rows.values()) el.remove();
       this.rows.clear();
     }
-    if (rebuild || selectionChanged) {
-      this.render();
-      if (selectionChanged && selected !== null) this.scrollToIndex(i);
-    }
+    if (selectionChanged && selected !== null) this.scrollTarget = i;
+    // Rendered in the next animation frame: during playback the frame changes
+    // every tick, and reading the scroll position right after other widgets
+    // wrote the DOM would force a layout each time.
+    if (rebuild || selectionChanged) this.requestRender();
   }
 
   dispose(): void {
@@ -119,19 +122,28 @@ export class KeyframeList {
   }
 
   /** Which indices are in the DOM: all of a short list, else the visible window. */
-  private windowRange(): [number, number] {
+  private windowRange(top: number, height: number): [number, number] {
     const n = this.frames.length;
     if (n <= VIRTUALISE_ABOVE) return [0, n];
-    const top = this.list.scrollTop;
-    const height = this.list.clientHeight || ROW_HEIGHT * 10;
     const first = Math.max(0, Math.floor(top / ROW_HEIGHT) - OVERSCAN);
-    const last = Math.min(n, Math.ceil((top + height) / ROW_HEIGHT) + OVERSCAN);
+    const last = Math.min(
+      n,
+      Math.ceil((top + (height || ROW_HEIGHT * 10)) / ROW_HEIGHT) + OVERSCAN,
+    );
     return [first, last];
   }
 
   private render(): void {
     const frames = this.frames;
-    const [first, last] = this.windowRange();
+    // Layout reads first, then only writes.
+    let top = this.list.scrollTop;
+    const height = this.list.clientHeight;
+    if (this.scrollTarget !== null) {
+      top = scrolledTo(top, height, this.scrollTarget * ROW_HEIGHT);
+      this.scrollTarget = null;
+      if (top !== this.list.scrollTop) this.list.scrollTop = top;
+    }
+    const [first, last] = this.windowRange(top, height);
     const wanted = new Set<number>();
     for (let i = first; i < last; i++) wanted.add(frames[i]);
     if (this.selected !== null) wanted.add(this.selected);
@@ -182,15 +194,6 @@ export class KeyframeList {
     el.dataset.frame = String(frame);
     el.style.transform = `translateY(${index * ROW_HEIGHT}px)`;
     return el;
-  }
-
-  private scrollToIndex(index: number): void {
-    const top = index * ROW_HEIGHT;
-    const view = this.list;
-    if (top < view.scrollTop) view.scrollTop = top;
-    else if (top + ROW_HEIGHT > view.scrollTop + view.clientHeight) {
-      view.scrollTop = top + ROW_HEIGHT - view.clientHeight;
-    }
   }
 
   private frameOf(target: EventTarget | null): number | undefined {
@@ -264,6 +267,13 @@ export class KeyframeList {
     e.stopPropagation();
     if (target !== undefined && target !== current) editor.goToFrame(target);
   };
+}
+
+/** The scroll position that shows a row at `rowTop` with the least movement. */
+function scrolledTo(scrollTop: number, viewHeight: number, rowTop: number): number {
+  if (rowTop < scrollTop) return rowTop;
+  if (rowTop + ROW_HEIGHT > scrollTop + viewHeight) return rowTop + ROW_HEIGHT - viewHeight;
+  return scrollTop;
 }
 
 function optionId(frame: number): string {

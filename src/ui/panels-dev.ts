@@ -50,6 +50,9 @@ top.append(log);
 editor.on('notice', (n) => {
   log.textContent = `${n.level}: ${n.message}\n${log.textContent}`;
 });
-document.getElementById('right')!.append(new Inspector(editor).dom);
-document.getElementById('bottom')!.append(new AnimationPanel(editor).dom);
+const inspector = new Inspector(editor);
+const panel = new AnimationPanel(editor);
+document.getElementById('right')!.append(inspector.dom);
+document.getElementById('bottom')!.append(panel.dom);
+Object.assign(window, { inspector, panel });
 editor.select(base.id);

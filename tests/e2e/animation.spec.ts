@@ -4,6 +4,7 @@
 // same sample file the app opens.
 
 import { expect, type Locator, type Page, test } from '@playwright/test';
+import { cloneScene, serializeScene } from '../../src/scene/index.ts';
 import {
   animatedNode,
   cubicNode,
@@ -314,5 +315,84 @@ test('fps and end frame settings apply; invalid values are refused', async ({ pa
   await end.fill('1e');
   await end.press('Tab');
   await expect(end).toHaveValue('120');
+  app.expectNoErrors();
+});
+
+test('a scene with 1000 keyframes: the list is virtualised but every keyframe is reachable', async ({
+  page,
+}) => {
+  const app = await openApp(page);
+  // The sample with a key on every frame 1..1000 of one node.
+  const big = cloneScene(sample);
+  big.name = 'Thousand keys';
+  big.endFrame = 1200;
+  const node = big.root.children[big.root.children.length - 1];
+  const keyed = new Set(node.keys.map((k) => k.frame));
+  for (let f = 1; f <= 1000; f++) {
+    if (!keyed.has(f)) node.keys.push({ frame: f, translation: [Math.sin(f / 20), 0, 0] });
+  }
+  node.keys.sort((a, b) => a.frame - b.frame);
+  await page.getByLabel('Open scene file').setInputFiles({
+    name: 'thousand.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(serializeScene(big)),
+  });
+  await expect(slider(page)).toHaveAttribute('aria-valuemax', '1200');
+  await expect(option(page, 0)).toBeVisible();
+  // Only the rows in view (plus a margin) are in the DOM.
+  const rendered = await keyframes(page).getByRole('option').count();
+  expect(rendered).toBeGreaterThan(3);
+  expect(rendered).toBeLessThan(80);
+
+  await option(page, 0).click();
+  await page.keyboard.press('End');
+  await expect(frameBox(page)).toHaveValue('1000');
+  await expect(option(page, 1000)).toBeVisible();
+  await expect(option(page, 1000)).toHaveAttribute('aria-selected', 'true');
+  await expect(option(page, 1000)).toHaveAttribute('aria-posinset', String(1000 + 1));
+  await expect(option(page, 0)).toHaveCount(0);
+
+  // Jumping to any frame renders its option, even far from the scrolled window.
+  await goToFrame(page, 500);
+  await expect(option(page, 500)).toBeVisible();
+  await option(page, 500).click();
+  await page.keyboard.press('ArrowDown');
+  await expect(frameBox(page)).toHaveValue('501');
+  await page.keyboard.press('Delete');
+  await expect(option(page, 501)).toHaveCount(0);
+  await expect(option(page, 502)).toBeAttached();
+  app.expectNoErrors();
+});
+
+test('dragging a keyframe diamond on the slider moves that keyframe (one undo step)', async ({
+  page,
+}) => {
+  const app = await openApp(page);
+  const frame = freeFrame(100, 12);
+  await goToFrame(page, frame);
+  await page.getByRole('button', { name: 'Keyframe it' }).click();
+  await expect(option(page, frame)).toBeVisible();
+  const count = await keyframes(page).getByRole('option').count();
+
+  const track = (await slider(page).boundingBox())!;
+  const head = (await page.locator('.tl-playhead').boundingBox())!;
+  // The summary row: the first 22 px row under the 22 px ruler.
+  const y = track.y + 22 + 11;
+  await page.mouse.move(head.x, y);
+  await page.mouse.down();
+  await page.mouse.move(head.x + 15, y, { steps: 3 });
+  await page.mouse.move(head.x + 30, y, { steps: 3 });
+  await page.mouse.up();
+
+  await expect(option(page, frame)).toHaveCount(0);
+  const moved = Number(await frameBox(page).inputValue());
+  expect(moved).toBeGreaterThan(frame);
+  await expect(option(page, moved)).toHaveAttribute('aria-selected', 'true');
+  await expect(keyframes(page).getByRole('option')).toHaveCount(count);
+
+  await slider(page).focus();
+  await page.keyboard.press('Control+z');
+  await expect(option(page, frame)).toBeVisible();
+  await expect(option(page, moved)).toHaveCount(0);
   app.expectNoErrors();
 });
