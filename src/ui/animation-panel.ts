@@ -226,6 +226,7 @@ export class AnimationPanel {
     const { editor } = this;
     const { scene } = editor;
     const frame = editor.displayFrame;
+    this.frameField.setMax(scene.endFrame);
     this.frameField.setValue(frame);
     this.fpsField.setValue(scene.fps);
     this.endField.setValue(scene.endFrame);

@@ -55,9 +55,9 @@ export class Inspector {
   private readonly editor: Editor;
   private readonly body: HTMLElement;
   private readonly unsubscribes: Unsubscribe[] = [];
-  private structure = '';
+  /** structureKey of the node shown ('' = none); null until the first build. */
+  private structure: string | null = null;
   private parts: InspectorPart[] = [];
-  private nodeId: string | null = null;
   // Header pieces (live while a node is shown).
   private nameInput: HTMLInputElement | null = null;
   private caption: HTMLElement | null = null;
@@ -125,7 +125,6 @@ export class Inspector {
     this.parts = [];
     this.body.replaceChildren();
     this.nameInput = this.caption = this.badge = this.multi = null;
-    this.nodeId = null;
     this.nameShown = '';
   }
 
@@ -144,7 +143,6 @@ export class Inspector {
     }
     const { editor } = this;
     const id = node.id;
-    this.nodeId = id;
     this.body.append(this.buildHeader(node));
     const transform = [
       vectorRow(editor, id, 'translation'),
@@ -171,8 +169,11 @@ export class Inspector {
       spellcheck: 'false',
       autocomplete: 'off',
     });
+    // The id is fixed per header: a late blur after the selection moved on
+    // must still rename the node the text was typed for.
+    const id = node.id;
     const commit = (): void => {
-      const current = this.nodeId === null ? undefined : this.editor.node(this.nodeId);
+      const current = this.editor.node(id);
       if (current === undefined) return;
       if (name.value !== current.name) this.editor.renameNode(current.id, name.value);
       // The core refuses an empty name with a notice: show the real name again.

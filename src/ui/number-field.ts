@@ -124,6 +124,13 @@ export class NumberField {
     this.show(value);
   }
 
+  /** Changes the upper bound (clamping typed and scrubbed values; aria-valuemax). */
+  setMax(max: number): void {
+    if (this.options.max === max) return;
+    this.options.max = max;
+    this.input.setAttribute('aria-valuemax', String(max));
+  }
+
   setDisabled(disabled: boolean): void {
     if (disabled === this.disabled) return;
     this.disabled = disabled;

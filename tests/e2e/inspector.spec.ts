@@ -46,6 +46,9 @@ test('nothing selected shows "Select a node"; selecting shows the node at the cu
   page,
 }) => {
   const app = await openApp(page);
+  // The app opens with nothing selected.
+  await expect(page.getByRole('treeitem', { selected: true })).toHaveCount(0);
+  await expect(inspector(page).getByText('Select a node')).toBeVisible();
   await selectNode(page, animated.name);
   // A click on empty space in the viewport (the sky, top left) clears the selection.
   const viewport = page.getByRole('img', { name: 'Viewport' });
