@@ -135,6 +135,9 @@ function checkKeys(
       for (const ch of LIGHT_ONLY) delete key[ch];
       strippedLightChannels += 1;
     }
+    // An object input may hold `rotation: undefined`, which zod passes through;
+    // the document has no undefined-valued fields (they would not round-trip).
+    for (const ch of ALL_CHANNELS) if (ch in key && key[ch] === undefined) delete key[ch];
   }
   if (strippedLightChannels > 0) {
     warn(
@@ -238,6 +241,9 @@ export function checkSemantics(
       );
     } else if (node.type === 'light') {
       unknown.check(rawNode.light as Record<string, unknown>, KNOWN_LIGHT, () => `${path}.light`);
+      const params = node.light as unknown as Record<string, unknown>;
+      for (const field of KNOWN_LIGHT)
+        if (field in params && params[field] === undefined) delete params[field];
     }
     const rawKeys = rawNode.keys;
     if (Array.isArray(rawKeys)) {

@@ -10,6 +10,7 @@ import {
   type Key,
   keyNode,
   type LightKind,
+  type LightNode,
   type Material,
   type Primitive,
   parseScene,
@@ -140,6 +141,21 @@ describe('parseScene round trip', () => {
     const scene = parseScene(file);
     scene.root.keys[0].translation![0] = 99;
     expect(file.root.keys[0].translation[0]).toBe(0);
+  });
+
+  it('drops undefined-valued fields of an object input (they could not round-trip)', () => {
+    const file = validFile();
+    file.root.children[0].keys[1].scale = undefined;
+    file.root.children.push({
+      id: 'l',
+      name: 'L',
+      type: 'light',
+      light: { kind: 'point', distance: undefined },
+    });
+    const scene = parseScene(file);
+    expect(Object.keys(scene.root.children[0].keys[1])).toEqual(['frame', 'rotation']);
+    expect(Object.keys((scene.root.children[1] as LightNode).light)).toEqual(['kind']);
+    expect(parseScene(serializeScene(scene))).toStrictEqual(scene);
   });
 
   it('round-trips random valid scenes (fast-check)', () => {
