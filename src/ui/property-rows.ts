@@ -5,25 +5,32 @@ import { h } from './dom.ts';
 
 export type KeyState = 'keyed' | 'animated' | 'static';
 
+/** Titles of the sections the user closed: they stay closed for the next node shown. */
+const closedSections = new Set<string>();
+let sectionCounter = 0;
+
 /** A titled section whose header toggles it open / closed (aria-expanded). */
 export function section(title: string, content: readonly Node[]): HTMLElement {
   const bodyId = `ins-sec-${title.toLowerCase().replace(/\W+/g, '-')}-${sectionCounter++}`;
+  const open = !closedSections.has(title);
   const toggle = h('button', 'ins-section-toggle', {
     type: 'button',
-    'aria-expanded': 'true',
+    'aria-expanded': String(open),
     'aria-controls': bodyId,
   });
   toggle.append(h('span', 'ins-chevron', { 'aria-hidden': 'true' }), title);
   const body = h('div', 'ins-section-body', { id: bodyId }, content);
+  body.hidden = !open;
   const el = h('section', 'ins-section', { 'aria-label': title }, [toggle, body]);
   toggle.addEventListener('click', () => {
-    const open = toggle.getAttribute('aria-expanded') !== 'true';
-    toggle.setAttribute('aria-expanded', String(open));
-    body.hidden = !open;
+    const nowOpen = toggle.getAttribute('aria-expanded') !== 'true';
+    toggle.setAttribute('aria-expanded', String(nowOpen));
+    body.hidden = !nowOpen;
+    if (nowOpen) closedSections.delete(title);
+    else closedSections.add(title);
   });
   return el;
 }
-let sectionCounter = 0;
 
 /** A row: the label column (text, optional key diamond) and the control column. */
 export function row(

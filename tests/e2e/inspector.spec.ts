@@ -275,3 +275,19 @@ test('a light shows colour and intensity at the current frame', async ({ page })
   await expect(frameBox(page)).toHaveValue(String(between));
   app.expectNoErrors();
 });
+
+test('sections collapse from their header and stay closed for the next node', async ({ page }) => {
+  const app = await openApp(page);
+  const others = nodesOf(sample).filter((n) => n !== animated && hasUniqueName(sample, n));
+  await selectNode(page, animated.name);
+  const transform = inspector(page).getByRole('button', { name: 'Transform' });
+  await expect(transform).toHaveAttribute('aria-expanded', 'true');
+  await transform.click();
+  await expect(transform).toHaveAttribute('aria-expanded', 'false');
+  await expect(field(page, 'Translation X')).toBeHidden();
+  await selectNode(page, others[0].name);
+  await expect(field(page, 'Translation X')).toBeHidden();
+  await transform.click();
+  await expect(field(page, 'Translation X')).toBeVisible();
+  app.expectNoErrors();
+});
