@@ -128,7 +128,8 @@ export class Outliner {
     if (this.#focusId !== null && !this.#indexOf.has(this.#focusId)) this.#focusId = null;
     if (this.#renaming !== null && !this.#indexOf.has(this.#renaming.id)) this.#endRename(false);
     const n = this.#rows.length;
-    this.#count.textContent = n === 0 ? '' : `${this.#nodeCount()} objects`;
+    const count = this.#nodeCount();
+    this.#count.textContent = count === 0 ? '' : count === 1 ? '1 object' : `${count} objects`;
     this.#spacer.style.height = `${n * ROW_HEIGHT}px`;
     this.#empty.hidden = this.#editor.scene.root.children.length > 0;
     this.#render();
