@@ -79,8 +79,10 @@ export class Viewport {
     this.dom = document.createElement('div');
     this.dom.className = 'kf-viewport';
 
+    // The stencil buffer is for the selection outline (selection.ts).
     this.#renderer = new THREE.WebGLRenderer({
       antialias: true,
+      stencil: true,
       powerPreference: 'high-performance',
     });
     this.#renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));

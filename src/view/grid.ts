@@ -13,7 +13,6 @@ const MINOR = new THREE.Color(0x2c313b);
 const MAJOR = new THREE.Color(0x3a404c);
 const AXIS_X = new THREE.Color(0x9a4444);
 const AXIS_Z = new THREE.Color(0x3d6a9c);
-const AXIS_Y = new THREE.Color(0x5f8f3e);
 
 /** Opacity at distance `d` from the origin: 1 near the middle, 0 at the edge. */
 function fade(d: number): number {
@@ -61,23 +60,9 @@ export function buildGrid(): THREE.Group {
   lines.renderOrder = -1;
   lines.raycast = () => {};
 
-  // A short, faint Y axis from the origin: shows "up" without cluttering.
-  const yGeometry = new THREE.BufferGeometry();
-  yGeometry.setAttribute('position', new THREE.Float32BufferAttribute([0, 0, 0, 0, 1, 0], 3));
-  const yAxis = new THREE.LineSegments(
-    yGeometry,
-    new THREE.LineBasicMaterial({
-      color: AXIS_Y,
-      transparent: true,
-      opacity: 0.6,
-      toneMapped: false,
-    }),
-  );
-  yAxis.raycast = () => {};
-
   const group = new THREE.Group();
   group.name = 'grid';
-  group.add(lines, yAxis);
+  group.add(lines);
   return group;
 }
 

@@ -1,178 +1,249 @@
 // The selection highlight: an outline around the silhouette of everything a
-// selected node draws (its subtree's meshes, light icons, placeholder boxes),
-// Blender-style: the primary selection (last id) in the shell's --accent, the
-// others in a darker tone of it. Outlines show through other objects, so a
-// selected part inside an assembly stays findable.
+// selected node draws (its subtree's meshes), Blender-style, and its line
+// drawings (light icons, placeholder boxes) recoloured. The primary
+// selection (last id) is drawn in the shell's --accent, the others in a
+// darker tone of it. Outlines show through other objects, so a selected part
+// inside an assembly stays findable.
 //
-// Two cheap steps after the main render, and only while something is
-// selected: (1) the selected objects, flagged by three.js layers, are drawn
-// flat into a mask render target (red = selected, yellow = primary);
-// (2) one full-screen triangle reads the mask and paints the pixels just
-// outside it. This costs one extra draw per selected object plus one
-// full-screen pass — affordable on SwiftShader, unlike a blur-based
-// OutlinePass, and it needs no post-processing chain.
+// A stencil outline, drawn after the main render and only while something is
+// selected: the selected meshes mark the stencil buffer, then are drawn again
+// as a shell pushed WIDTH_PX outwards in screen space, coloured only where
+// the stencil is unmarked — i.e. just outside the silhouette. No render
+// target and no texture taps: a screen-space OutlinePass (or a mask + edge
+// filter) costs SwiftShader hundreds of milliseconds per frame for a large
+// selection; this costs two flat draws of the selected meshes.
+//
+// The shell moves each vertex along its averaged ("smooth") normal, so the
+// split normals of a box's corners do not tear it open; flat geometry (a
+// plane) has no useful normal and is pushed away from its origin instead.
 
 import * as THREE from 'three';
 import type { SceneGraph } from './graph.ts';
 import { PICK_ONLY } from './lights.ts';
 
-/** three.js layers that mark objects for the mask (0 is what the camera normally sees). */
-const SELECTED_LAYER = 1;
-const PRIMARY_LAYER = 2;
+/** three.js layers that mark objects for the outline passes (0 is what the camera normally sees). */
+const MESHES = 1;
+const PRIMARY_MESHES = 2;
+const LINES = 3;
+const PRIMARY_LINES = 4;
 
 /** --accent, and a darker tone of it for the other selected nodes (sRGB). */
-const ACCENT = new THREE.Color(0xf2a93b);
-const ACCENT_DIM = new THREE.Color(0xb37424);
+const ACCENT = 0xf2a93b;
+const ACCENT_DIM = 0xb37424;
 
 /** Outline width in CSS pixels. */
 const WIDTH_PX = 2;
 
-const vertexShader = /* glsl */ `
-  varying vec2 vUv;
+/** The per-vertex push direction (object space); zero = away from the object's origin. */
+const OUTLINE_NORMAL = 'outlineNormal';
+
+const shellVertex = /* glsl */ `
+  attribute vec3 outlineNormal;
+  uniform vec2 resolution;
+  uniform float width;
   void main() {
-    vUv = position.xy * 0.5 + 0.5;
-    gl_Position = vec4(position.xy, 0.0, 1.0);
+    vec4 clip = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+    vec2 dir;
+    if (dot(outlineNormal, outlineNormal) > 1e-8) {
+      vec3 n = normalize(normalMatrix * outlineNormal);
+      dir = (projectionMatrix * vec4(n, 0.0)).xy;
+    } else {
+      vec4 origin = projectionMatrix * modelViewMatrix * vec4(0.0, 0.0, 0.0, 1.0);
+      dir = clip.xy / clip.w - origin.xy / origin.w;
+    }
+    // To pixels, normalise, push by width pixels, back to clip space.
+    vec2 px = dir * resolution;
+    float len = length(px);
+    if (len > 1e-6) clip.xy += (px / len) * (2.0 * width / resolution) * clip.w;
+    gl_Position = clip;
   }
 `;
 
-// Max of the mask over a ring of 12 taps at the outline width: red says
-// "selected nearby", green "primary nearby". Inside the mask nothing is drawn.
-const fragmentShader = /* glsl */ `
-  uniform sampler2D mask;
-  uniform vec2 texel;
-  uniform float width;
-  uniform vec3 primaryColor;
-  uniform vec3 otherColor;
-  varying vec2 vUv;
+const shellFragment = /* glsl */ `
+  uniform vec3 color;
   void main() {
-    vec4 here = texture2D(mask, vUv);
-    if (here.r > 0.5) discard;
-    vec2 nearby = vec2(0.0);
-    for (int i = 0; i < 12; i++) {
-      float a = float(i) * 0.5235988;
-      vec2 offset = vec2(cos(a), sin(a)) * width * texel;
-      vec4 m = texture2D(mask, vUv + offset);
-      vec4 m2 = texture2D(mask, vUv + offset * 0.5);
-      nearby = max(nearby, max(m.rg, m2.rg));
-    }
-    if (nearby.x < 0.5) discard;
-    gl_FragColor = vec4(nearby.y > 0.5 ? primaryColor : otherColor, 1.0);
+    gl_FragColor = vec4(color, 1.0);
     #include <colorspace_fragment>
   }
 `;
 
+/** Adds OUTLINE_NORMAL to `geometry` once: vertex normals summed over vertices at the same position. */
+function ensureOutlineNormals(geometry: THREE.BufferGeometry): void {
+  if (geometry.getAttribute(OUTLINE_NORMAL) !== undefined) return;
+  const position = geometry.getAttribute('position');
+  let normal = geometry.getAttribute('normal');
+  if (normal === undefined) {
+    geometry.computeVertexNormals();
+    normal = geometry.getAttribute('normal');
+  }
+  const count = position.count;
+  const out = new Float32Array(count * 3);
+  const sums = new Map<string, [number, number, number]>();
+  const keys: string[] = new Array(count);
+  // Flat geometry: every normal the same (within rounding).
+  let flat = true;
+  const n0 = [normal.getX(0), normal.getY(0), normal.getZ(0)];
+  for (let i = 0; i < count; i++) {
+    const key = `${position.getX(i).toFixed(5)},${position.getY(i).toFixed(5)},${position.getZ(i).toFixed(5)}`;
+    keys[i] = key;
+    const nx = normal.getX(i);
+    const ny = normal.getY(i);
+    const nz = normal.getZ(i);
+    if (Math.abs(nx - n0[0]) + Math.abs(ny - n0[1]) + Math.abs(nz - n0[2]) > 1e-3) flat = false;
+    const sum = sums.get(key);
+    if (sum === undefined) sums.set(key, [nx, ny, nz]);
+    else {
+      sum[0] += nx;
+      sum[1] += ny;
+      sum[2] += nz;
+    }
+  }
+  if (!flat) {
+    for (let i = 0; i < count; i++) {
+      const [x, y, z] = sums.get(keys[i])!;
+      const length = Math.hypot(x, y, z) || 1;
+      out[i * 3] = x / length;
+      out[i * 3 + 1] = y / length;
+      out[i * 3 + 2] = z / length;
+    }
+  }
+  geometry.setAttribute(OUTLINE_NORMAL, new THREE.BufferAttribute(out, 3));
+}
+
+function shellMaterial(color: number): THREE.ShaderMaterial {
+  return new THREE.ShaderMaterial({
+    uniforms: {
+      color: { value: new THREE.Color(color) },
+      resolution: { value: new THREE.Vector2(1, 1) },
+      width: { value: WIDTH_PX },
+    },
+    vertexShader: shellVertex,
+    fragmentShader: shellFragment,
+    depthTest: false,
+    depthWrite: false,
+    // Colour only where the silhouettes did not mark the stencil.
+    stencilWrite: true,
+    stencilRef: 1,
+    stencilFunc: THREE.NotEqualStencilFunc,
+    stencilFail: THREE.KeepStencilOp,
+    stencilZFail: THREE.KeepStencilOp,
+    stencilZPass: THREE.KeepStencilOp,
+    side: THREE.DoubleSide,
+    toneMapped: false,
+  });
+}
+
 export class SelectionOutline {
   readonly #graph: SceneGraph;
-  readonly #mask = new THREE.WebGLRenderTarget(1, 1, { depthBuffer: false });
-  readonly #flat = new THREE.MeshBasicMaterial({ color: 0xff0000 });
-  readonly #quad: THREE.Mesh;
-  readonly #quadScene = new THREE.Scene();
-  readonly #quadCamera = new THREE.Camera();
-  readonly #material: THREE.ShaderMaterial;
+  readonly #silhouette = new THREE.MeshBasicMaterial({
+    colorWrite: false,
+    depthTest: false,
+    depthWrite: false,
+    stencilWrite: true,
+    stencilRef: 1,
+    stencilFunc: THREE.AlwaysStencilFunc,
+    stencilZPass: THREE.ReplaceStencilOp,
+    side: THREE.DoubleSide,
+  });
+  readonly #shell = shellMaterial(ACCENT_DIM);
+  readonly #primaryShell = shellMaterial(ACCENT);
+  readonly #lines = new THREE.LineBasicMaterial({
+    color: ACCENT_DIM,
+    depthTest: false,
+    toneMapped: false,
+  });
+  readonly #primaryLines = new THREE.LineBasicMaterial({
+    color: ACCENT,
+    depthTest: false,
+    toneMapped: false,
+  });
   /** Objects whose layers we changed, to undo on the next set(). */
   #marked: THREE.Object3D[] = [];
-  #active = false;
+  #meshes = 0;
+  #lineCount = 0;
 
   constructor(graph: SceneGraph) {
     this.#graph = graph;
-    this.#material = new THREE.ShaderMaterial({
-      uniforms: {
-        mask: { value: this.#mask.texture },
-        texel: { value: new THREE.Vector2(1, 1) },
-        width: { value: WIDTH_PX },
-        primaryColor: { value: ACCENT.clone() },
-        otherColor: { value: ACCENT_DIM.clone() },
-      },
-      vertexShader,
-      fragmentShader,
-      depthTest: false,
-      depthWrite: false,
-      transparent: true,
-      toneMapped: false,
-    });
-    // One triangle covering the screen.
-    const geometry = new THREE.BufferGeometry();
-    geometry.setAttribute(
-      'position',
-      new THREE.Float32BufferAttribute([-1, -1, 0, 3, -1, 0, -1, 3, 0], 3),
-    );
-    this.#quad = new THREE.Mesh(geometry, this.#material);
-    this.#quad.frustumCulled = false;
-    this.#quadScene.add(this.#quad);
+  }
+
+  /** Whether anything is outlined (render() does nothing otherwise). */
+  get active(): boolean {
+    return this.#meshes + this.#lineCount > 0;
   }
 
   /** Outlines the nodes `ids` (primary last). Call again after every graph sync. */
   set(ids: readonly string[]): void {
     for (const object of this.#marked) {
-      object.layers.disable(SELECTED_LAYER);
-      object.layers.disable(PRIMARY_LAYER);
+      for (const layer of [MESHES, PRIMARY_MESHES, LINES, PRIMARY_LINES])
+        object.layers.disable(layer);
     }
     this.#marked = [];
+    this.#meshes = 0;
+    this.#lineCount = 0;
     ids.forEach((id, i) => {
       const group = this.#graph.object(id);
       if (group === undefined) return;
-      const layer = i === ids.length - 1 ? PRIMARY_LAYER : SELECTED_LAYER;
+      const primary = i === ids.length - 1;
       group.traverse((object) => {
-        const drawn =
-          object instanceof THREE.Mesh ||
-          object instanceof THREE.LineSegments ||
-          object instanceof THREE.Line;
-        if (!drawn || object.userData[PICK_ONLY] === true) return;
-        object.layers.enable(SELECTED_LAYER);
-        if (layer === PRIMARY_LAYER) object.layers.enable(PRIMARY_LAYER);
+        if (object.userData[PICK_ONLY] === true) return;
+        if (object instanceof THREE.Mesh) {
+          ensureOutlineNormals(object.geometry);
+          object.layers.enable(MESHES);
+          if (primary) object.layers.enable(PRIMARY_MESHES);
+          this.#meshes++;
+        } else if (object instanceof THREE.Line) {
+          object.layers.enable(LINES);
+          if (primary) object.layers.enable(PRIMARY_LINES);
+          this.#lineCount++;
+        } else return;
         this.#marked.push(object);
       });
     });
-    this.#active = this.#marked.length > 0;
   }
 
-  /** Draws the outline over what `renderer` just rendered to the screen. */
+  /** Draws the outline over what `renderer` just rendered to the screen (which needs a stencil buffer). */
   render(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera): void {
-    if (!this.#active) return;
+    if (!this.active) return;
     const size = renderer.getDrawingBufferSize(scratchSize);
-    if (this.#mask.width !== size.x || this.#mask.height !== size.y) {
-      this.#mask.setSize(size.x, size.y);
+    const width = WIDTH_PX * renderer.getPixelRatio();
+    for (const shell of [this.#shell, this.#primaryShell]) {
+      shell.uniforms.resolution.value.copy(size);
+      shell.uniforms.width.value = width;
     }
-    const pixelRatio = renderer.getPixelRatio();
-    this.#material.uniforms.texel.value.set(1 / size.x, 1 / size.y);
-    this.#material.uniforms.width.value = WIDTH_PX * pixelRatio;
-
     const savedLayers = camera.layers.mask;
     const savedOverride = scene.overrideMaterial;
     const savedBackground = scene.background;
     const savedAutoClear = renderer.autoClear;
-    renderer.getClearColor(scratchColor);
-    const savedAlpha = renderer.getClearAlpha();
-
-    scene.overrideMaterial = this.#flat;
     scene.background = null;
-    renderer.setRenderTarget(this.#mask);
-    renderer.setClearColor(0x000000, 0);
-    renderer.clear(true, false, false);
     renderer.autoClear = false;
-    this.#flat.color.setRGB(1, 0, 0, THREE.SRGBColorSpace);
-    camera.layers.set(SELECTED_LAYER);
-    renderer.render(scene, camera);
-    this.#flat.color.setRGB(1, 1, 0, THREE.SRGBColorSpace);
-    camera.layers.set(PRIMARY_LAYER);
-    renderer.render(scene, camera);
-
+    const pass = (layer: number, material: THREE.Material): void => {
+      camera.layers.set(layer);
+      scene.overrideMaterial = material;
+      renderer.render(scene, camera);
+    };
+    if (this.#meshes > 0) {
+      renderer.clearStencil();
+      pass(MESHES, this.#silhouette);
+      pass(MESHES, this.#shell);
+      pass(PRIMARY_MESHES, this.#primaryShell);
+    }
+    if (this.#lineCount > 0) {
+      pass(LINES, this.#lines);
+      pass(PRIMARY_LINES, this.#primaryLines);
+    }
     camera.layers.mask = savedLayers;
     scene.overrideMaterial = savedOverride;
     scene.background = savedBackground;
-    renderer.setRenderTarget(null);
-    renderer.render(this.#quadScene, this.#quadCamera);
     renderer.autoClear = savedAutoClear;
-    renderer.setClearColor(scratchColor, savedAlpha);
   }
 
   dispose(): void {
-    this.#mask.dispose();
-    this.#flat.dispose();
-    this.#material.dispose();
-    this.#quad.geometry.dispose();
+    this.#silhouette.dispose();
+    this.#shell.dispose();
+    this.#primaryShell.dispose();
+    this.#lines.dispose();
+    this.#primaryLines.dispose();
   }
 }
 
 const scratchSize = new THREE.Vector2();
-const scratchColor = new THREE.Color();

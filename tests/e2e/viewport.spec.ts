@@ -121,10 +121,11 @@ async function selectAndLocate(page: Page, canvas: Locator, name: string): Promi
   let outline: Point[] = [];
   await expect
     .poll(async () => {
-      outline = await newPixels(page, canvas, before, await canvas.screenshot(), ACCENT, 24);
+      outline = await newPixels(page, canvas, before, await canvas.screenshot(), ACCENT, 30);
       return outline.length;
     })
-    .toBeGreaterThan(20);
+    // A 2-pixel ring around a small ball, partly under the gizmo.
+    .toBeGreaterThan(10);
   return centreOf(outline);
 }
 
