@@ -32,7 +32,7 @@ function unwrapDeg(deg: number, near: number): number {
  * (a + 180, 180 − b, c + 180). quatToEuler keeps |b| ≤ 90, so without this a
  * node keyed at Y = 120° would jump to (180, 60, 180) on the first drag event.
  */
-function nearestEuler(e: ArrayLike<number>, near: Vec3): Vec3 {
+export function nearestEuler(e: ArrayLike<number>, near: Vec3): Vec3 {
   const a: Vec3 = [unwrapDeg(e[0], near[0]), unwrapDeg(e[1], near[1]), unwrapDeg(e[2], near[2])];
   const b: Vec3 = [
     unwrapDeg(e[0] + 180, near[0]),

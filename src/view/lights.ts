@@ -117,6 +117,8 @@ function buildLight(params: LightParams, root: THREE.Group): THREE.Light {
       return new THREE.PointLight(0xffffff, 1, distance, 0);
     case 'directional': {
       const light = new THREE.DirectionalLight(0xffffff, 1);
+      // three puts directional and spot lights at (0, 1, 0) by default: here they sit at the node.
+      light.position.set(0, 0, 0);
       light.target.position.set(0, 0, -1);
       root.add(light.target);
       return light;
@@ -124,6 +126,7 @@ function buildLight(params: LightParams, root: THREE.Group): THREE.Light {
     case 'spot': {
       const angle = THREE.MathUtils.degToRad(Math.min(89.9, Math.max(0.1, params.angleDeg ?? 30)));
       const light = new THREE.SpotLight(0xffffff, 1, distance, angle, params.penumbra ?? 0, 0);
+      light.position.set(0, 0, 0);
       light.target.position.set(0, 0, -1);
       root.add(light.target);
       return light;
