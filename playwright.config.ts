@@ -4,6 +4,7 @@ import { findChromium } from './tests/e2e/browser.mjs';
 // The browser is never downloaded: see tests/e2e/browser.mjs for the search order.
 const chromium = findChromium();
 const port = Number(process.env.E2E_PORT ?? 4173);
+const outDir = `node_modules/.cache/e2e-dist-${port}`;
 
 export default defineConfig({
   testDir: 'tests/e2e',
@@ -39,7 +40,10 @@ export default defineConfig({
   webServer: {
     // A production build served by `vite preview`: no dependency re-optimising
     // reloads mid-test, and the tests see what users get.
-    command: `npx vite build --logLevel error && npx vite preview --port ${port} --strictPort --host 127.0.0.1`,
+    // Each port builds into its own folder (under node_modules/.cache, never
+    // committed) so that parallel runs on different ports don't clobber each
+    // other's build; --bypass-lock lets such runs coexist with a dev server.
+    command: `npx vite build --logLevel error --bypass-lock --outDir ${outDir} --emptyOutDir && npx vite preview --bypass-lock --outDir ${outDir} --port ${port} --strictPort --host 127.0.0.1`,
     url: `http://127.0.0.1:${port}`,
     reuseExistingServer: false,
     timeout: 180_000,
