@@ -76,7 +76,7 @@ function loaderMessage(load: () => unknown): string {
 async function expectTreeShows(page: Page, scene: Scene): Promise<void> {
   const names = flatNames(scene);
   await expect(page.getByRole('region', { name: 'Outliner' })).toContainText(
-    `${names.length} objects`,
+    names.length === 1 ? '1 object' : `${names.length} objects`,
   );
   const shown = await treeNames(page);
   const n = Math.min(names.length, 12);
