@@ -16,7 +16,7 @@ export interface ShortcutScopes {
 const ARROW_OWNERS =
   'input, select, textarea, [contenteditable], [role="slider"], [role="spinbutton"], [role="listbox"], ' +
   '[role="tree"], [role="grid"], [role="menu"], [role="menubar"], [role="separator"], ' +
-  '[role="radiogroup"], [role="tablist"]';
+  '[role="radiogroup"], [role="tablist"], [role="toolbar"]';
 
 /** Controls that Space activates (pressing Space there must not also play). */
 const SPACE_OWNERS =

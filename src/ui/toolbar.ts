@@ -54,6 +54,7 @@ export class ViewportToolbar {
       spaces.append(b);
     }
     this.dom.append(modes, h('div', 'ke-toolbar-divider', { 'aria-hidden': 'true' }), spaces);
+    this.dom.addEventListener('keydown', this.#onKeyDown);
     this.#off = editor.on('prefs', () => this.update());
     this.update();
   }
@@ -66,6 +67,27 @@ export class ViewportToolbar {
       b.setAttribute('aria-pressed', String(space === gizmoSpace));
     }
   }
+
+  /** Left / Right / Home / End move between the buttons (APG toolbar pattern). */
+  readonly #onKeyDown = (e: KeyboardEvent): void => {
+    const buttons = [...this.#modeButtons.values(), ...this.#spaceButtons.values()];
+    const i = buttons.indexOf(e.target as HTMLButtonElement);
+    if (i < 0) return;
+    const n = buttons.length;
+    const to =
+      e.key === 'ArrowRight'
+        ? (i + 1) % n
+        : e.key === 'ArrowLeft'
+          ? (i - 1 + n) % n
+          : e.key === 'Home'
+            ? 0
+            : e.key === 'End'
+              ? n - 1
+              : -1;
+    if (to < 0) return;
+    e.preventDefault();
+    buttons[to].focus();
+  };
 
   dispose(): void {
     this.#off();
