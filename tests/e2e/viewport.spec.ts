@@ -179,44 +179,78 @@ test('clicking an object selects it, Shift-click toggles, empty space deselects'
   expect(errors).toEqual([]);
 });
 
-test('dragging the gizmo X arrow moves the node along X in one undo step', async ({ page }) => {
-  const { canvas, errors } = await openApp(page);
+/**
+ * Selects `name` in the tree and finds its gizmo's X handle: the new red
+ * pixels, grabbed near the cone (where the handle's pick shape is widest).
+ * Returns where to press and the arrow's screen direction (unit vector).
+ */
+async function xHandle(
+  page: Page,
+  canvas: Locator,
+  name: string,
+): Promise<{ grab: Point; along: Point }> {
   const before = await canvas.screenshot();
-  const centre = await selectAndLocate(page, canvas, BALL);
-  const x0 = await numberIn(translationX(page));
-  const y0 = await numberIn(page.getByRole('spinbutton', { name: 'Translation Y' }));
-
-  // The X handle: new red pixels; grab it near the cone, where its pick shape is widest.
+  const centre = await selectAndLocate(page, canvas, name);
   const red = await newPixels(page, canvas, before, await canvas.screenshot(), GIZMO_X, 30);
   expect(red.length).toBeGreaterThan(20);
   const byDistance = red
     .map((p) => ({ p, d: Math.hypot(p.x - centre.x, p.y - centre.y) }))
     .sort((a, b) => a.d - b.d);
   const grab = byDistance[Math.floor(byDistance.length * 0.8)].p;
-  const along = { x: grab.x - centre.x, y: grab.y - centre.y };
-  const length = Math.hypot(along.x, along.y);
+  const length = Math.hypot(grab.x - centre.x, grab.y - centre.y);
   expect(length).toBeGreaterThan(10);
+  return { grab, along: { x: (grab.x - centre.x) / length, y: (grab.y - centre.y) / length } };
+}
 
-  await page.mouse.move(grab.x, grab.y);
+/** Presses at `from` and moves `distance` px along `along` in steps, leaving the button down. */
+async function dragAlong(page: Page, from: Point, along: Point, distance: number): Promise<void> {
+  await page.mouse.move(from.x, from.y);
   await page.mouse.down();
   for (let i = 1; i <= 6; i++) {
-    const t = (i / 6) * (80 / length);
-    await page.mouse.move(grab.x + along.x * t, grab.y + along.y * t);
+    const d = (i / 6) * distance;
+    await page.mouse.move(from.x + along.x * d, from.y + along.y * d);
   }
+}
+
+test('dragging the gizmo X arrow moves the node along X in one undo step', async ({ page }) => {
+  const { canvas, errors } = await openApp(page);
+  const { grab, along } = await xHandle(page, canvas, BALL);
+  const translationY = page.getByRole('spinbutton', { name: 'Translation Y' });
+  const x0 = await numberIn(translationX(page));
+  const y0 = await numberIn(translationY);
+
+  await dragAlong(page, grab, along, 80);
   await page.mouse.up();
 
   await expect.poll(() => numberIn(translationX(page))).toBeGreaterThan(x0 + 0.05);
   // Constrained to X.
-  expect(await numberIn(page.getByRole('spinbutton', { name: 'Translation Y' }))).toBeCloseTo(
-    y0,
-    3,
-  );
+  expect(await numberIn(translationY)).toBeCloseTo(y0, 3);
 
   await page.keyboard.press('Control+z');
   await expect.poll(() => numberIn(translationX(page))).toBeCloseTo(x0, 3);
   // The drag was one step: redo brings the whole move back.
   await page.keyboard.press('Control+Shift+z');
   await expect.poll(() => numberIn(translationX(page))).toBeGreaterThan(x0 + 0.05);
+  expect(errors).toEqual([]);
+});
+
+test('Escape during a gizmo drag puts the node back and records nothing', async ({ page }) => {
+  const { canvas, errors } = await openApp(page);
+  const { grab, along } = await xHandle(page, canvas, BALL);
+  const x0 = await numberIn(translationX(page));
+
+  await dragAlong(page, grab, along, 80);
+  // The inspector follows the drag preview…
+  await expect.poll(() => numberIn(translationX(page))).toBeGreaterThan(x0 + 0.05);
+  await page.keyboard.press('Escape');
+  // …and Escape restores the node at once, before the button is released.
+  await expect.poll(() => numberIn(translationX(page))).toBeCloseTo(x0, 3);
+  await page.mouse.move(grab.x + along.x * 120, grab.y + along.y * 120);
+  await page.mouse.up();
+  expect(await numberIn(translationX(page))).toBeCloseTo(x0, 3);
+  // Nothing entered the history: Undo has nothing of ours to take back.
+  await page.getByRole('menuitem', { name: 'Edit' }).click();
+  await expect(page.getByRole('menuitem', { name: /^Undo/ })).toBeDisabled();
   expect(errors).toEqual([]);
 });
 
