@@ -10,8 +10,15 @@
 //
 // The viewport reads the document through the Editor and changes it only
 // through the Editor: clicking selects (Shift / Ctrl toggles, empty space
-// deselects), the gizmo follows editor.prefs.gizmoMode / gizmoSpace and turns
-// a drag into beginDrag / previewDrag / commitDrag (Escape cancels).
+// deselects; light icons are clickable too), the gizmo sits on the primary
+// selection (the root included) and follows editor.prefs.gizmoMode /
+// gizmoSpace, turning a drag into beginDrag / previewDrag / commitDrag
+// (Escape cancels). The selection is outlined in --accent (selection.ts).
+//
+// Rendering is on demand: nothing is drawn while the editor is idle; editor
+// events (document, selection, frame, pose, pending, prefs), camera moves and
+// resizes each schedule one frame. New / Open frame the document by themselves
+// (ground planes left out when there is anything else).
 //
 // Keys handled while the canvas has focus (the event's defaultPrevented is
 // set so that global shortcuts can skip them): F frame selection, Home frame
@@ -21,7 +28,8 @@
 // orientation widget's buttons are named "Front view", "Top view", …; every
 // pose apply leaves an `anim-apply` User Timing measure (see perf.ts).
 //
-// Lighting: the document's lights only (intensity × π, no distance decay, see
+// Lighting: the document's lights only (intensity × π, no distance decay;
+// directional and spot lights shine along the node's local −Z; see
 // lights.ts), plus a faint sky light and a camera headlight only while the
 // document has no light at all. Material ambient × the lights' ambient terms
 // is added as emissive (see materials.ts).
