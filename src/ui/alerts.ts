@@ -10,8 +10,9 @@ import { type IconName, icon } from './icons.ts';
 
 /** How long a toast stays, in milliseconds (warnings get longer: they usually matter). */
 const TOAST_MS = { info: 3500, warning: 7000 } as const;
-/** Older toasts are dropped beyond this many, so a burst of warnings can't fill the screen. */
+/** Older toasts / alerts are dropped beyond these counts, so a burst can't fill the screen. */
 const MAX_TOASTS = 4;
+const MAX_ALERTS = 3;
 
 export class Alerts {
   readonly dom: HTMLElement;
@@ -52,6 +53,7 @@ export class Alerts {
       dismiss,
     );
     this.#alerts.append(box);
+    while (this.#alerts.childElementCount > MAX_ALERTS) this.#alerts.firstElementChild?.remove();
     return box;
   }
 

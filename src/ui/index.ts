@@ -14,9 +14,11 @@ export {
   sampleScenes,
 } from './files.ts';
 export { Inspector } from './inspector.ts';
+export { KeyframeList } from './keyframe-list.ts';
 export { AppLayout } from './layout.ts';
 export { MenuBar, type MenuEntry, type MenuSpec } from './menubar.ts';
 export { appMenus } from './menus.ts';
+export { NumberField } from './number-field.ts';
 export { Outliner, ROW_HEIGHT } from './outliner.ts';
 export {
   loadStoredPrefs,
@@ -25,5 +27,6 @@ export {
   savePrefsOnChange,
 } from './prefs.ts';
 export { installShortcuts, type ShortcutScopes } from './shortcuts.ts';
+export { Timeline } from './timeline.ts';
 export { APP_NAME, bindDocumentTitle, documentTitle, SceneTitle } from './title.ts';
 export { ViewportToolbar } from './toolbar.ts';
