@@ -61,6 +61,8 @@ export interface EditorOptions {
   prefs?: Partial<EditorPrefs>;
   /** Undo steps kept (default 1000). */
   historyLimit?: number;
+  /** The initial scene is not saved in any file (e.g. work restored from an autosave): dirty until saved. */
+  unsaved?: boolean;
 }
 
 interface ChangeOptions {
@@ -97,7 +99,8 @@ export class Editor {
     this.#sampler = new DisplaySampler(this.#store, this.#overlay);
     this.#prefs = patchPrefs(DEFAULT_PREFS, options.prefs ?? {}).prefs;
     this.#sourceName = options.fileName ?? this.fileName;
-    this.#lastFile = { name: this.fileName, dirty: false };
+    if (options.unsaved === true) this.#history.markUnsaved();
+    this.#lastFile = { name: this.fileName, dirty: this.dirty };
     this.#playback = new Playback(this.#clock, {
       fps: () => this.scene.fps,
       endFrame: () => this.scene.endFrame,

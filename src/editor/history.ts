@@ -116,6 +116,11 @@ export class History<T> {
     this.#savedSerial = this.#currentSerial();
   }
 
+  /** No state in the history is on disk (e.g. work restored from an autosave): dirty until markSaved. */
+  markUnsaved(): void {
+    this.#savedSerial = null;
+  }
+
   #currentSerial(): number {
     return this.#undo.at(-1)?.serial ?? this.#baseSerial;
   }
