@@ -2,11 +2,15 @@
 
 import type { Channel, Key } from './types.ts';
 
-/** Throws a RangeError unless `frame` is an integer >= 0 (the only frames a key may sit on). */
-export function assertFrame(frame: number, what = 'Frame'): void {
+/**
+ * Throws a RangeError unless `frame` is an integer >= 0 (the only frames a
+ * key may sit on); returns it with −0 made +0, so no key ever stores −0.
+ */
+export function assertFrame(frame: number, what = 'Frame'): number {
   if (!(Number.isInteger(frame) && frame >= 0)) {
     throw new RangeError(`${what} must be an integer >= 0, got ${frame}`);
   }
+  return frame + 0;
 }
 
 /**

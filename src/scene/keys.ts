@@ -47,7 +47,7 @@ function putKey(node: SceneNode, key: Key): void {
  * scene's interpolation. Channels missing from a given state are evaluated too.
  */
 export function keyAll(scene: Scene, frame: number, states?: ReadonlyMap<string, NodeState>): void {
-  assertFrame(frame);
+  frame = assertFrame(frame);
   const nodes = walkNodes(scene);
   // Validate and snapshot everything first, so a bad state leaves the scene untouched.
   const newKeys = nodes.map((node) => {
@@ -75,7 +75,7 @@ export function keyAll(scene: Scene, frame: number, states?: ReadonlyMap<string,
  * removed keys by node id (for undo). Frame 0 throws a RangeError.
  */
 export function removeKeyframe(scene: Scene, frame: number): Map<string, Key> {
-  assertFrame(frame);
+  frame = assertFrame(frame);
   if (frame === 0) throw new RangeError(`${FRAME_ZERO_REMOVE}.`);
   const removed = new Map<string, Key>();
   for (const node of walkNodes(scene)) {
@@ -90,8 +90,8 @@ export function removeKeyframe(scene: Scene, frame: number): Map<string, Key> {
  * keyframe, or `to` already is one (0 always is): keys are never merged silently.
  */
 export function moveKeyframe(scene: Scene, from: number, to: number): void {
-  assertFrame(from, 'Source frame');
-  assertFrame(to, 'Target frame');
+  from = assertFrame(from, 'Source frame');
+  to = assertFrame(to, 'Target frame');
   if (from === 0) throw new RangeError(`${FRAME_ZERO_MOVE}.`);
   if (from === to) return;
   const nodes = walkNodes(scene);
@@ -118,7 +118,7 @@ export function moveKeyframe(scene: Scene, from: number, to: number): void {
  * mesh), an invalid value, or no channel at all.
  */
 export function keyNode(node: SceneNode, frame: number, state: Partial<NodeState>): void {
-  assertFrame(frame);
+  frame = assertFrame(frame);
   const allowed = nodeChannels(node);
   const given = (Object.keys(state) as Channel[]).filter((c) => state[c] !== undefined);
   if (given.length === 0) throw new Error(`keyNode on '${node.id}' needs at least one channel`);
@@ -139,7 +139,7 @@ export function keyNode(node: SceneNode, frame: number, state: Partial<NodeState
  * last channel does). Returns whether anything was removed. Frame 0 throws.
  */
 export function unkeyNode(node: SceneNode, frame: number, channel?: Channel): boolean {
-  assertFrame(frame);
+  frame = assertFrame(frame);
   if (frame === 0) throw new RangeError(`${FRAME_ZERO_REMOVE}.`);
   const i = searchKeys(node.keys, frame);
   if (i < 0) return false;
@@ -156,8 +156,8 @@ export function unkeyNode(node: SceneNode, frame: number, channel?: Channel): bo
 
 /** Moves one node's key from `from` to `to`. Throws if `from` is 0 or unkeyed, or `to` is keyed. */
 export function moveKey(node: SceneNode, from: number, to: number): void {
-  assertFrame(from, 'Source frame');
-  assertFrame(to, 'Target frame');
+  from = assertFrame(from, 'Source frame');
+  to = assertFrame(to, 'Target frame');
   if (from === 0) throw new RangeError(`${FRAME_ZERO_MOVE}.`);
   if (from === to) return;
   const i = searchKeys(node.keys, from);

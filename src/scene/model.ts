@@ -214,7 +214,7 @@ export function createLight(scene: Scene, kind: LightKind, name?: string): Light
  */
 export function completeFrameZeroKey(node: SceneNode): void {
   const keys = node.keys;
-  for (const key of keys) assertFrame(key.frame, `Key frame of node '${node.id}'`);
+  for (const key of keys) key.frame = assertFrame(key.frame, `Key frame of node '${node.id}'`);
   let sorted = true;
   for (let i = 1; i < keys.length; i++) {
     if (keys[i].frame <= keys[i - 1].frame) sorted = false;

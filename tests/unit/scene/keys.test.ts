@@ -97,6 +97,16 @@ describe('keyAll', () => {
     expect(box.keys[2]).toEqual({ frame: 15, ...expected });
   });
 
+  it('stores frame −0 as frame 0', () => {
+    const scene = animated();
+    keyAll(scene, -0);
+    keyNode(findNode(scene, 'box')!, -0, { scale: [2, 2, 2] });
+    for (const id of ['root', 'box', 'lamp']) {
+      expect(Object.is(findNode(scene, id)!.keys[0].frame, 0)).toBe(true);
+    }
+    expect(findNode(scene, 'box')!.keys[0].scale).toEqual([2, 2, 2]);
+  });
+
   it('rejects a bad frame or a bad state value without changing the scene', () => {
     const scene = animated();
     const snapshot = cloneScene(scene);

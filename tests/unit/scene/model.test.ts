@@ -235,6 +235,14 @@ describe('addNode', () => {
     ]);
   });
 
+  it('stores a key at frame −0 as frame 0', () => {
+    const scene = createScene();
+    const node = group('g');
+    node.keys[0].frame = -0;
+    addNode(scene, 'root', node);
+    expect(Object.is(node.keys[0].frame, 0)).toBe(true);
+  });
+
   it('rejects an unknown parent, a present id, a repeated id, a bad index or bad frames', () => {
     const scene = sampleScene();
     const snapshot = cloneScene(scene);
