@@ -7,11 +7,11 @@
 // playback, forwards or backwards, is amortised O(1) per sample; anything else
 // (scrubbing, random access) falls back to a binary search over the part of
 // the array that can still hold the time: O(log K). For 'slerp' the pair-only
-// work (angle, normalisation) is also kept per track (`track.slerpCache`) and
-// redone only when the pair of key values changes. No allocation, closures or
-// generic array methods in this path (a hand-built track that lacks a
-// `slerpCache` gets one on its first slerp sample); tracks are validated once
-// by `createTrack`, never here.
+// work (angle, normalisation) is kept per key interval (`track.slerpCache`)
+// and redone only when that interval's key values change, so each sample
+// costs two sines. No allocation (beyond that cache, once per track), closures
+// or generic array methods in this path; tracks are validated once by
+// `createTrack`, never here.
 //
 // Rules: at a key → exactly that key's stored value (a copy, no arithmetic);
 // before the first key → the first key; after the last → the last; a NaN
@@ -25,8 +25,8 @@
 //                bit for bit (the cache only skips recomputing the same numbers)
 
 import { bracketBetween } from './bracket.ts';
-import { slerpApply, slerpPrepare } from './slerp.ts';
-import { createSlerpCache, SLERP_CACHE_STRIDE, type Track } from './track.ts';
+import { SLERP_PREPARED_LENGTH, slerpApply, slerpPrepare } from './slerp.ts';
+import type { Track } from './track.ts';
 import type { InterpolationMode, NumberBuffer } from './types.ts';
 
 /**
@@ -44,39 +44,36 @@ export function sampleTrack<T extends NumberBuffer>(
   out: T,
   outOffset = 0,
 ): T {
+  // Kept small so that engines inline it into the caller's loop: the work off
+  // the fast path lives in the helpers below.
   const times = track.times;
-  const values = track.values;
-  const stride = track.stride;
-  const last = times.length - 1;
-  if (mode !== 'linear' && mode !== 'catmull-rom') checkSlerpMode(mode, stride);
   let i = track.cursor ?? 0;
   // Fast path: still inside the interval of the previous sample.
-  if (!(i >= 0 && i < last && time >= times[i] && time < times[i + 1])) {
-    if (last < 0) throw new RangeError('sampleTrack: the track has no keys');
-    // Also true for NaN: hold the first key.
-    if (!(time > times[0])) return copyKey(values, 0, stride, out, outOffset);
-    if (time >= times[last]) return copyKey(values, last * stride, stride, out, outOffset);
-    i = seekInterval(times, last, time, i);
-    track.cursor = i;
+  if (!(i >= 0 && i < times.length - 1 && time >= times[i] && time < times[i + 1])) {
+    i = seekInterval(track, time);
+    if (i < 0) return holdKey(track, i === HOLD_FIRST ? 0 : times.length - 1, mode, out, outOffset);
   }
   const t0 = times[i];
-  const o1 = i * stride;
-  if (time === t0) return copyKey(values, o1, stride, out, outOffset);
+  if (time === t0) return holdKey(track, i, mode, out, outOffset);
   const t = (time - t0) / (times[i + 1] - t0);
-  if (mode === 'linear') linearSegment(values, o1, stride, t, out, outOffset);
-  else if (mode === 'catmull-rom') {
-    catmullRomSegment(values, o1, stride, i === 0, i + 1 === last, t, out, outOffset);
-  } else slerpSegment(track, values, o1, stride, t, out, outOffset);
+  if (mode === 'linear') linearSegment(track, i, t, out, outOffset);
+  else if (mode === 'catmull-rom') catmullRomSegment(track, i, t, out, outOffset);
+  else if (mode === 'slerp') slerpSegment(track, i, t, out, outOffset);
+  else throw unknownMode(mode);
   return out;
 }
 
-/** Throws unless mode is 'slerp' (TypeError) on a stride that is a multiple of 4 (RangeError). */
-function checkSlerpMode(mode: string, stride: number): void {
-  if (mode !== 'slerp') {
-    throw new TypeError(
-      `sampleTrack: unknown interpolation mode '${mode}' (expected 'linear', 'catmull-rom' or 'slerp')`,
-    );
-  }
+/** `seekInterval` results meaning "hold a key": the first (time before it, or NaN) / the last. */
+const HOLD_FIRST = -1;
+const HOLD_LAST = -2;
+
+function unknownMode(mode: string): TypeError {
+  return new TypeError(
+    `sampleTrack: unknown interpolation mode '${mode}' (expected 'linear', 'catmull-rom' or 'slerp')`,
+  );
+}
+
+function checkSlerpStride(stride: number): void {
   if ((stride & 3) !== 0 || stride === 0) {
     throw new RangeError(
       `sampleTrack: 'slerp' needs a stride that is a multiple of 4, got ${stride}`,
@@ -85,45 +82,72 @@ function checkSlerpMode(mode: string, stride: number): void {
 }
 
 /**
- * Index i with times[i] ≤ time < times[i + 1], given times[0] < time <
- * times[last]: the neighbour of the cached interval `from` in the direction of
- * travel, else a binary search of the remaining range.
+ * Copies key `index` to out, bit for bit, after checking `mode` as the
+ * interpolating path would, so that a bad mode throws whatever the time.
  */
-function seekInterval(times: Float64Array, last: number, time: number, from: number): number {
-  if (!(Number.isInteger(from) && from >= 0 && from < last)) {
-    return bracketBetween(times, time, 0, last);
-  }
-  if (time < times[from]) {
-    // Backwards (from ≥ 1 here, as time > times[0]).
-    if (time >= times[from - 1]) return from - 1;
-    return bracketBetween(times, time, 0, from - 1);
-  }
-  // Forwards: time ≥ times[from + 1], and from + 2 ≤ last as time < times[last].
-  if (time < times[from + 2]) return from + 1;
-  return bracketBetween(times, time, from + 2, last);
-}
-
-/** out[o ..] = values[from .. from + stride − 1], bit for bit. */
-function copyKey<T extends NumberBuffer>(
-  values: Float64Array,
-  from: number,
-  stride: number,
+function holdKey<T extends NumberBuffer>(
+  track: Track,
+  index: number,
+  mode: InterpolationMode,
   out: T,
   o: number,
 ): T {
+  const stride = track.stride;
+  if (mode !== 'linear' && mode !== 'catmull-rom') {
+    if (mode !== 'slerp') throw unknownMode(mode);
+    checkSlerpStride(stride);
+  }
+  const values = track.values;
+  const from = index * stride;
   for (let k = 0; k < stride; k++) out[o + k] = values[from + k];
   return out;
 }
 
-/** Per-component lerp between the key at o1 and the next one. */
-function linearSegment(
-  values: Float64Array,
-  o1: number,
-  stride: number,
-  t: number,
-  out: NumberBuffer,
-  o: number,
-): void {
+/**
+ * The key interval i (times[i] ≤ time < times[i + 1]) for a time outside the
+ * cached one, also stored as the new cursor; or HOLD_FIRST / HOLD_LAST when
+ * the time is at or before the first key (or NaN) / at or after the last.
+ * Tries the next two intervals in the direction of travel from the cursor
+ * (what playback and slow scrubbing reach), else binary-searches what is left.
+ */
+function seekInterval(track: Track, time: number): number {
+  const times = track.times;
+  const last = times.length - 1;
+  const from = track.cursor ?? 0;
+  // Playback's case first: the next interval.
+  if (from >= 0 && from < last - 1 && time >= times[from + 1] && time < times[from + 2]) {
+    track.cursor = from + 1;
+    return from + 1;
+  }
+  if (last < 0) throw new RangeError('sampleTrack: the track has no keys');
+  if (!(time > times[0])) return HOLD_FIRST;
+  if (time >= times[last]) return HOLD_LAST;
+  // Here times[0] < time < times[last], so last ≥ 1 and 0 ≤ i < last.
+  let i: number;
+  if (!(Number.isInteger(from) && from >= 0 && from < last)) {
+    i = bracketBetween(times, time, 0, last);
+  } else if (time < times[from]) {
+    // Backwards (from ≥ 1 here, as time > times[0]).
+    if (time >= times[from - 1]) i = from - 1;
+    else if (from >= 2 && time >= times[from - 2]) i = from - 2;
+    else i = bracketBetween(times, time, 0, from - 2);
+  } else if (time < times[from + 2]) {
+    // Forwards: time ≥ times[from + 1], and from + 2 ≤ last as time < times[last].
+    i = from + 1;
+  } else if (time < times[from + 3]) {
+    i = from + 2; // from + 3 ≤ last here
+  } else {
+    i = bracketBetween(times, time, from + 3, last);
+  }
+  track.cursor = i;
+  return i;
+}
+
+/** Per-component lerp between key i and key i + 1. */
+function linearSegment(track: Track, i: number, t: number, out: NumberBuffer, o: number): void {
+  const values = track.values;
+  const stride = track.stride;
+  const o1 = i * stride;
   const o2 = o1 + stride;
   for (let k = 0; k < stride; k++) {
     const v1 = values[o1 + k];
@@ -132,24 +156,18 @@ function linearSegment(
 }
 
 /**
- * Per-component Catmull-Rom between the key at o1 (p1) and the next (p2),
- * with the weights of `catmullRom` (see catmull-rom.ts), computed once for all
- * components, so each component matches `catmullRom` bit for bit.
- * firstInterval / lastInterval: p0 = p1 / p3 = p2 (duplicated end keys).
+ * Per-component Catmull-Rom between key i (p1) and key i + 1 (p2), with the
+ * weights of `catmullRom` (see catmull-rom.ts) computed once for all
+ * components, so each component matches `catmullRom` bit for bit. p0 = p1 on
+ * the first interval and p3 = p2 on the last (duplicated end keys).
  */
-function catmullRomSegment(
-  values: Float64Array,
-  o1: number,
-  stride: number,
-  firstInterval: boolean,
-  lastInterval: boolean,
-  t: number,
-  out: NumberBuffer,
-  o: number,
-): void {
+function catmullRomSegment(track: Track, i: number, t: number, out: NumberBuffer, o: number): void {
+  const values = track.values;
+  const stride = track.stride;
+  const o1 = i * stride;
   const o2 = o1 + stride;
-  const o0 = firstInterval ? o1 : o1 - stride;
-  const o3 = lastInterval ? o2 : o2 + stride;
+  const o0 = i === 0 ? o1 : o1 - stride;
+  const o3 = i + 2 === track.times.length ? o2 : o2 + stride;
   const t2 = t * t;
   const t3 = t2 * t;
   const u = 1 - t;
@@ -163,32 +181,29 @@ function catmullRomSegment(
   }
 }
 
+/** Numbers per interval and quaternion group in `track.slerpCache`: 8 key values + prepared. */
+const SLERP_ENTRY = 8 + SLERP_PREPARED_LENGTH;
+
 /**
- * slerpFlat on each group of 4 between the key at o1 and the next, reusing
- * the pair's prepared constants from track.slerpCache when the cached key
- * values are identical to the current ones.
+ * slerpFlat on each group of 4 between key i and key i + 1, with the pair's
+ * prepared constants from track.slerpCache, refreshed when the cached key
+ * values differ from the current ones (always at first use: the cache starts
+ * as NaN, which equals nothing).
  */
-function slerpSegment(
-  track: Track,
-  values: Float64Array,
-  o1: number,
-  stride: number,
-  t: number,
-  out: NumberBuffer,
-  o: number,
-): void {
-  if ((stride & 3) !== 0) {
-    throw new RangeError(
-      `sampleTrack: 'slerp' needs a stride that is a multiple of 4, got ${stride}`,
-    );
-  }
+function slerpSegment(track: Track, i: number, t: number, out: NumberBuffer, o: number): void {
+  const values = track.values;
+  const stride = track.stride;
+  const last = track.times.length - 1;
+  checkSlerpStride(stride);
+  const groups = stride >> 2;
   let cache = track.slerpCache;
-  if (!cache || cache.length !== (stride >> 2) * SLERP_CACHE_STRIDE) {
-    cache = createSlerpCache(stride)!;
+  if (!cache || cache.length !== last * groups * SLERP_ENTRY) {
+    cache = new Float64Array(last * groups * SLERP_ENTRY).fill(Number.NaN);
     track.slerpCache = cache;
   }
+  const o1 = i * stride;
   const o2 = o1 + stride;
-  for (let k = 0, c = 0; k < stride; k += 4, c += SLERP_CACHE_STRIDE) {
+  for (let k = 0, c = i * groups * SLERP_ENTRY; k < stride; k += 4, c += SLERP_ENTRY) {
     const a = o1 + k;
     const b = o2 + k;
     if (
@@ -201,12 +216,23 @@ function slerpSegment(
       cache[c + 6] !== values[b + 2] ||
       cache[c + 7] !== values[b + 3]
     ) {
-      for (let j = 0; j < 4; j++) {
-        cache[c + j] = values[a + j];
-        cache[c + 4 + j] = values[b + j];
-      }
-      slerpPrepare(cache, c + 8, values, a, values, b);
+      refreshSlerpEntry(cache, c, values, a, b);
     }
     slerpApply(out, o + k, cache, c + 8, values, a, values, b, t);
   }
+}
+
+/** Stores the key pair at a, b and its prepared slerp constants at cache[c ..]. */
+function refreshSlerpEntry(
+  cache: Float64Array,
+  c: number,
+  values: Float64Array,
+  a: number,
+  b: number,
+): void {
+  for (let j = 0; j < 4; j++) {
+    cache[c + j] = values[a + j];
+    cache[c + 4 + j] = values[b + j];
+  }
+  slerpPrepare(cache, c + 8, values, a, values, b);
 }

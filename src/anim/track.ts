@@ -1,7 +1,5 @@
 // A keyframe track: flat typed arrays with a stride, validated once on load.
 
-import { SLERP_PREPARED_LENGTH } from './slerp.ts';
-
 /**
  * K keys of `stride` numbers each. `times` are frame numbers (fractional
  * allowed), strictly increasing; key i's value is
@@ -11,15 +9,17 @@ import { SLERP_PREPARED_LENGTH } from './slerp.ts';
  *
  * The two optional fields are caches that `sampleTrack` maintains, not data
  * (`createTrack` sets both up front, so all tracks share one object shape; a
- * hand-built track may omit them and gets them on its first sample):
+ * hand-built track may omit them):
  * - `cursor`: index of the key interval sampled last, tried first next time,
  *   which makes playback O(1) per sample. Any value is safe; a stale or
  *   out-of-range cursor only costs a binary search.
- * - `slerpCache`: for 'slerp', per quaternion group the last key pair's
- *   values together with its angle and scale factors (`SLERP_CACHE_STRIDE`
- *   numbers per group), reused while consecutive samples stay between the same
- *   two key values. It is keyed by the values themselves, so editing `values`
- *   in place can never make it stale.
+ * - `slerpCache`: for 'slerp', per key interval and quaternion group, the pair
+ *   of key values last seen there with its angle and scale factors, so that
+ *   the pair-only part of slerp is computed once per interval rather than
+ *   once per sample. Allocated on the first slerp sample between two keys
+ *   (11 numbers per interval and group; `null` until then). Entries are keyed
+ *   by the key values themselves, so editing `values` in place never makes
+ *   them stale.
  * Hence a track object must stay writable (not frozen).
  */
 export type Track = {
@@ -29,18 +29,6 @@ export type Track = {
   cursor?: number;
   slerpCache?: Float64Array | null;
 };
-
-/** Numbers per quaternion group in `Track.slerpCache`: 8 key values + 5 prepared. */
-export const SLERP_CACHE_STRIDE = 8 + SLERP_PREPARED_LENGTH;
-
-/**
- * A fresh `slerpCache` for a stride (null unless a multiple of 4). Filled with
- * NaN, which equals nothing, so the first sample always prepares.
- */
-export function createSlerpCache(stride: number): Float64Array | null {
-  if (stride % 4 !== 0) return null;
-  return new Float64Array((stride / 4) * SLERP_CACHE_STRIDE).fill(Number.NaN);
-}
 
 function showValue(value: unknown): string {
   return typeof value === 'number' ? String(value) : `${typeof value} ${String(value)}`;
@@ -61,7 +49,7 @@ function isArrayLike(value: unknown): value is ArrayLike<unknown> {
 /**
  * Validating constructor. Copies `times` (frame numbers) and `values` (K·stride
  * numbers, key-major) from any array-like into fresh Float64Arrays and sets
- * up the sampling caches (`cursor` 0, `slerpCache`). Throws TypeError when an argument is not an array-like or an
+ * up the sampling caches (`cursor` 0, `slerpCache` null). Throws TypeError when an argument is not an array-like or an
  * entry is not a number, and RangeError (naming the offending index) for: no
  * keys, stride not an integer ≥ 1, values.length ≠ times.length·stride, a
  * non-finite time or value, times not strictly increasing (unsorted or
@@ -120,6 +108,6 @@ export function createTrack(
     values: valuesCopy,
     stride,
     cursor: 0,
-    slerpCache: createSlerpCache(stride),
+    slerpCache: null,
   };
 }

@@ -13,7 +13,6 @@ describe('createTrack', () => {
     expect(track.stride).toBe(2);
     expect(track.cursor).toBe(0);
     expect(track.slerpCache).toBeNull();
-    expect(createTrack([0], [0, 0, 0, 1], 4).slerpCache).toBeInstanceOf(Float64Array);
     // A copy: later edits of the inputs do not reach the track.
     times[1] = 99;
     values[0] = 99;
