@@ -17,12 +17,15 @@ import {
   AppCommands,
   AppLayout,
   appMenus,
+  bindAutosave,
   bindDocumentTitle,
   Inspector,
   installShortcuts,
   loadStoredPrefs,
   MenuBar,
   Outliner,
+  openAutosaveSession,
+  RestoreBanner,
   SceneFiles,
   SceneTitle,
   sampleScenes,
@@ -75,8 +78,11 @@ document.getElementById('app')!.append(layout.dom);
 const alerts = new Alerts();
 layout.overlays.append(alerts.dom);
 
-const { scene, fileName } = await startupScene(alerts);
-const editor = new Editor({ scene, fileName, prefs: loadStoredPrefs() });
+// Unsaved work of a closed or crashed tab comes back first (src/ui/autosave-session.ts).
+const session = await openAutosaveSession();
+const restored = session.start.restored;
+const { scene, fileName } = restored ?? (await startupScene(alerts));
+const editor = new Editor({ scene, fileName, unsaved: restored?.dirty, prefs: loadStoredPrefs() });
 savePrefsOnChange(editor);
 alerts.bind(editor);
 
@@ -90,6 +96,9 @@ layout.fill(layout.animation, new AnimationPanel(editor).dom);
 // The viewport frames the scene by itself after New / Open.
 const files = new SceneFiles(editor, alerts);
 layout.overlays.append(files.dom);
+const autosaveNotices = new RestoreBanner();
+layout.viewport.append(autosaveNotices.dom);
+bindAutosave(editor, session, autosaveNotices, { files, defaultSample: STARTUP_SAMPLE });
 const view: ViewControls = {
   frameAll: () => viewport.frameAll(),
   frameSelection: () => viewport.frameSelection(),

@@ -4,6 +4,7 @@ import './theme.css';
 
 export { Alerts } from './alerts.ts';
 export { AnimationPanel } from './animation-panel.ts';
+export { type AutosaveSession, bindAutosave, openAutosaveSession } from './autosave-session.ts';
 export { AppCommands, type ViewControls } from './commands.ts';
 export { confirmDialog, promptDialog } from './dialog.ts';
 export {
@@ -26,6 +27,7 @@ export {
   parseStoredPrefs,
   savePrefsOnChange,
 } from './prefs.ts';
+export { RestoreBanner } from './restore-banner.ts';
 export { installShortcuts, type ShortcutScopes } from './shortcuts.ts';
 export { Timeline } from './timeline.ts';
 export { APP_NAME, bindDocumentTitle, documentTitle, SceneTitle } from './title.ts';
