@@ -3,7 +3,7 @@
 // buffer.
 //
 // Cost: the interval found last is cached on the track (`track.cursor`) and is
-// tried first, then its neighbour in the direction of travel, so sequential
+// tried first, then the next two in the direction of travel, so sequential
 // playback, forwards or backwards, is amortised O(1) per sample; anything else
 // (scrubbing, random access) falls back to a binary search over the part of
 // the array that can still hold the time: O(log K). For 'slerp' the pair-only

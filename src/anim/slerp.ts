@@ -13,9 +13,11 @@
 // whose weights stay accurate down to θ ≈ 1e-17: both sines are of small,
 // accurately known arguments and errors in θ cancel to first order.
 //
-// The work splits into what depends on the pair only (`slerpPrepare`: θ and
-// four scale factors) and what depends on t (`slerpApply`: two sines and a
-// weighted sum), so a track sampler can keep the first across samples.
+// θ comes from atan(|a∧b| / |a·b|), the same as the atan2 on this quadrant at
+// about half the cost. The work splits into what depends on the pair only
+// (`slerpPrepare`: θ and two scale factors) and what depends on t
+// (`slerpApply`: two sines and a weighted sum), so a track sampler can keep
+// the first across samples.
 
 import type { NumberBuffer } from './types.ts';
 
@@ -163,7 +165,7 @@ const scratch = new Float64Array(SLERP_PREPARED_LENGTH);
  * at t = 0 it is exactly `normalizeQuat(first)`, at t = 1 exactly
  * `normalizeQuat(±second)` with the shorter-arc sign (so it is −second's
  * normalisation when the dot product is negative: the end the path reaches
- * continuously); when the two are parallel (a = b or a = −b) it is the first,
+ * continuously); for parallel inputs (a = b or a = −b) it is the first for t < 1,
  * never NaN. No allocation; dst may alias either source (at the same offset).
  * Returns dst.
  */

@@ -263,6 +263,11 @@ describe('sampleTrack: buffers, caches and validation', () => {
     expect(() => sampleTrack(track, 0.5, 'cubic' as InterpolationMode, [0, 0, 0])).toThrow(
       TypeError,
     );
+    // The same checks hold when the time falls on a key or outside the keys.
+    expect(() => sampleTrack(track, 1, 'slerp', [0, 0, 0])).toThrow(RangeError);
+    expect(() => sampleTrack(track, -5, 'cubic' as InterpolationMode, [0, 0, 0])).toThrow(
+      TypeError,
+    );
     const empty: Track = { times: new Float64Array(0), values: new Float64Array(0), stride: 1 };
     expect(() => sampleTrack(empty, 0, 'linear', [0])).toThrow(RangeError);
   });
