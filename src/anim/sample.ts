@@ -47,15 +47,29 @@ export function sampleTrack<T extends NumberBuffer>(
   // Kept small so that engines inline it into the caller's loop: the work off
   // the fast path lives in the helpers below.
   const times = track.times;
-  let i = track.cursor ?? 0;
-  // Fast path: still inside the interval of the previous sample.
-  if (!(i >= 0 && i < times.length - 1 && time >= times[i] && time < times[i + 1])) {
-    i = seekInterval(track, time);
-    if (i < 0) return holdKey(track, i === HOLD_FIRST ? 0 : times.length - 1, mode, out, outOffset);
+  // Fast path: still inside the cached interval. A missing, stale or
+  // out-of-range cursor reads undefined here, which fails the test (no
+  // separate bounds checks on the hot path).
+  let i = track.cursor as number;
+  let t0 = times[i];
+  let t1 = times[i + 1];
+  if (!(time >= t0 && time < t1)) {
+    if (time >= t1 && time < times[i + 2]) {
+      // Playback: the next interval.
+      i += 1;
+      t0 = t1;
+      t1 = times[i + 1];
+      track.cursor = i;
+    } else {
+      i = seekInterval(track, time);
+      if (i < 0)
+        return holdKey(track, i === HOLD_FIRST ? 0 : times.length - 1, mode, out, outOffset);
+      t0 = times[i];
+      t1 = times[i + 1];
+    }
   }
-  const t0 = times[i];
   if (time === t0) return holdKey(track, i, mode, out, outOffset);
-  const t = (time - t0) / (times[i + 1] - t0);
+  const t = (time - t0) / (t1 - t0);
   if (mode === 'linear') linearSegment(track, i, t, out, outOffset);
   else if (mode === 'catmull-rom') catmullRomSegment(track, i, t, out, outOffset);
   else if (mode === 'slerp') slerpSegment(track, i, t, out, outOffset);
@@ -108,36 +122,27 @@ function holdKey<T extends NumberBuffer>(
  * cached one, also stored as the new cursor; or HOLD_FIRST / HOLD_LAST when
  * the time is at or before the first key (or NaN) / at or after the last.
  * Tries the next two intervals in the direction of travel from the cursor
- * (what playback and slow scrubbing reach), else binary-searches what is left.
+ * (what playback and slow scrubbing reach), else binary-searches.
  */
 function seekInterval(track: Track, time: number): number {
   const times = track.times;
-  const last = times.length - 1;
-  const from = track.cursor ?? 0;
-  // Playback's case first: the next interval.
-  if (from >= 0 && from < last - 1 && time >= times[from + 1] && time < times[from + 2]) {
-    track.cursor = from + 1;
-    return from + 1;
-  }
-  if (last < 0) throw new RangeError('sampleTrack: the track has no keys');
-  if (!(time > times[0])) return HOLD_FIRST;
-  if (time >= times[last]) return HOLD_LAST;
-  // Here times[0] < time < times[last], so last ≥ 1 and 0 ≤ i < last.
-  let i: number;
-  if (!(Number.isInteger(from) && from >= 0 && from < last)) {
-    i = bracketBetween(times, time, 0, last);
+  const from = track.cursor as number;
+  // The scan compares with undefined (false) wherever the cursor is not a
+  // valid index or the step would leave the array, and then falls through.
+  let i = -1;
+  if (time >= times[from + 1]) {
+    if (time < times[from + 2]) i = from + 1;
+    else if (time < times[from + 3]) i = from + 2;
   } else if (time < times[from]) {
-    // Backwards (from ≥ 1 here, as time > times[0]).
     if (time >= times[from - 1]) i = from - 1;
-    else if (from >= 2 && time >= times[from - 2]) i = from - 2;
-    else i = bracketBetween(times, time, 0, from - 2);
-  } else if (time < times[from + 2]) {
-    // Forwards: time ≥ times[from + 1], and from + 2 ≤ last as time < times[last].
-    i = from + 1;
-  } else if (time < times[from + 3]) {
-    i = from + 2; // from + 3 ≤ last here
-  } else {
-    i = bracketBetween(times, time, from + 3, last);
+    else if (time >= times[from - 2]) i = from - 2;
+  }
+  if (i < 0) {
+    const last = times.length - 1;
+    if (last < 0) throw new RangeError('sampleTrack: the track has no keys');
+    if (!(time > times[0])) return HOLD_FIRST;
+    if (time >= times[last]) return HOLD_LAST;
+    i = bracketBetween(times, time, 0, last); // times[0] < time < times[last]
   }
   track.cursor = i;
   return i;

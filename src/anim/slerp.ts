@@ -13,8 +13,8 @@
 // whose weights stay accurate down to θ ≈ 1e-17: both sines are of small,
 // accurately known arguments and errors in θ cancel to first order.
 //
-// θ comes from atan(|a∧b| / |a·b|), the same as the atan2 on this quadrant at
-// about half the cost. The work splits into what depends on the pair only
+// θ comes from atan(|a∧b| / |a·b|), the same as the atan2 on this quadrant and
+// cheaper. The work splits into what depends on the pair only
 // (`slerpPrepare`: θ and two scale factors) and what depends on t
 // (`slerpApply`: two sines and a weighted sum), so a track sampler can keep
 // the first across samples.
