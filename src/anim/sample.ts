@@ -223,7 +223,24 @@ function slerpSegment(track: Track, i: number, t: number, out: NumberBuffer, o: 
     ) {
       refreshSlerpEntry(cache, c, values, a, b);
     }
-    slerpApply(out, o + k, cache, c + 8, values, a, values, b, t);
+    const theta = cache[c + 8];
+    if (theta === 0 || t === 1) {
+      slerpApply(out, o + k, cache, c + 8, values, a, values, b, t); // the exact ends
+    } else {
+      // slerpApply's general case, written out (the same operations in the same
+      // order, so bit-identical; the tests compare with slerpFlat): one call
+      // less on the hot path.
+      const s0 = Math.sin((1 - t) * theta) * cache[c + 9];
+      const s1 = Math.sin(t * theta) * cache[c + 10];
+      const ax = values[a];
+      const ay = values[a + 1];
+      const az = values[a + 2];
+      const aw = values[a + 3];
+      out[o + k] = s0 * ax + s1 * values[b];
+      out[o + k + 1] = s0 * ay + s1 * values[b + 1];
+      out[o + k + 2] = s0 * az + s1 * values[b + 2];
+      out[o + k + 3] = s0 * aw + s1 * values[b + 3];
+    }
   }
 }
 
