@@ -106,13 +106,12 @@ function diamondsPath(
   }
 }
 
-/** Paints the whole track. `current` is the integer frame shown (its keys are highlighted). */
+/** Paints the whole track but the current frame's rims (drawCurrentKeys). */
 export function drawTrack(
   ctx: CanvasRenderingContext2D,
   layout: TrackLayout,
   scale: FrameScale,
   rows: readonly TrackRow[],
-  current: number,
   c: TrackColors,
 ): void {
   const { width, height, rulerHeight, rowHeight, headerWidth } = layout;
@@ -185,15 +184,6 @@ export function drawTrack(
     ctx.fill();
     ctx.strokeStyle = c.outline;
     ctx.stroke();
-    // The key under the playhead: a light rim, like a selected key.
-    const i = lowerBound(row.frames, current);
-    if (row.frames[i] === current) {
-      diamondsPath(ctx, scale, [current], cy, row.size + 1);
-      ctx.strokeStyle = c.text;
-      ctx.lineWidth = 1.5;
-      ctx.stroke();
-      ctx.lineWidth = 1;
-    }
   }
   ctx.restore();
 
@@ -211,6 +201,38 @@ export function drawTrack(
       ctx.fillText(fitText(ctx, rows[r].label, headerWidth - 16), 10, cy);
     }
   }
+}
+
+/**
+ * Rims the keys at frame `current` (a light outline, like a selected key), on
+ * top of a drawTrack painting with the same layout, scale and rows. Apart from
+ * drawTrack so that a frame change repaints only these (see Timeline).
+ */
+export function drawCurrentKeys(
+  ctx: CanvasRenderingContext2D,
+  layout: TrackLayout,
+  scale: FrameScale,
+  rows: readonly TrackRow[],
+  current: number,
+  c: TrackColors,
+): void {
+  const { width, height, rulerHeight, rowHeight, headerWidth } = layout;
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(headerWidth, rulerHeight, width - headerWidth, height - rulerHeight);
+  ctx.clip();
+  ctx.strokeStyle = c.text;
+  ctx.lineWidth = 1.5;
+  for (let r = 0; r < rows.length; r++) {
+    const row = rows[r];
+    const cy = Math.round(rulerHeight + r * rowHeight + rowHeight / 2) + 0.5;
+    if (cy > height) break;
+    const i = lowerBound(row.frames, current);
+    if (row.frames[i] !== current) continue;
+    diamondsPath(ctx, scale, [current], cy, row.size + 1);
+    ctx.stroke();
+  }
+  ctx.restore();
 }
 
 function fitText(ctx: CanvasRenderingContext2D, text: string, maxWidth: number): string {

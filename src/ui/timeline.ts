@@ -13,12 +13,17 @@
 //
 // The canvas is repainted (coalesced to one paint per animation frame) only
 // when keys, the integer frame, the selection, the zoom or the size change;
-// during playback the playhead is a DOM element moved with a transform.
+// during playback the playhead is a DOM element moved with a transform. A
+// change of the integer frame alone only moves the current key's rim: the
+// rest of the track (ruler, rows, every diamond) is kept in an offscreen
+// layer and copied, since redrawing 1000 diamonds per frame is most of a
+// scrub step's main-thread time on a software-rendered machine.
 
 import type { Editor, Unsubscribe } from '../editor/index.ts';
 import { h } from './dom.ts';
 import { openKeyframeMenu } from './keyframe-menu.ts';
 import {
+  drawCurrentKeys,
   drawTrack,
   type FrameScale,
   frameToX,
@@ -56,6 +61,11 @@ export class Timeline {
   private view: { start: number; end: number } | null = null;
   private colors: TrackColors | null = null;
   private paintHandle = 0;
+  /** The track without the current frame's rims, in device pixels (see the header). */
+  private readonly layer = document.createElement('canvas');
+  private layerStale = true;
+  /** The rows the layer was drawn with: the rims go on the same rows. */
+  private layerRows: TrackRow[] = [];
   private painted = { frame: -1, endFrame: -1 };
   /** A keyframe being dragged: its original frame and where it would land. */
   private keyDrag: { from: number; to: number } | null = null;
@@ -114,9 +124,8 @@ export class Timeline {
     if (endFrame !== this.painted.endFrame) this.view = null;
     this.followPlayhead(editor.frame);
     this.placePlayhead();
-    if (force || frame !== this.painted.frame || endFrame !== this.painted.endFrame) {
-      this.requestPaint();
-    }
+    if (force || endFrame !== this.painted.endFrame) this.requestPaint();
+    else if (frame !== this.painted.frame) this.requestPaint(false);
   }
 
   dispose(): void {
@@ -125,6 +134,8 @@ export class Timeline {
     this.unsubscribes.length = 0;
     this.resizeObserver.disconnect();
     cancelAnimationFrame(this.paintHandle);
+    this.layer.width = 0;
+    this.layer.height = 0;
     this.dom.remove();
   }
 
@@ -178,10 +189,13 @@ export class Timeline {
     this.canvas.style.width = `${width}px`;
     this.canvas.style.height = `${height}px`;
     this.placePlayhead();
+    this.layerStale = true;
     this.paint();
   }
 
-  private requestPaint(): void {
+  /** Paints in the next animation frame; `all` = false when only the current frame changed. */
+  private requestPaint(all = true): void {
+    if (all) this.layerStale = true;
     if (this.paintHandle !== 0) return;
     this.paintHandle = requestAnimationFrame(() => {
       this.paintHandle = 0;
@@ -239,7 +253,6 @@ export class Timeline {
     if (ctx === null) return;
     this.colors ??= this.readColors();
     const dpr = window.devicePixelRatio || 1;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const layout: TrackLayout = {
       width: this.width,
       height: this.height,
@@ -247,8 +260,25 @@ export class Timeline {
       rowHeight: ROW_HEIGHT,
       headerWidth: HEADER_WIDTH,
     };
+    const scale = this.scale();
+    const layer = this.layer;
+    if (this.layerStale) {
+      if (layer.width !== this.canvas.width) layer.width = this.canvas.width;
+      if (layer.height !== this.canvas.height) layer.height = this.canvas.height;
+      const layerCtx = layer.getContext('2d');
+      if (layerCtx === null) return;
+      layerCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      this.layerRows = this.rows();
+      drawTrack(layerCtx, layout, scale, this.layerRows, this.colors);
+      this.layerStale = false;
+    }
+    // A 1:1 copy in device pixels: the same pixels as painting the track here.
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    ctx.drawImage(layer, 0, 0);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const current = this.keyDrag?.to ?? this.editor.displayFrame;
-    drawTrack(ctx, layout, this.scale(), this.rows(), current, this.colors);
+    drawCurrentKeys(ctx, layout, scale, this.layerRows, current, this.colors);
     this.painted = { frame: this.editor.displayFrame, endFrame: this.editor.scene.endFrame };
   }
 
