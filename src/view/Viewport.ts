@@ -27,7 +27,7 @@ import { SceneGraph } from './graph.ts';
 import { buildGrid, disposeGrid } from './grid.ts';
 import { NODE_ID } from './lights.ts';
 import { AxisNavigator } from './navigator.ts';
-import { ApplyTiming } from './perf.ts';
+import { APPLY_MEASURE, MeasureTiming, RENDER_MEASURE } from './perf.ts';
 import { SelectionOutline } from './selection.ts';
 import './viewport.css';
 
@@ -54,7 +54,8 @@ export class Viewport {
   readonly #hud: HTMLElement;
   readonly #hudView: HTMLElement;
   readonly #hudInfo: HTMLElement;
-  readonly #timing = new ApplyTiming();
+  readonly #applyTiming = new MeasureTiming(APPLY_MEASURE);
+  readonly #renderTiming = new MeasureTiming(RENDER_MEASURE);
   readonly #raycaster = new THREE.Raycaster();
   readonly #pointer = new THREE.Vector2();
   readonly #resizeObserver: ResizeObserver;
@@ -313,7 +314,7 @@ export class Viewport {
   /** Samples the displayed poses into the existing objects (the per-frame hot path). */
   #applyPoses(): void {
     const editor = this.#editor;
-    this.#timing.start();
+    this.#applyTiming.start();
     const compiled = editor.compiled;
     const poses = compiled.nodeIds.length * POSE_STRIDE;
     if (this.#poseBuffer.length < poses) this.#poseBuffer = new Float64Array(poses);
@@ -328,7 +329,7 @@ export class Viewport {
         this.#graph.applyLight(j, lights[o], lights[o + 1], lights[o + 2], lights[o + 3]);
       }
     }
-    this.#timing.end();
+    this.#applyTiming.end();
   }
 
   readonly #renderFrame = (): void => {
@@ -336,6 +337,7 @@ export class Viewport {
     if (this.#disposed) return;
     this.#sync();
     const renderer = this.#renderer;
+    this.#renderTiming.start();
     renderer.render(this.#scene, this.#camera);
     this.#outline.render(renderer, this.#scene, this.#camera);
     if (this.#gizmo.controls.object !== undefined) {
@@ -343,6 +345,7 @@ export class Viewport {
       renderer.render(this.#overlay, this.#camera);
       renderer.autoClear = true;
     }
+    this.#renderTiming.end();
     this.#navigator.update(this.#camera);
     this.#updateHud();
   };

@@ -26,7 +26,8 @@
 //
 // For tests and tools: the canvas has role "img" and the name "Viewport"; the
 // orientation widget's buttons are named "Front view", "Top view", …; every
-// pose apply leaves an `anim-apply` User Timing measure (see perf.ts).
+// pose apply leaves an `anim-apply` User Timing measure and every drawn frame
+// a `viewport-render` one (see perf.ts).
 //
 // Lighting: the document's lights only (intensity × π, no distance decay;
 // directional and spot lights shine along the node's local −Z; see
@@ -34,5 +35,5 @@
 // document has no light at all. Material ambient × the lights' ambient terms
 // is added as emissive (see materials.ts).
 export type { CameraView } from './camera.ts';
-export { APPLY_MEASURE, MAX_MEASURES } from './perf.ts';
+export { APPLY_MEASURE, MAX_MEASURES, RENDER_MEASURE } from './perf.ts';
 export { Viewport } from './Viewport.ts';

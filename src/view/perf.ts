@@ -1,31 +1,42 @@
-// User Timing around the viewport's sample + apply step, read by the browser
-// benchmark: every apply leaves one `anim-apply` measure (duration in ms)
-// on the performance timeline, e.g. performance.getEntriesByName('anim-apply').
+// User Timing around the viewport's two per-frame steps, read by the browser
+// benchmark (bench/browser): every pose apply leaves one `anim-apply` measure
+// (sample + apply, ms) and every drawn frame one `viewport-render` measure
+// (renderer.render of the scene, the selection outline and the gizmo overlay:
+// three's matrix update, culling and WebGL calls) on the performance
+// timeline, e.g. performance.getEntriesByName('viewport-render').
 //
 // The start mark is cleared right after each measure, and once MAX_MEASURES
-// measures have piled up they are all cleared, so an editor left playing for
-// hours does not grow the timeline without bound. A reader that wants more
-// than the last MAX_MEASURES applies should use a PerformanceObserver
+// measures of a name have piled up they are all cleared, so an editor left
+// playing for hours does not grow the timeline without bound. A reader that
+// wants more than the last MAX_MEASURES should use a PerformanceObserver
 // ({ type: 'measure' }), which sees every entry as it is made.
 
-export const APPLY_MARK = 'anim-apply-start';
 export const APPLY_MEASURE = 'anim-apply';
+export const RENDER_MEASURE = 'viewport-render';
 export const MAX_MEASURES = 1000;
 
-export class ApplyTiming {
+/** start() / end() pairs leave one measure named `name` each; see the header. */
+export class MeasureTiming {
+  readonly #name: string;
+  readonly #mark: string;
   #count = 0;
 
+  constructor(name: string) {
+    this.#name = name;
+    this.#mark = `${name}-start`;
+  }
+
   start(): void {
-    performance.mark(APPLY_MARK);
+    performance.mark(this.#mark);
   }
 
   end(): void {
     if (this.#count >= MAX_MEASURES) {
-      performance.clearMeasures(APPLY_MEASURE);
+      performance.clearMeasures(this.#name);
       this.#count = 0;
     }
-    performance.measure(APPLY_MEASURE, APPLY_MARK);
-    performance.clearMarks(APPLY_MARK);
+    performance.measure(this.#name, this.#mark);
+    performance.clearMarks(this.#mark);
     this.#count++;
   }
 }
