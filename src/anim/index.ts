@@ -5,7 +5,7 @@ export { bracket } from './bracket.ts';
 export { catmullRom } from './catmull-rom.ts';
 export { eulerToQuat, quatToEuler } from './euler.ts';
 export { alignQuatHemispheres, normalizeQuat, quatDot, quatMultiply } from './quat.ts';
-export { sampleTrack } from './sample.ts';
+export { sampleCatmullRom, sampleLinear, sampleSlerp, sampleTrack } from './sample.ts';
 export { slerp, slerpFlat } from './slerp.ts';
 export { createTrack, type Track } from './track.ts';
 export type { InterpolationMode, NumberBuffer } from './types.ts';

@@ -1,17 +1,18 @@
 // Sampling a Track at a frame: find the key interval, then run one small
 // per-segment kernel ('linear', 'catmull-rom' or 'slerp') into the caller's
-// buffer.
+// buffer. `sampleTrack` dispatches on the mode to one sampler per mode
+// (also exported), so each stays monomorphic when callers mix modes.
 //
 // Cost: the interval found last is cached on the track (`track.cursor`) and is
 // tried first, then the next two in the direction of travel, so sequential
 // playback, forwards or backwards, is amortised O(1) per sample; anything else
 // (scrubbing, random access) falls back to a binary search over the part of
 // the array that can still hold the time: O(log K). For 'slerp' the pair-only
-// work (angle, normalisation) is kept per key interval (`track.slerpCache`)
-// and redone only when that interval's key values change, so each sample
-// costs two sines. No allocation (beyond that cache, once per track), closures
-// or generic array methods in this path; tracks are validated once by
-// `createTrack`, never here.
+// work (angle, normalisation) is kept per key interval (`track.slerpCache`,
+// up to 1024 slots) and redone only when the interval's key values change or
+// its slot was reused, so a sample mostly costs two sines. No allocation
+// (beyond that cache, once per track), closures or generic array methods in
+// this path; tracks are validated once by `createTrack`, never here.
 //
 // Rules: at a key → exactly that key's stored value (a copy, no arithmetic);
 // before the first key → the first key; after the last → the last; a NaN
@@ -44,36 +45,106 @@ export function sampleTrack<T extends NumberBuffer>(
   out: T,
   outOffset = 0,
 ): T {
-  // Kept small so that engines inline it into the caller's loop: the work off
-  // the fast path lives in the helpers below.
+  // One sampler per mode, so that each keeps its own (monomorphic) type
+  // feedback however the modes are mixed at the call site.
+  if (mode === 'linear') return sampleLinear(track, time, out, outOffset);
+  if (mode === 'catmull-rom') return sampleCatmullRom(track, time, out, outOffset);
+  if (mode === 'slerp') return sampleSlerp(track, time, out, outOffset);
+  throw unknownMode(mode);
+}
+
+// The three samplers below share their first lines on purpose (see above).
+// Fast path: still inside the cached interval. A missing, stale or
+// out-of-range cursor reads undefined there, which fails the test (no separate
+// bounds checks on the hot path); then the next interval (playback), then
+// `seekInterval`.
+
+/** `sampleTrack(track, time, 'linear', out, outOffset)`. */
+export function sampleLinear<T extends NumberBuffer>(
+  track: Track,
+  time: number,
+  out: T,
+  outOffset = 0,
+): T {
   const times = track.times;
-  // Fast path: still inside the cached interval. A missing, stale or
-  // out-of-range cursor reads undefined here, which fails the test (no
-  // separate bounds checks on the hot path).
   let i = track.cursor as number;
   let t0 = times[i];
   let t1 = times[i + 1];
   if (!(time >= t0 && time < t1)) {
     if (time >= t1 && time < times[i + 2]) {
-      // Playback: the next interval.
       i += 1;
       t0 = t1;
       t1 = times[i + 1];
       track.cursor = i;
     } else {
       i = seekInterval(track, time);
-      if (i < 0)
-        return holdKey(track, i === HOLD_FIRST ? 0 : times.length - 1, mode, out, outOffset);
+      if (i < 0) return holdKey(track, i === HOLD_FIRST ? 0 : times.length - 1, out, outOffset);
       t0 = times[i];
       t1 = times[i + 1];
     }
   }
-  if (time === t0) return holdKey(track, i, mode, out, outOffset);
-  const t = (time - t0) / (t1 - t0);
-  if (mode === 'linear') linearSegment(track, i, t, out, outOffset);
-  else if (mode === 'catmull-rom') catmullRomSegment(track, i, t, out, outOffset);
-  else if (mode === 'slerp') slerpSegment(track, i, t, out, outOffset);
-  else throw unknownMode(mode);
+  if (time === t0) return holdKey(track, i, out, outOffset);
+  linearSegment(track, i, (time - t0) / (t1 - t0), out, outOffset);
+  return out;
+}
+
+/** `sampleTrack(track, time, 'catmull-rom', out, outOffset)`. */
+export function sampleCatmullRom<T extends NumberBuffer>(
+  track: Track,
+  time: number,
+  out: T,
+  outOffset = 0,
+): T {
+  const times = track.times;
+  let i = track.cursor as number;
+  let t0 = times[i];
+  let t1 = times[i + 1];
+  if (!(time >= t0 && time < t1)) {
+    if (time >= t1 && time < times[i + 2]) {
+      i += 1;
+      t0 = t1;
+      t1 = times[i + 1];
+      track.cursor = i;
+    } else {
+      i = seekInterval(track, time);
+      if (i < 0) return holdKey(track, i === HOLD_FIRST ? 0 : times.length - 1, out, outOffset);
+      t0 = times[i];
+      t1 = times[i + 1];
+    }
+  }
+  if (time === t0) return holdKey(track, i, out, outOffset);
+  catmullRomSegment(track, i, (time - t0) / (t1 - t0), out, outOffset);
+  return out;
+}
+
+/** `sampleTrack(track, time, 'slerp', out, outOffset)`. */
+export function sampleSlerp<T extends NumberBuffer>(
+  track: Track,
+  time: number,
+  out: T,
+  outOffset = 0,
+): T {
+  const stride = track.stride;
+  if ((stride & 3) !== 0 || stride === 0) throw slerpStrideError(stride);
+  const times = track.times;
+  let i = track.cursor as number;
+  let t0 = times[i];
+  let t1 = times[i + 1];
+  if (!(time >= t0 && time < t1)) {
+    if (time >= t1 && time < times[i + 2]) {
+      i += 1;
+      t0 = t1;
+      t1 = times[i + 1];
+      track.cursor = i;
+    } else {
+      i = seekInterval(track, time);
+      if (i < 0) return holdKey(track, i === HOLD_FIRST ? 0 : times.length - 1, out, outOffset);
+      t0 = times[i];
+      t1 = times[i + 1];
+    }
+  }
+  if (time === t0) return holdKey(track, i, out, outOffset);
+  slerpSegment(track, i, (time - t0) / (t1 - t0), out, outOffset);
   return out;
 }
 
@@ -87,30 +158,15 @@ function unknownMode(mode: string): TypeError {
   );
 }
 
-function checkSlerpStride(stride: number): void {
-  if ((stride & 3) !== 0 || stride === 0) {
-    throw new RangeError(
-      `sampleTrack: 'slerp' needs a stride that is a multiple of 4, got ${stride}`,
-    );
-  }
+function slerpStrideError(stride: number): RangeError {
+  return new RangeError(
+    `sampleTrack: 'slerp' needs a stride that is a multiple of 4, got ${stride}`,
+  );
 }
 
-/**
- * Copies key `index` to out, bit for bit, after checking `mode` as the
- * interpolating path would, so that a bad mode throws whatever the time.
- */
-function holdKey<T extends NumberBuffer>(
-  track: Track,
-  index: number,
-  mode: InterpolationMode,
-  out: T,
-  o: number,
-): T {
+/** Copies key `index` to out, bit for bit. */
+function holdKey<T extends NumberBuffer>(track: Track, index: number, out: T, o: number): T {
   const stride = track.stride;
-  if (mode !== 'linear' && mode !== 'catmull-rom') {
-    if (mode !== 'slerp') throw unknownMode(mode);
-    checkSlerpStride(stride);
-  }
   const values = track.values;
   const from = index * stride;
   for (let k = 0; k < stride; k++) out[o + k] = values[from + k];
@@ -186,8 +242,20 @@ function catmullRomSegment(track: Track, i: number, t: number, out: NumberBuffer
   }
 }
 
-/** Numbers per interval and quaternion group in `track.slerpCache`: 8 key values + prepared. */
+/** Numbers per slot and quaternion group in `track.slerpCache`: 8 key values + prepared. */
 const SLERP_ENTRY = 8 + SLERP_PREPARED_LENGTH;
+/**
+ * Most slots a slerp cache has (a power of two). Interval i uses slot
+ * i & (slots − 1): every interval of a track with up to this many has its own
+ * slot, longer tracks share them (playback still hits: it stays in one
+ * interval for several samples), and the cache stays ≤ 88 KiB per group.
+ */
+const MAX_SLERP_SLOTS = 1024;
+
+/** Slot count for a track of `intervals` key intervals: the next power of two, capped. */
+function slerpSlots(intervals: number): number {
+  return intervals >= MAX_SLERP_SLOTS ? MAX_SLERP_SLOTS : 1 << (32 - Math.clz32(intervals - 1));
+}
 
 /**
  * slerpFlat on each group of 4 between key i and key i + 1, with the pair's
@@ -198,17 +266,15 @@ const SLERP_ENTRY = 8 + SLERP_PREPARED_LENGTH;
 function slerpSegment(track: Track, i: number, t: number, out: NumberBuffer, o: number): void {
   const values = track.values;
   const stride = track.stride;
-  const last = track.times.length - 1;
-  checkSlerpStride(stride);
   const groups = stride >> 2;
+  const slots = slerpSlots(track.times.length - 1);
   let cache = track.slerpCache;
-  if (!cache || cache.length !== last * groups * SLERP_ENTRY) {
-    cache = new Float64Array(last * groups * SLERP_ENTRY).fill(Number.NaN);
-    track.slerpCache = cache;
-  }
+  if (!cache || cache.length !== slots * groups * SLERP_ENTRY)
+    cache = resetSlerpCache(track, slots);
   const o1 = i * stride;
   const o2 = o1 + stride;
-  for (let k = 0, c = i * groups * SLERP_ENTRY; k < stride; k += 4, c += SLERP_ENTRY) {
+  const base = (i & (slots - 1)) * groups * SLERP_ENTRY;
+  for (let k = 0, c = base; k < stride; k += 4, c += SLERP_ENTRY) {
     const a = o1 + k;
     const b = o2 + k;
     if (
@@ -223,25 +289,15 @@ function slerpSegment(track: Track, i: number, t: number, out: NumberBuffer, o: 
     ) {
       refreshSlerpEntry(cache, c, values, a, b);
     }
-    const theta = cache[c + 8];
-    if (theta === 0 || t === 1) {
-      slerpApply(out, o + k, cache, c + 8, values, a, values, b, t); // the exact ends
-    } else {
-      // slerpApply's general case, written out (the same operations in the same
-      // order, so bit-identical; the tests compare with slerpFlat): one call
-      // less on the hot path.
-      const s0 = Math.sin((1 - t) * theta) * cache[c + 9];
-      const s1 = Math.sin(t * theta) * cache[c + 10];
-      const ax = values[a];
-      const ay = values[a + 1];
-      const az = values[a + 2];
-      const aw = values[a + 3];
-      out[o + k] = s0 * ax + s1 * values[b];
-      out[o + k + 1] = s0 * ay + s1 * values[b + 1];
-      out[o + k + 2] = s0 * az + s1 * values[b + 2];
-      out[o + k + 3] = s0 * aw + s1 * values[b + 3];
-    }
+    slerpApply(out, o + k, cache, c + 8, values, a, values, b, t);
   }
+}
+
+/** A fresh slerp cache for the track, stored on it. */
+function resetSlerpCache(track: Track, slots: number): Float64Array {
+  const cache = new Float64Array(slots * (track.stride >> 2) * SLERP_ENTRY).fill(Number.NaN);
+  track.slerpCache = cache;
+  return cache;
 }
 
 /** Stores the key pair at a, b and its prepared slerp constants at cache[c ..]. */

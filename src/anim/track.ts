@@ -13,13 +13,13 @@
  * - `cursor`: index of the key interval sampled last, tried first next time,
  *   which makes playback O(1) per sample. Any value is safe; a stale or
  *   out-of-range cursor only costs a binary search.
- * - `slerpCache`: for 'slerp', per key interval and quaternion group, the pair
- *   of key values last seen there with its angle and scale factors, so that
- *   the pair-only part of slerp is computed once per interval rather than
- *   once per sample. Allocated on the first slerp sample between two keys
- *   (11 numbers per interval and group; `null` until then). Entries are keyed
- *   by the key values themselves, so editing `values` in place never makes
- *   them stale.
+ * - `slerpCache`: for 'slerp', per key interval (up to 1024 slots, shared
+ *   round-robin by longer tracks) and quaternion group, the pair of key values
+ *   last seen there with its angle and scale factors, so that the pair-only
+ *   part of slerp is computed once per interval rather than once per sample.
+ *   Allocated on the first slerp sample between two keys (`null` until then;
+ *   ≤ 88 KiB per group). Entries are keyed by the key values themselves, so
+ *   editing `values` in place never makes them stale.
  * Hence a track object must stay writable (not frozen).
  */
 export type Track = {

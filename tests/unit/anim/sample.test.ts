@@ -249,6 +249,25 @@ describe('sampleTrack: buffers, caches and validation', () => {
     expect(sample(bare, 3, 'linear')).toEqual(sample(demoTrack(), 3, 'linear'));
   });
 
+  it('shares slerp cache slots on long tracks without mixing intervals up', () => {
+    const keyCount = 3000; // more intervals than cache slots
+    const times = Array.from({ length: keyCount }, (_, i) => i);
+    const values: number[] = [];
+    for (let i = 0; i < keyCount; i++) values.push(...eulerToQuat([i * 7.1, i * 3.3, i * 1.7]));
+    const track = createTrack(times, values, 4);
+    const expected = (time: number) => {
+      const i = Math.floor(time);
+      const t = time - i;
+      return Array.from(
+        slerpFlat(new Float64Array(4), 0, track.values, i * 4, track.values, i * 4 + 4, t),
+      );
+    };
+    // i and i + 1024 land in the same slot: alternate between them.
+    for (const time of [10.5, 1034.5, 10.25, 2058.75, 1034.5, 10.5]) {
+      expect(sample(track, time, 'slerp')).toEqual(expected(time));
+    }
+  });
+
   it('never serves stale slerp results after values are edited in place', () => {
     const track = demoTrack();
     sample(track, 0.5, 'slerp');
