@@ -6,6 +6,9 @@ import {
   createTrack,
   eulerToQuat,
   type InterpolationMode,
+  sampleCatmullRom,
+  sampleLinear,
+  sampleSlerp,
   sampleTrack,
   slerpFlat,
   type Track,
@@ -235,6 +238,17 @@ describe('sampleTrack: buffers, caches and validation', () => {
       ),
       { numRuns: 300 },
     );
+  });
+
+  it('has one exported sampler per mode, equal to sampleTrack with that mode', () => {
+    const samplers = { linear: sampleLinear, 'catmull-rom': sampleCatmullRom, slerp: sampleSlerp };
+    for (const mode of MODES) {
+      for (const time of [-3, 0, 0.6, 1.25, 3.9, 12]) {
+        const out = new Float64Array(6);
+        expect(samplers[mode](demoTrack(), time, out, 1)).toBe(out);
+        expect(Array.from(out.subarray(1, 5))).toEqual(sample(demoTrack(), time, mode));
+      }
+    }
   });
 
   it('works from any cursor value, and on hand-built tracks without caches', () => {
