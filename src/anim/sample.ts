@@ -177,18 +177,19 @@ function holdKey<T extends NumberBuffer>(track: Track, index: number, out: T, o:
  * The key interval i (times[i] ≤ time < times[i + 1]) for a time outside the
  * cached one, also stored as the new cursor; or HOLD_FIRST / HOLD_LAST when
  * the time is at or before the first key (or NaN) / at or after the last.
- * Tries the next two intervals in the direction of travel from the cursor
- * (what playback and slow scrubbing reach), else binary-searches.
+ * Tries the interval after next, or the previous two, from the cursor (what
+ * playback and slow scrubbing reach; the samplers try the next one
+ * themselves), else binary-searches.
  */
 function seekInterval(track: Track, time: number): number {
   const times = track.times;
   const from = track.cursor as number;
   // The scan compares with undefined (false) wherever the cursor is not a
   // valid index or the step would leave the array, and then falls through.
+  // (The next interval was tried by the caller.)
   let i = -1;
-  if (time >= times[from + 1]) {
-    if (time < times[from + 2]) i = from + 1;
-    else if (time < times[from + 3]) i = from + 2;
+  if (time >= times[from + 2]) {
+    if (time < times[from + 3]) i = from + 2;
   } else if (time < times[from]) {
     if (time >= times[from - 1]) i = from - 1;
     else if (time >= times[from - 2]) i = from - 2;
