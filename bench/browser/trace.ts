@@ -1,0 +1,126 @@
+// Where the WebGL frame's time really goes on a machine without a GPU.
+//
+// Here Chromium composites in software, so at each commit the renderer's main
+// thread reads the WebGL canvas back (GLES2::ReadPixels) and blocks until the
+// GPU process, drawing with SwiftShader, has executed every WebGL command of
+// the frame. The app's `viewport-render` measure only sees three.js issuing
+// those commands; the drawing itself shows up as this wait, after the
+// animation-frame callbacks. With a GPU compositor the wait does not exist.
+//
+// A Chrome trace of the `gpu` category (plus `blink.user_timing`, to map
+// trace time onto the page's performance.now) gives these waits; the spec
+// subtracts them, with `viewport-render`, from a step's main-thread time to
+// get the time spent outside WebGL rendering.
+
+import type { CDPSession, Page } from '@playwright/test';
+import type { StepTiming } from './probe.ts';
+
+interface TraceEvent {
+  name: string;
+  cat: string;
+  ph: string;
+  pid: number;
+  tid: number;
+  ts: number;
+  dur?: number;
+  args?: { name?: string; data?: { startTime?: number } };
+}
+
+/** A span of page time (ms, performance.now) the main thread spent waiting for WebGL drawing. */
+export interface Span {
+  start: number;
+  end: number;
+}
+
+const CLOCK_MARK = 'bench-trace-clock';
+
+export class GpuTrace {
+  readonly #cdp: CDPSession;
+  readonly #events: TraceEvent[] = [];
+
+  private constructor(cdp: CDPSession) {
+    this.#cdp = cdp;
+    cdp.on('Tracing.dataCollected', (chunk) => {
+      this.#events.push(...(chunk.value as unknown as TraceEvent[]));
+    });
+  }
+
+  static async start(page: Page): Promise<GpuTrace> {
+    const trace = new GpuTrace(await page.context().newCDPSession(page));
+    await trace.#cdp.send('Tracing.start', {
+      categories: 'gpu,blink.user_timing',
+      transferMode: 'ReportEvents',
+    });
+    return trace;
+  }
+
+  /** Ends the trace; returns the renderer main thread's readback waits in page time. */
+  async stop(page: Page): Promise<Span[]> {
+    await page.evaluate((name) => void performance.mark(name), CLOCK_MARK);
+    const complete = new Promise<void>((resolve) => {
+      this.#cdp.once('Tracing.tracingComplete', () => resolve());
+    });
+    await this.#cdp.send('Tracing.end');
+    await complete;
+    await this.#cdp.detach();
+    const events = this.#events;
+    const clock = events.find((e) => e.name === CLOCK_MARK);
+    const markTime = clock?.args?.data?.startTime;
+    if (clock === undefined || markTime === undefined) {
+      throw new Error('the trace has no clock mark: cannot map trace time to page time');
+    }
+    // Trace timestamps are µs on the browser's monotonic clock.
+    const offsetMs = clock.ts / 1000 - markTime;
+    const main = new Set(
+      events
+        .filter(
+          (e) => e.ph === 'M' && e.name === 'thread_name' && e.args?.name === 'CrRendererMain',
+        )
+        .map((e) => `${e.pid}:${e.tid}`),
+    );
+    return events
+      .filter(
+        (e) => e.name === 'GLES2::ReadPixels' && e.ph === 'X' && main.has(`${e.pid}:${e.tid}`),
+      )
+      .map((e) => {
+        const start = e.ts / 1000 - offsetMs;
+        return { start, end: start + (e.dur ?? 0) / 1000 };
+      });
+  }
+}
+
+/** Milliseconds of `spans` inside [from, to]. */
+export function overlapMs(spans: readonly Span[], from: number, to: number): number {
+  let sum = 0;
+  for (const s of spans) sum += Math.max(0, Math.min(s.end, to) - Math.max(s.start, from));
+  return sum;
+}
+
+/** A step's main-thread time split into WebGL rendering and everything else. */
+export interface StepCost {
+  handlerMs: number;
+  /** First animation-frame callback → after paint (commit included). */
+  frameMs: number;
+  /** `viewport-render`: three.js issuing the WebGL commands. */
+  renderMs: number;
+  /** The commit's wait for the GPU process to draw them (see the header). */
+  readbackMs: number;
+  applyMs: number;
+  /** handler + frame − render − readback. */
+  outsideRenderMs: number;
+}
+
+export function stepCosts(steps: readonly StepTiming[], waits: readonly Span[]): StepCost[] {
+  return steps.map((s) => {
+    const frameMs = s.paintedAt - s.frameStart;
+    const readbackMs = overlapMs(waits, s.frameStart, s.paintedAt);
+    return {
+      handlerMs: s.handlerMs,
+      frameMs,
+      renderMs: s.renderMs,
+      readbackMs,
+      applyMs: s.applyMs,
+      outsideRenderMs: s.handlerMs + frameMs - s.renderMs - readbackMs,
+    };
+  });
+}
