@@ -1,4 +1,47 @@
-// Binary search for the key interval that holds a time: O(log K).
+// Finding the key interval that holds a time: a binary search (O(log K)), and
+// for large tracks a bucket index that makes random access O(1) expected.
+//
+// Why an index: at K = 100 000 the 17 probes of a binary search over an
+// 800 KB times array mostly miss the CPU cache, so random access costs ~4×
+// what it does at K = 10. The index cuts [times[0], times[last]] into K equal
+// buckets and stores, per bucket, the key to start from (an Int32Array of
+// K + 1 entries: 4 bytes per key); a lookup is one multiply, one table read
+// and a short forward scan over the keys in the time's bucket (about one for
+// even or moderately irregular spacing). A time in a crowded bucket (more
+// than MAX_SCAN keys clustered in a bucket's length) is binary-searched.
+//
+// Exactness does not depend on floating-point luck: build and lookup use the
+// same bucket function, which is monotone in the time (a correctly rounded
+// subtraction and multiplication by a positive constant, then truncation), so
+// every key in an earlier bucket is before the time and every key in a later
+// one after it. A lookup also checks its answer against `times` and reports a
+// miss when it does not hold (the caller then binary-searches), so an index
+// that no longer matches `times` only costs speed, like a stale cursor.
+
+/**
+ * Fewest keys for which `createTrack` builds a `KeyIndex`. Below this a
+ * binary search is a handful of probes within a few cache lines, and the
+ * table would only cost memory.
+ */
+export const KEY_INDEX_MIN_KEYS = 64;
+
+/** Most keys a lookup steps over from its bucket's start before giving up (crowded bucket). */
+const MAX_SCAN = 8;
+
+/**
+ * A bucket index over ascending key times (see the header). With B buckets of
+ * equal length over [times[0], times[last]], a time t is in bucket
+ * min(⌊(t − origin)·scale⌋, B − 1), and `start[b]` (b = 0 … B) is the last
+ * key in a bucket before b (0 for b = 0; `start[B]` is the last key).
+ */
+export type KeyIndex = {
+  /** times[0], in frames. */
+  readonly origin: number;
+  /** Buckets per frame: B / (times[last] − times[0]). */
+  readonly scale: number;
+  /** B + 1 key indices. */
+  readonly start: Int32Array;
+};
 
 /**
  * Index of the last entry of the ascending array `times` that is ≤ t, or −1
@@ -27,4 +70,47 @@ export function bracketBetween(
     else hi = mid;
   }
   return lo;
+}
+
+/** The bucket of time t (≥ origin) among `buckets`; NaN lands in the last. */
+function bucketOf(t: number, origin: number, scale: number, buckets: number): number {
+  const x = (t - origin) * scale;
+  return x < buckets ? x | 0 : buckets - 1;
+}
+
+/**
+ * A `KeyIndex` over strictly increasing, finite `times`, or null when there
+ * are fewer than KEY_INDEX_MIN_KEYS keys or the span is too short or too long
+ * for its bucket length to be a finite positive number. O(K).
+ */
+export function buildKeyIndex(times: Float64Array): KeyIndex | null {
+  const keyCount = times.length;
+  if (keyCount < KEY_INDEX_MIN_KEYS) return null;
+  const last = keyCount - 1;
+  const origin = times[0];
+  const buckets = keyCount;
+  const scale = buckets / (times[last] - origin);
+  if (!(scale > 0 && scale < Number.POSITIVE_INFINITY)) return null;
+  const start = new Int32Array(buckets + 1);
+  // start[b] = last key whose bucket is < b; the keys' buckets never decrease.
+  for (let b = 0, j = 0; b <= buckets; b++) {
+    while (j < last && bucketOf(times[j + 1], origin, scale, buckets) < b) j++;
+    start[b] = j;
+  }
+  return { origin, scale, start };
+}
+
+/**
+ * The key interval i with times[i] ≤ t < times[i + 1] through `index`, for a
+ * t with times[0] < t < times[last]; −1 when the index does not match `times`
+ * (see the header) or t's bucket is crowded (more than MAX_SCAN keys to step
+ * over): the caller binary-searches then. Kept this small on purpose: it is
+ * inlined into each sampler, and a larger one pushes the samplers past V8's
+ * inlining budget (measured: K = 10 random access then gets ~10 % slower).
+ */
+export function findIndexed(times: Float64Array, index: KeyIndex, t: number): number {
+  const start = index.start;
+  let i = start[bucketOf(t, index.origin, index.scale, start.length - 1)];
+  for (let n = 0; n < MAX_SCAN && times[i + 1] <= t; n++) i++;
+  return times[i] <= t && t < times[i + 1] ? i : -1;
 }

@@ -1,11 +1,17 @@
 // Public face of src/anim: framework-agnostic interpolation math. Typed arrays
 // and numbers in, numbers out; no three.js, no DOM, no other src/ folder.
 // Angles are DEGREES in the Euler API and quaternions are [x, y, z, w].
-export { bracket } from './bracket.ts';
+export { bracket, type KeyIndex } from './bracket.ts';
 export { catmullRom } from './catmull-rom.ts';
 export { eulerToQuat, quatToEuler } from './euler.ts';
 export { alignQuatHemispheres, normalizeQuat, quatDot, quatMultiply } from './quat.ts';
-export { sampleCatmullRom, sampleLinear, sampleSlerp, sampleTrack } from './sample.ts';
+export {
+  locateKey,
+  sampleCatmullRom,
+  sampleLinear,
+  sampleSlerp,
+  sampleTrack,
+} from './sample.ts';
 export { slerp, slerpFlat } from './slerp.ts';
 export { createTrack, type Track } from './track.ts';
 export type { InterpolationMode, NumberBuffer } from './types.ts';

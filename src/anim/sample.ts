@@ -4,10 +4,14 @@
 // (also exported), so each stays monomorphic when callers mix modes.
 //
 // Cost: the interval found last is cached on the track (`track.cursor`) and is
-// tried first, then the next two in the direction of travel, so sequential
-// playback, forwards or backwards, is amortised O(1) per sample; anything else
-// (scrubbing, random access) falls back to a binary search over the part of
-// the array that can still hold the time: O(log K). For 'slerp' the pair-only
+// tried first, then the next one, then the previous one, so sequential
+// playback, forwards or backwards, is O(1) per sample. Anything else
+// (scrubbing, random access, playback faster than a key per sample) looks the
+// time up in the track's bucket index (`track.index`, built by `createTrack`
+// for K ≥ 64 keys: one multiply, one table read and a short scan, O(1)
+// expected for any spacing and nearly independent of K, see bracket.ts), and
+// binary-searches smaller tracks (at most 6 probes) and tracks without an
+// index: O(log K). For 'slerp' the pair-only
 // work (angle, normalisation) is kept per key interval (`track.slerpCache`,
 // up to 1024 slots) and redone only when the interval's key values change or
 // its slot was reused, so a sample mostly costs two sines. No allocation
@@ -25,7 +29,7 @@
 //   slerp:       `slerpFlat` on each group of 4 (x, y, z, w) of the stride,
 //                bit for bit (the cache only skips recomputing the same numbers)
 
-import { bracketBetween } from './bracket.ts';
+import { bracketBetween, findIndexed } from './bracket.ts';
 import { SLERP_PREPARED_LENGTH, slerpApply, slerpPrepare } from './slerp.ts';
 import type { Track } from './track.ts';
 import type { InterpolationMode, NumberBuffer } from './types.ts';
@@ -175,34 +179,53 @@ function holdKey<T extends NumberBuffer>(track: Track, index: number, out: T, o:
 
 /**
  * The key interval i (times[i] ≤ time < times[i + 1]) for a time outside the
- * cached one, also stored as the new cursor; or HOLD_FIRST / HOLD_LAST when
- * the time is at or before the first key (or NaN) / at or after the last.
- * Tries the interval after next, or the previous two, from the cursor (what
- * playback and slow scrubbing reach; the samplers try the next one
- * themselves), else binary-searches.
+ * cached one and the next (the samplers tried both), also stored as the new
+ * cursor; or HOLD_FIRST / HOLD_LAST when the time is at or before the first
+ * key (or NaN) / at or after the last. Tries the previous interval (backwards
+ * playback), else looks the time up: the track's index when it has one, a
+ * binary search otherwise (or when the index does not match `times`).
+ *
+ * Deliberately no wider neighbour scan: random access at small K pays for
+ * every extra unpredictable comparison, and a bigger seekInterval no longer
+ * fits V8's inlining budget once it is inlined into all three samplers; the
+ * index already makes any jump on a large track O(1).
  */
 function seekInterval(track: Track, time: number): number {
   const times = track.times;
   const from = track.cursor as number;
-  // The scan compares with undefined (false) wherever the cursor is not a
-  // valid index or the step would leave the array, and then falls through.
-  // (The next interval was tried by the caller.)
-  let i = -1;
-  if (time >= times[from + 2]) {
-    if (time < times[from + 3]) i = from + 2;
-  } else if (time < times[from]) {
-    if (time >= times[from - 1]) i = from - 1;
-    else if (time >= times[from - 2]) i = from - 2;
-  }
-  if (i < 0) {
+  // A cursor that is not a valid index (or 0) reads undefined here, which
+  // fails the test, so it falls through to the look-up.
+  let i = from - 1;
+  if (!(time < times[from] && time >= times[i])) {
     const last = times.length - 1;
     if (last < 0) throw new RangeError('sampleTrack: the track has no keys');
     if (!(time > times[0])) return HOLD_FIRST;
     if (time >= times[last]) return HOLD_LAST;
-    i = bracketBetween(times, time, 0, last); // times[0] < time < times[last]
+    // times[0] < time < times[last]
+    const index = track.index;
+    i = index ? findIndexed(times, index, time) : -1;
+    if (i < 0) i = bracketBetween(times, time, 0, last);
   }
   track.cursor = i;
   return i;
+}
+
+/**
+ * The key at or before frame `time`: the index of the last key with
+ * times[i] ≤ time, −1 before the first key (and for NaN), the last index at or
+ * after the last key — `bracket(track.times, time)`, but through the track's
+ * index when it has one (O(1) expected rather than O(log K)). Reads the track
+ * only (neither its cursor nor any other cache changes), so callers with their
+ * own playback cache can use it for their misses.
+ */
+export function locateKey(track: Track, time: number): number {
+  const times = track.times;
+  const last = times.length - 1;
+  if (!(time >= times[0])) return -1;
+  if (time >= times[last]) return last;
+  const index = track.index;
+  const i = index ? findIndexed(times, index, time) : -1;
+  return i < 0 ? bracketBetween(times, time, 0, last) : i;
 }
 
 /** Per-component lerp between key i and key i + 1. */

@@ -1,4 +1,8 @@
-// A keyframe track: flat typed arrays with a stride, validated once on load.
+// A keyframe track: flat typed arrays with a stride, validated once on load,
+// plus what sampling keeps on it (a cursor, a slerp cache and, for tracks of
+// KEY_INDEX_MIN_KEYS = 64 keys or more, a bucket index over the times).
+
+import { buildKeyIndex, type KeyIndex } from './bracket.ts';
 
 /**
  * K keys of `stride` numbers each. `times` are frame numbers (fractional
@@ -7,9 +11,9 @@
  * stride`). For 'slerp' sampling the stride is 4 (or a multiple of 4) and each
  * group of 4 is a quaternion x, y, z, w.
  *
- * The two optional fields are caches that `sampleTrack` maintains, not data
- * (`createTrack` sets both up front, so all tracks share one object shape; a
- * hand-built track may omit them):
+ * The optional fields are caches for sampling, not data (`createTrack` sets
+ * all three up front, so all tracks share one object shape; a hand-built
+ * track may omit them):
  * - `cursor`: index of the key interval sampled last, tried first next time,
  *   which makes playback O(1) per sample. Any value is safe; a stale or
  *   out-of-range cursor only costs a binary search.
@@ -20,6 +24,13 @@
  *   Allocated on the first slerp sample between two keys (`null` until then;
  *   ≤ 88 KiB per group). Entries are keyed by the key values themselves, so
  *   editing `values` in place never makes them stale.
+ * - `index`: for tracks of 64 keys or more, a bucket index over `times`
+ *   (bracket.ts: K + 1 int32, 4 bytes per key) that makes random access O(1)
+ *   expected instead of a binary search; null for smaller tracks (and for a
+ *   span of times too short or long to cut into K buckets). Built once by
+ *   `createTrack`, read-only afterwards. Any value is safe: an index that no
+ *   longer matches `times` (replaced or edited in place) only costs a binary
+ *   search.
  * Hence a track object must stay writable (not frozen).
  */
 export type Track = {
@@ -28,6 +39,7 @@ export type Track = {
   stride: number;
   cursor?: number;
   slerpCache?: Float64Array | null;
+  index?: KeyIndex | null;
 };
 
 function showValue(value: unknown): string {
@@ -49,7 +61,8 @@ function isArrayLike(value: unknown): value is ArrayLike<unknown> {
 /**
  * Validating constructor. Copies `times` (frame numbers) and `values` (K·stride
  * numbers, key-major) from any array-like into fresh Float64Arrays and sets
- * up the sampling caches (`cursor` 0, `slerpCache` null). Throws TypeError when an argument is not an array-like or an
+ * up the sampling caches (`cursor` 0, `slerpCache` null, `index` built for
+ * K ≥ 64 keys, in O(K)). Throws TypeError when an argument is not an array-like or an
  * entry is not a number, and RangeError (naming the offending index) for: no
  * keys, stride not an integer ≥ 1, values.length ≠ times.length·stride, a
  * non-finite time or value, times not strictly increasing (unsorted or
@@ -109,5 +122,6 @@ export function createTrack(
     stride,
     cursor: 0,
     slerpCache: null,
+    index: buildKeyIndex(timesCopy),
   };
 }
