@@ -23,6 +23,8 @@ export const LEGACY_END_FRAME = 300;
 export const LEGACY_FPS = 30;
 /** Longest slug an id is derived from, so ids stay readable and within the format's limit. */
 const MAX_ID_SLUG = 48;
+/** Most missing frames a warning names; the rest are counted. */
+const LISTED_FRAMES = 10;
 
 /** Defaults of the modeler's PhongMaterial (FORMAT.md). */
 const DEFAULT_MATERIAL = {
@@ -57,14 +59,16 @@ export class Importer {
   private nodeCount = 0;
   /** Every frame a key was made at, for endFrame. */
   readonly keyFrames = new Set<number>();
+  private readonly sceneFrameSet: ReadonlySet<number>;
 
   constructor(
     readonly warn: WarningHandler,
     name: string,
-    /** The file's scene-wide keyframe list (animated files), to spot missing snapshots. */
+    /** The file's scene-wide keyframe list (animated files, no duplicates), to spot missing snapshots. */
     private readonly sceneFrames: readonly number[],
   ) {
     this.scene = createScene({ name, fps: LEGACY_FPS, endFrame: LEGACY_END_FRAME });
+    this.sceneFrameSet = new Set(sceneFrames);
   }
 
   problem(path: string, message: string): void {
@@ -233,13 +237,32 @@ export class Importer {
       this.warn(`${path}.frames: no snapshot for frame 0; used the node's own state`);
       byFrame.set(0, this.key(0, own));
     }
-    const missing = this.sceneFrames.filter((f) => !byFrame.has(f));
-    if (missing.length > 0) {
+    const missing = this.missingFrames(byFrame);
+    if (missing.count > 0) {
+      const more = missing.count > missing.first.length ? `, … (${missing.count} in all)` : '';
       this.warn(
-        `${path}.frames: no snapshot for frame(s) ${missing.join(', ')} of the file's frames`,
+        `${path}.frames: no snapshot for frame(s) ${missing.first.join(', ')}${more} of the file's frames`,
       );
     }
     return [...byFrame.keys()].sort((a, b) => a - b).map((f) => byFrame.get(f)!);
+  }
+
+  /**
+   * How many of the file's frames a node has no snapshot for, and the first
+   * few. Costs O(the node's snapshots), not O(the file's frames): with every
+   * node listing all of them, 200 000 frames and 3 000 nodes took minutes.
+   */
+  private missingFrames(byFrame: ReadonlyMap<number, Key>): { count: number; first: number[] } {
+    let present = 0;
+    for (const frame of byFrame.keys()) if (this.sceneFrameSet.has(frame)) present += 1;
+    const count = this.sceneFrames.length - present;
+    const first: number[] = [];
+    // Passes at most one frame per snapshot before it has found the ones it names.
+    for (const frame of this.sceneFrames) {
+      if (first.length === Math.min(count, LISTED_FRAMES)) break;
+      if (!byFrame.has(frame)) first.push(frame);
+    }
+    return { count, first };
   }
 
   private primitive(raw: Record<string, unknown>, path: string): Primitive {

@@ -23,11 +23,21 @@
 // read as a string ('yes', 'on', '1:30', …), so the YAML 1.2 core schema reads
 // its output exactly, while the `yaml` package's broader 1.1 schema would turn
 // a node named `y` or `n` into a boolean. Duplicate map keys (SnakeYAML wrote
-// some) are accepted, the last one wins. Aliases are capped against
-// expansion bombs; depth and node count are capped as for JSON, the text at
-// SCENE_LIMITS.maxLegacyTextLength because YAML parses slowly.
+// some) are accepted, the last one wins. Aliases are resolved here, in one
+// pass (yamlData), and together may stand for at most MAX_ALIAS_NODES nodes,
+// against expansion bombs; depth and node count are capped as for JSON, the
+// text at SCENE_LIMITS.maxLegacyTextLength because YAML parses slowly.
 
-import { parseDocument } from 'yaml';
+import {
+  type Document,
+  isAlias,
+  isMap,
+  isNode,
+  isPair,
+  isScalar,
+  isSeq,
+  parseDocument,
+} from 'yaml';
 import { parseScene, type SceneReadOptions } from './format.ts';
 import {
   asSceneFormatError,
@@ -49,8 +59,14 @@ import {
 import { SCENE_FORMAT, SCENE_FORMAT_VERSION, SCENE_LIMITS } from './schema.ts';
 import type { Scene, WarningHandler } from './types.ts';
 
-/** Alias nodes one alias may expand to (the yaml package's guard against "billion laughs"). */
-const MAX_ALIAS_COUNT = 100;
+/**
+ * Most YAML nodes the aliases of one file may stand for, all together (an
+ * alias stands for every node under its anchor). The modeler's files have no
+ * aliases; SnakeYAML writes one for each object referenced twice. This is
+ * what refuses a "billion laughs" without expanding it, and it bounds what a
+ * few aliases can cost: at most as much as some 100 kB of plain YAML.
+ */
+const MAX_ALIAS_NODES = 10_000;
 
 export interface LegacyImportOptions extends SceneReadOptions {
   /** Scene name, e.g. the file name; 'Imported scene' when absent. */
@@ -107,14 +123,87 @@ function parseYaml(text: string, warn: WarningHandler): unknown {
       `YAML${at ? ` line ${at.line}` : ''}: ${w.message.split('\n')[0].replace(/ at line \d+, column \d+:?$/, '')}`,
     );
   }
-  try {
-    return doc.toJS({ maxAliasCount: MAX_ALIAS_COUNT });
-  } catch (error) {
-    if (error instanceof ReferenceError && /alias/i.test(error.message)) {
-      fail('', 'too many YAML aliases (a resource-exhaustion attack?)', LEGACY_SUMMARY);
+  return yamlData(doc);
+}
+
+/** A YAML node read as data, and how many YAML nodes it stands for (aliases included). */
+interface YamlValue {
+  data: unknown;
+  size: number;
+}
+
+/** A map key as a field name, as Document.toJS names it: null → '', a list or map → its JSON. */
+function keyText(key: unknown): string {
+  if (key === null) return '';
+  return typeof key === 'object' ? JSON.stringify(key) : String(key);
+}
+
+/**
+ * The document as plain data — maps as objects with string keys, sequences as
+ * arrays, scalars as their values — with aliases resolved in one pass, in
+ * document order, an alias sharing its anchor's data. Document.toJS does the
+ * same, but it resolves each alias by scanning every anchor and alias before
+ * it, and inside an anchored collection the whole document: a 1 MB file of
+ * anchors and aliases took over a minute. Here an alias costs O(1).
+ * The recursion goes no deeper than the composer's, which reports deeper
+ * nesting as RESOURCE_EXHAUSTION, and an alias is not descended into.
+ */
+function yamlData(doc: Document.Parsed): unknown {
+  /** Anchors seen so far; null while the anchored node itself is being read. */
+  const anchors = new Map<string, YamlValue | null>();
+  let aliasNodes = 0;
+  const read = (node: unknown): YamlValue => {
+    if (isAlias(node)) {
+      const target = anchors.get(node.source);
+      if (target === undefined) {
+        fail(
+          '',
+          `YAML alias *${node.source} has no anchor &${node.source} before it`,
+          LEGACY_SUMMARY,
+        );
+      }
+      if (target === null) {
+        fail('', `YAML alias *${node.source} lies inside its own anchor (a cycle)`, LEGACY_SUMMARY);
+      }
+      aliasNodes += target.size;
+      if (aliasNodes > MAX_ALIAS_NODES) {
+        fail('', 'too many YAML aliases (a resource-exhaustion attack?)', LEGACY_SUMMARY);
+      }
+      return target;
     }
-    throw error;
-  }
+    const anchor = isNode(node) ? node.anchor : undefined;
+    if (anchor) anchors.set(anchor, null);
+    let value: YamlValue = { data: null, size: 1 }; // an empty node, e.g. `key:` without a value
+    if (isScalar(node)) value = { data: node.value, size: 1 };
+    else if (isSeq(node)) {
+      const items: unknown[] = [];
+      for (const item of node.items) {
+        const v = read(item);
+        items.push(v.data);
+        value.size += v.size;
+      }
+      value.data = items;
+    } else if (isMap(node) || isPair(node)) {
+      // A pair outside a map (a list item of `!!pairs`) reads as a one-field map, as in toJS.
+      const fields: Record<string, unknown> = {};
+      for (const pair of isPair(node) ? [node] : node.items) {
+        const key = read(pair.key);
+        const v = read(pair.value);
+        // defineProperty: a `__proto__` key is a field, not the object's prototype.
+        Object.defineProperty(fields, keyText(key.data), {
+          value: v.data,
+          enumerable: true,
+          writable: true,
+          configurable: true,
+        });
+        value.size += key.size + v.size;
+      }
+      value.data = fields;
+    }
+    if (anchor) anchors.set(anchor, value);
+    return value;
+  };
+  return read(doc.contents).data;
 }
 
 function importDocument(text: unknown, options: LegacyImportOptions, warn: WarningHandler): Scene {
@@ -139,7 +228,8 @@ function importDocument(text: unknown, options: LegacyImportOptions, warn: Warni
   if (animated && top.frames === undefined) warn('frames: missing; keys come from the nodes alone');
   const name = (options.name ?? '').trim().slice(0, SCENE_LIMITS.maxNameLength) || 'Imported scene';
   const importer = new Importer(warn, name, frames);
-  importer.problems.push(...problems);
+  // Not push(...problems): a spread of 150 000 bad frame labels overflows the stack.
+  for (const problem of problems) importer.problems.push(problem);
   const root = importer.node(animated ? top.root : top, 'root', 1);
   if (importer.problems.length > 0 || root === undefined) {
     throw new SceneFormatError(

@@ -1,9 +1,14 @@
-// Hostile and broken input to parseScene: every case must end in a clear
-// SceneFormatError naming the path — never another exception, a stack
-// overflow or a hang.
+// Hostile and broken input to parseScene (and, at the end, importLegacyScene):
+// every case must end in a clear SceneFormatError naming the path — never
+// another exception, a stack overflow or a hang.
 
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { parseScene, SCENE_LIMITS, SceneFormatError } from '../../../src/scene/index.ts';
+import {
+  importLegacyScene,
+  parseScene,
+  SCENE_LIMITS,
+  SceneFormatError,
+} from '../../../src/scene/index.ts';
 import { expectFormatError, type LooseFile, validFile } from './io-helpers.ts';
 
 const text = (file: unknown) => JSON.stringify(file);
@@ -423,5 +428,79 @@ describe('catch-all', () => {
     }
     expect(caught).toBeInstanceOf(SceneFormatError);
     expect((caught as SceneFormatError).cause).toBeInstanceOf(RangeError);
+  });
+});
+
+describe('legacy YAML', () => {
+  const legacyNode = (name: string) => `{name: ${name}, type: SceneNode, children: []}`;
+
+  it('an alias without an anchor before it is named as such', () => {
+    expectFormatError(
+      () => importLegacyScene('name: *nowhere\nchildren: []\n'),
+      'YAML alias *nowhere has no anchor &nowhere before it',
+    );
+  });
+
+  it('an alias inside its own anchor (a cycle) is refused', () => {
+    expectFormatError(
+      () => importLegacyScene('root: &r {name: R, children: [*r]}\n'),
+      'YAML alias *r lies inside its own anchor',
+    );
+  });
+
+  it('an aliased node is imported once per alias, with its own id', () => {
+    const scene = importLegacyScene(`name: R\nchildren: [&c ${legacyNode('Cube')}, *c, *c]\n`);
+    expect(scene.root.children.map((n) => [n.id, n.name])).toEqual([
+      ['cube', 'Cube'],
+      ['cube-2', 'Cube'],
+      ['cube-3', 'Cube'],
+    ]);
+  });
+
+  it('thousands of aliases in a large file are resolved in one pass', () => {
+    // The yaml package's own resolution visits the whole document for every
+    // alias inside an aliased collection (`*all`): about four minutes for this
+    // 0.9 MB file on a loaded 2-core machine, so the test timeout fails it.
+    // The padding makes the document large; the aliases stay within the
+    // 10 000 nodes the aliases of a file may stand for.
+    const count = 4900;
+    const anchors = Array.from({ length: count }, (_, i) => `&a${i} ${i}`).join(', ');
+    const aliases = Array.from({ length: count }, (_, i) => `*a${i}`).join(', ');
+    const padding = Array(400_000).fill('0').join(',');
+    const text = `name: R\npadding: [${padding}]\nvalues: [${anchors}]\nagain: &all [${aliases}]\nonce: *all\n`;
+    const warnings: string[] = [];
+    expect(importLegacyScene(text, { onWarning: (w) => warnings.push(w) }).root.name).toBe('R');
+    expect(warnings.join('\n')).toContain('root.type: missing');
+  });
+
+  it('aliases standing for more than 10 000 nodes in all are refused', () => {
+    const list = `&list [${Array(99).fill('x').join(', ')}]`;
+    const uses = (n: number) => Array(n).fill('*list').join(', ');
+    expect(() => importLegacyScene(`name: R\na: ${list}\nb: [${uses(99)}]\n`)).not.toThrow();
+    expectFormatError(
+      () => importLegacyScene(`name: R\na: ${list}\nb: [${uses(101)}]\n`),
+      'too many YAML aliases',
+    );
+  });
+
+  it('a node missing most of the file’s frames gets one short warning', () => {
+    const frames = Array.from({ length: 1000 }, (_, i) => `${i}: ${i}`).join(', ');
+    const warnings: string[] = [];
+    importLegacyScene(
+      `frames: {${frames}}\nroot: {name: R, type: SceneNodeKeyframeable, frames: {0: ${legacyNode('R')}}}\n`,
+      { onWarning: (w) => warnings.push(w) },
+    );
+    expect(warnings).toContain(
+      "root.frames: no snapshot for frame(s) 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, … (999 in all) of the file's frames",
+    );
+  });
+
+  it('150 000 bad frame labels are all reported (no stack overflow)', () => {
+    const error = expectFormatError(
+      () =>
+        importLegacyScene(`frames: [${Array(150_000).fill('x').join(', ')}]\nroot: {name: R}\n`),
+      'frames: "x" is not a frame number',
+    );
+    expect(error.problems).toHaveLength(150_000);
   });
 });
