@@ -159,7 +159,8 @@ function checkKeys(
     }
     if (duplicates) return;
     const sorted = order.map((i) => keys[i]);
-    keys.splice(0, keys.length, ...sorted);
+    // Not splice(0, n, ...sorted): a spread of 150 000 keys overflows the stack.
+    for (let i = 0; i < sorted.length; i++) keys[i] = sorted[i];
     warn(`${path}.keys: keys were not in frame order; sorted them`);
   }
 

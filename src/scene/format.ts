@@ -16,8 +16,9 @@
 // Every failure is a SceneFormatError listing `path: problem` lines; any other
 // exception escaping these steps is converted into one.
 //
-// Steps 3 and 5 live in format-rules.ts. See scenes/README.md for the format
-// and what is repaired vs rejected.
+// Steps 3 and 5 live in format-rules.ts, locating a JSON syntax error the
+// engine gives no position for in format-json-syntax.ts. See scenes/README.md
+// for the format and what is repaired vs rejected.
 
 import {
   asSceneFormatError,
@@ -30,6 +31,7 @@ import {
   SceneFormatError,
   type SceneFormatProblem,
 } from './format-errors.ts';
+import { jsonErrorOffset } from './format-json-syntax.ts';
 import { checkSemantics, checkTreeShape } from './format-rules.ts';
 import {
   SCENE_FORMAT,
@@ -69,16 +71,15 @@ function lineColumn(text: string, position: number): { line: number; column: num
 
 function jsonSyntaxProblem(text: string, error: unknown): SceneFormatProblem {
   const raw = error instanceof Error ? error.message : String(error);
-  let where = '';
+  let where: string;
   const byPosition = /at position (\d+)/.exec(raw);
   const byLine = /line (\d+) column (\d+)/.exec(raw);
   if (byLine) where = ` at line ${byLine[1]}, column ${byLine[2]}`;
-  else if (byPosition) {
-    const { line, column } = lineColumn(text, Number(byPosition[1]));
-    where = ` at line ${line}, column ${column}`;
-  } else if (/end of (JSON )?input|unexpected end/i.test(raw)) {
-    const { line, column } = lineColumn(text, text.length);
-    where = ` at line ${line}, column ${column} (the end of the text)`;
+  else {
+    // Not every engine says where (V8's "Unexpected token" errors do not): then find it.
+    const offset = byPosition ? Number(byPosition[1]) : jsonErrorOffset(text);
+    const { line, column } = lineColumn(text, offset);
+    where = ` at line ${line}, column ${column}${offset >= text.length ? ' (the end of the text)' : ''}`;
   }
   const reason = raw
     .replace(/^JSON\.parse: /, '')

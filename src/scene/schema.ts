@@ -80,7 +80,14 @@ export const LightColorSchema = doc(
 );
 
 export const FrameSchema = doc(
-  z.number().int().min(0).max(SCENE_LIMITS.maxFrame),
+  // `-0` (valid JSON, and >= 0) is read as frame 0: the writer keeps the sign of
+  // a zero, so a -0 frame would otherwise stay in every file saved after it.
+  z
+    .number()
+    .int()
+    .min(0)
+    .max(SCENE_LIMITS.maxFrame)
+    .overwrite((frame) => frame + 0),
   `Frame number: an integer in [0, ${SCENE_LIMITS.maxFrame}].`,
 );
 

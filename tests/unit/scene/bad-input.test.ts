@@ -8,6 +8,7 @@ import {
   parseScene,
   SCENE_LIMITS,
   SceneFormatError,
+  serializeScene,
 } from '../../../src/scene/index.ts';
 import { expectFormatError, type LooseFile, validFile } from './io-helpers.ts';
 
@@ -27,6 +28,16 @@ describe('text and syntax', () => {
   it('malformed JSON says where (line and column)', () => {
     const source = '{\n  "format": "keyframe-editor-scene",\n  "version" 1\n}';
     expectFormatError(() => parseScene(source), 'malformed JSON at line 3, column 13');
+  });
+
+  it('malformed JSON says where even when JSON.parse does not (NaN, a cut-off literal)', () => {
+    // V8's "Unexpected token" errors carry no position.
+    const source = '{\n  "format": "keyframe-editor-scene",\n  "fps": NaN\n}';
+    expectFormatError(() => parseScene(source), 'malformed JSON at line 3, column 10');
+    expectFormatError(
+      () => parseScene('{"format": tru'),
+      'malformed JSON at line 1, column 15 (the end of the text)',
+    );
   });
 
   it('truncated JSON points at the end of the text', () => {
@@ -183,6 +194,16 @@ describe('types and values', () => {
     );
   });
 
+  it('a frame or endFrame written -0 is read as 0, so it is not saved back as -0', () => {
+    const source = text(validFile())
+      .replace('"frame":0', '"frame":-0')
+      .replace('"endFrame":100', '"endFrame":-0');
+    const scene = parseScene(source);
+    expect(scene.root.keys[0].frame).toBe(0); // toBe is Object.is: -0 fails
+    expect(scene.endFrame).toBe(0);
+    expect(serializeScene(scene)).not.toContain('-0');
+  });
+
   it('accepts a key at the largest frame', () => {
     const scene = parseScene(withBox((box) => (box.keys[1].frame = SCENE_LIMITS.maxFrame)));
     expect(scene.root.children[0].keys[1].frame).toBe(SCENE_LIMITS.maxFrame);
@@ -281,6 +302,19 @@ describe('rules beyond the schema', () => {
       'root.children[0].keys[2].frame: two keys at frame 10 (keys[1] is the other)',
     );
     expect(error.problems).toHaveLength(1);
+  });
+
+  it('sorts 150 000 keys given in reverse order (no stack overflow)', () => {
+    const count = 150_000;
+    const file = withBox((box) => {
+      box.keys = Array.from({ length: count }, (_, i) => ({ frame: count - i }));
+      box.keys.push({ frame: 0, translation: [0, 0, 0], rotation: [0, 0, 0], scale: [1, 1, 1] });
+    });
+    const warnings: string[] = [];
+    const keys = parseScene(file, { onWarning: (w) => warnings.push(w) }).root.children[0].keys;
+    expect(keys).toHaveLength(count + 1);
+    expect([keys[0].frame, keys[1].frame, keys[count].frame]).toEqual([0, 1, count]);
+    expect(warnings).toEqual(['root.children[0].keys: keys were not in frame order; sorted them']);
   });
 
   it('rejects duplicate ids, naming both nodes', () => {
