@@ -34,7 +34,7 @@ import type { CommandInfo } from './commands/types.ts';
 import { DocumentStore } from './document.ts';
 import { StateEditing } from './editing.ts';
 import { Emitter } from './events.ts';
-import { loadSceneFile, sceneFileName, warningSummary } from './files.ts';
+import { type LoadedFile, loadSceneFile, sceneFileName, warningSummary } from './files.ts';
 import { History } from './history.ts';
 import { Playback } from './playback.ts';
 import { DisplaySampler, overlayPose, PoseOverlay } from './pose.ts';
@@ -349,8 +349,16 @@ export class Editor {
 
   openFile(name: string, text: string): void {
     // Throws SceneFormatError before anything changes.
-    const loaded = loadSceneFile(name, text);
-    this.#replaceDocument(loaded.scene, `Open ${name}`);
+    this.openLoaded(name, loadSceneFile(name, text));
+  }
+
+  /**
+   * Replaces the document with a file already read by `loadSceneFile` (one
+   * undoable step). Lets the UI read a file first and ask about unsaved
+   * changes only when the file is good.
+   */
+  openLoaded(name: string, loaded: LoadedFile): void {
+    this.#replaceDocument(structuredClone(loaded.scene), `Open ${name}`);
     this.#sourceName = name;
     const summary = warningSummary(name, loaded.warnings);
     if (summary !== null) this.#notice('warning', summary);

@@ -14,6 +14,7 @@ export {
 } from './autosave.ts';
 export { ManualClock, systemClock } from './clock.ts';
 export { Editor, type EditorOptions } from './editor.ts';
+export { type LoadedFile, loadSceneFile } from './files.ts';
 export type { SelectMode } from './selection.ts';
 export {
   type Clock,

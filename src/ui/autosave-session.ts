@@ -109,7 +109,7 @@ async function startFresh(
   const sample = files.samples.find((s) => s.id === defaultSample);
   const text = sample === undefined ? null : await sample.load().catch(() => null);
   autosave.withoutSaving(() => {
-    if (sample === undefined || text === null || !files.openText(sample.fileName, text)) {
+    if (sample === undefined || text === null || !files.replaceWithText(sample.fileName, text)) {
       editor.newScene();
     }
   });

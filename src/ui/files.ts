@@ -7,7 +7,7 @@
 // throw we only show the loader's message — nothing else is reset.
 
 import './overlays.css';
-import type { Editor } from '../editor/index.ts';
+import { type Editor, type LoadedFile, loadSceneFile } from '../editor/index.ts';
 import type { Alerts } from './alerts.ts';
 import { confirmDialog, promptDialog } from './dialog.ts';
 import { h } from './dom.ts';
@@ -117,6 +117,7 @@ export class SceneFiles {
     this.#input.click();
   }
 
+  /** Opens a chosen or dropped file; asks first when there are unsaved changes. */
   async openFile(file: File): Promise<void> {
     let text: string;
     try {
@@ -125,19 +126,38 @@ export class SceneFiles {
       this.#alerts.error(`Could not read “${file.name}”`, errorMessage(error));
       return;
     }
-    this.openText(file.name, text);
+    await this.openText(file.name, text);
   }
 
-  /** Opens scene text; on failure shows the loader's message and changes nothing. Returns success. */
-  openText(fileName: string, text: string): boolean {
-    try {
-      this.#editor.openFile(fileName, text);
-    } catch (error) {
-      this.#alerts.error(`Could not open “${fileName}”`, errorMessage(error));
-      return false;
-    }
+  /**
+   * Opens scene text. A file that fails to load shows the loader's message and
+   * changes nothing; a good one asks first when there are unsaved changes.
+   * Resolves to whether the scene was opened.
+   */
+  async openText(fileName: string, text: string): Promise<boolean> {
+    const loaded = this.#read(fileName, text);
+    if (loaded === null || !(await this.#confirmDiscard(`Open “${fileName}”?`))) return false;
+    this.#editor.openLoaded(fileName, loaded);
     this.#onOpened();
     return true;
+  }
+
+  /** Like openText, without asking about unsaved changes (the user already chose to drop them). */
+  replaceWithText(fileName: string, text: string): boolean {
+    const loaded = this.#read(fileName, text);
+    if (loaded === null) return false;
+    this.#editor.openLoaded(fileName, loaded);
+    this.#onOpened();
+    return true;
+  }
+
+  #read(fileName: string, text: string): LoadedFile | null {
+    try {
+      return loadSceneFile(fileName, text);
+    } catch (error) {
+      this.#alerts.error(`Could not open “${fileName}”`, errorMessage(error));
+      return null;
+    }
   }
 
   async openSample(id: string): Promise<void> {
@@ -150,7 +170,7 @@ export class SceneFiles {
       this.#alerts.error(`Could not load the sample “${sample.name}”`, errorMessage(error));
       return;
     }
-    this.openText(sample.fileName, text);
+    await this.openText(sample.fileName, text);
   }
 
   /** File ▸ Save: downloads the document as `<scene name>.json` and marks it saved. */

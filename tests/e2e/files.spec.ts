@@ -231,6 +231,32 @@ test('New asks before discarding unsaved changes', async ({ page }) => {
   await expect(page).toHaveTitle('Untitled — Keyframe Editor');
 });
 
+test('Open asks before discarding unsaved changes, and only for a good file', async ({ page }) => {
+  await openScene(page, testScene());
+  await menu(page, 'Add', 'Box');
+  await expect(treeItem(page, 'Box')).toBeVisible();
+
+  // A bad file is refused without a question, and the edit stays.
+  await openText(page, 'bad.json', '{ "format": ');
+  await expect(page.getByRole('alert').filter({ hasText: 'bad.json' })).toBeVisible();
+  await expect(page.getByRole('dialog')).toHaveCount(0);
+  await expect(treeItem(page, 'Box')).toBeVisible();
+
+  // A good one asks; Cancel keeps the work.
+  await menu(page, 'File', 'Open sample', 'Robot arm');
+  const dialog = page.getByRole('dialog');
+  await expect(dialog).toContainText('unsaved changes');
+  await dialog.getByRole('button', { name: 'Cancel' }).click();
+  await expect(treeItem(page, 'Box')).toBeVisible();
+  await expect(page).toHaveTitle(/Test scene/);
+
+  // Discard changes opens it.
+  await menu(page, 'File', 'Open sample', 'Robot arm');
+  await page.getByRole('dialog').getByRole('button', { name: 'Discard changes' }).click();
+  await expect(treeItem(page, 'Upper Arm')).toBeVisible();
+  await expect(treeItem(page, 'Box')).toHaveCount(0);
+});
+
 const BAD_FILES = [
   {
     name: 'broken.json',
