@@ -23,11 +23,12 @@ export const SCENE_LIMITS = {
   /** Longest accepted text in characters (UTF-16 code units; = bytes for ASCII): 48 MB. Room for a 100 000-key scene pretty-printed with full-precision numbers. */
   maxTextLength: 48_000_000,
   /**
-   * Longest legacy (YAML) file in characters: 4 MB, some 180 times the largest
-   * known modeler file. YAML parses far slower than JSON (about 1–2 MB/s), so
-   * this is what keeps an import within seconds.
+   * Longest legacy (YAML) file in characters: 1 MB, some 45 times the largest
+   * known modeler file. YAML parses far slower than JSON (about 1–2 MB/s, and
+   * about 16 µs per character for badly malformed text), so this is what
+   * keeps an import, good or bad, within seconds.
    */
-  maxLegacyTextLength: 4_000_000,
+  maxLegacyTextLength: 1_000_000,
   /** Deepest node nesting; the root is level 1. */
   maxDepth: 64,
   /** Most nodes in one scene. */
