@@ -53,19 +53,27 @@ export type IconName = keyof typeof PATHS;
 
 /** A new 16×16 (or `size`) aria-hidden SVG icon element. */
 export function icon(name: IconName, size = 16): SVGSVGElement {
+  const svg = svgIcon(PATHS[name], size, 1.3);
+  svg.classList.add('ke-icon');
+  return svg;
+}
+
+/**
+ * An aria-hidden SVG on a 16×16 viewBox, stroked and filled in currentColor;
+ * `markup` must be static, trusted path markup (it is set as innerHTML).
+ */
+export function svgIcon(markup: string, size: number, strokeWidth: number): SVGSVGElement {
   const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
   svg.setAttribute('viewBox', '0 0 16 16');
   svg.setAttribute('width', String(size));
   svg.setAttribute('height', String(size));
   svg.setAttribute('fill', 'none');
   svg.setAttribute('stroke', 'currentColor');
-  svg.setAttribute('stroke-width', '1.3');
+  svg.setAttribute('stroke-width', String(strokeWidth));
   svg.setAttribute('stroke-linecap', 'round');
   svg.setAttribute('stroke-linejoin', 'round');
   svg.setAttribute('aria-hidden', 'true');
   svg.setAttribute('focusable', 'false');
-  svg.classList.add('ke-icon');
-  // Static, trusted markup from the table above.
-  svg.innerHTML = PATHS[name];
+  svg.innerHTML = markup;
   return svg;
 }

@@ -2,6 +2,8 @@
 // shell's icons.ts: 16×16 viewBox in currentColor, always aria-hidden (the
 // button carrying one has its own accessible name).
 
+import { svgIcon } from './icons.ts';
+
 const PATHS = {
   toStart: '<path d="M3.5 3v10"/><path d="M12.5 3.5 6 8l6.5 4.5z" fill="currentColor"/>',
   toEnd: '<path d="M12.5 3v10"/><path d="M3.5 3.5 10 8l-6.5 4.5z" fill="currentColor"/>',
@@ -18,18 +20,5 @@ export type TransportIconName = keyof typeof PATHS;
 
 /** A new aria-hidden SVG icon. */
 export function transportIcon(name: TransportIconName, size = 14): SVGSVGElement {
-  const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
-  svg.setAttribute('viewBox', '0 0 16 16');
-  svg.setAttribute('width', String(size));
-  svg.setAttribute('height', String(size));
-  svg.setAttribute('fill', 'none');
-  svg.setAttribute('stroke', 'currentColor');
-  svg.setAttribute('stroke-width', '1.4');
-  svg.setAttribute('stroke-linejoin', 'round');
-  svg.setAttribute('stroke-linecap', 'round');
-  svg.setAttribute('aria-hidden', 'true');
-  svg.setAttribute('focusable', 'false');
-  // Static, trusted markup from the table above.
-  svg.innerHTML = PATHS[name];
-  return svg;
+  return svgIcon(PATHS[name], size, 1.4);
 }
