@@ -3,20 +3,26 @@
 //
 // Why an index: at K = 100 000 the 17 probes of a binary search over an
 // 800 KB times array mostly miss the CPU cache, so random access costs ~4×
-// what it does at K = 10. The index cuts [times[0], times[last]] into K equal
-// buckets and stores, per bucket, the key to start from (an Int32Array of
-// K + 1 entries: 4 bytes per key); a lookup is one multiply, one table read
-// and a short forward scan over the keys in the time's bucket (about one for
-// even or moderately irregular spacing). A time in a crowded bucket (more
-// than MAX_SCAN keys clustered in a bucket's length) is binary-searched.
+// what it does at K = 10. The index cuts the time line into K equal buckets,
+// one per key, centred on where evenly spaced keys would be: bucket b holds
+// the times t with b ≤ (t − times[0])·(K − 1)/(times[last] − times[0]) + ½
+// < b + 1. A lookup is one multiply-add, then a short forward scan from the
+// last key of an earlier bucket (about one key for even or moderately
+// irregular spacing). That key comes from a table, `start` (an Int32Array of
+// K + 1 entries: 4 bytes per key), unless the keys are evenly spaced (each
+// key j alone in bucket j, e.g. a key every n frames): then it is always
+// key b − 1 and no table is kept, so the look-up touches only the two or
+// three keys it needs anyway. A time in a crowded bucket (more than MAX_SCAN
+// keys clustered within a bucket's length) is binary-searched.
 //
 // Exactness does not depend on floating-point luck: build and lookup use the
-// same bucket function, which is monotone in the time (a correctly rounded
-// subtraction and multiplication by a positive constant, then truncation), so
-// every key in an earlier bucket is before the time and every key in a later
-// one after it. A lookup also checks its answer against `times` and reports a
-// miss when it does not hold (the caller then binary-searches), so an index
-// that no longer matches `times` only costs speed, like a stale cursor.
+// same bucket function, which is monotone in the time (correctly rounded
+// subtraction, multiplication by a positive constant and addition, then
+// truncation), so every key in an earlier bucket is before the time and every
+// key in a later one after it. A lookup also checks its answer against
+// `times` and reports a miss when it does not hold (the caller then
+// binary-searches), so an index that no longer matches `times` only costs
+// speed, like a stale cursor.
 
 /**
  * Fewest keys for which `createTrack` builds a `KeyIndex`. Below this a
@@ -29,18 +35,17 @@ export const KEY_INDEX_MIN_KEYS = 64;
 const MAX_SCAN = 8;
 
 /**
- * A bucket index over ascending key times (see the header). With B buckets of
- * equal length over [times[0], times[last]], a time t is in bucket
- * min(⌊(t − origin)·scale⌋, B − 1), and `start[b]` (b = 0 … B) is the last
- * key in a bucket before b (0 for b = 0; `start[B]` is the last key).
+ * A bucket index over K ascending key times (see the header): time t is in
+ * bucket min(⌊(t − origin)·scale + ½⌋, K − 1), and `start[b]` (b = 0 … K) is
+ * the last key in a bucket before b (0 for b = 0; `start[K]` is the last key).
  */
 export type KeyIndex = {
   /** times[0], in frames. */
   readonly origin: number;
-  /** Buckets per frame: B / (times[last] − times[0]). */
+  /** Buckets per frame: (K − 1) / (times[last] − times[0]). */
   readonly scale: number;
-  /** B + 1 key indices. */
-  readonly start: Int32Array;
+  /** K + 1 key indices; null when start[b] = b − 1 for every b ≥ 1 (evenly spaced keys). */
+  readonly start: Int32Array | null;
 };
 
 /**
@@ -74,7 +79,7 @@ export function bracketBetween(
 
 /** The bucket of time t (≥ origin) among `buckets`; NaN lands in the last. */
 function bucketOf(t: number, origin: number, scale: number, buckets: number): number {
-  const x = (t - origin) * scale;
+  const x = (t - origin) * scale + 0.5;
   return x < buckets ? x | 0 : buckets - 1;
 }
 
@@ -88,13 +93,16 @@ export function buildKeyIndex(times: Float64Array): KeyIndex | null {
   if (keyCount < KEY_INDEX_MIN_KEYS) return null;
   const last = keyCount - 1;
   const origin = times[0];
-  const buckets = keyCount;
-  const scale = buckets / (times[last] - origin);
+  const scale = last / (times[last] - origin);
   if (!(scale > 0 && scale < Number.POSITIVE_INFINITY)) return null;
-  const start = new Int32Array(buckets + 1);
+  let even = true;
+  for (let j = 0; j < keyCount && even; j++)
+    even = bucketOf(times[j], origin, scale, keyCount) === j;
+  if (even) return { origin, scale, start: null };
+  const start = new Int32Array(keyCount + 1);
   // start[b] = last key whose bucket is < b; the keys' buckets never decrease.
-  for (let b = 0, j = 0; b <= buckets; b++) {
-    while (j < last && bucketOf(times[j + 1], origin, scale, buckets) < b) j++;
+  for (let b = 0, j = 0; b <= keyCount; b++) {
+    while (j < last && bucketOf(times[j + 1], origin, scale, keyCount) < b) j++;
     start[b] = j;
   }
   return { origin, scale, start };
@@ -102,7 +110,7 @@ export function buildKeyIndex(times: Float64Array): KeyIndex | null {
 
 /**
  * The key interval i with times[i] ≤ t < times[i + 1] through `index`, for a
- * t with times[0] < t < times[last]; −1 when the index does not match `times`
+ * t with times[0] ≤ t < times[last]; −1 when the index does not match `times`
  * (see the header) or t's bucket is crowded (more than MAX_SCAN keys to step
  * over): the caller binary-searches then. Kept this small on purpose: it is
  * inlined into each sampler, and a larger one pushes the samplers past V8's
@@ -110,7 +118,8 @@ export function buildKeyIndex(times: Float64Array): KeyIndex | null {
  */
 export function findIndexed(times: Float64Array, index: KeyIndex, t: number): number {
   const start = index.start;
-  let i = start[bucketOf(t, index.origin, index.scale, start.length - 1)];
+  const b = bucketOf(t, index.origin, index.scale, times.length);
+  let i = start === null ? (b > 0 ? b - 1 : 0) : start[b];
   for (let n = 0; n < MAX_SCAN && times[i + 1] <= t; n++) i++;
   return times[i] <= t && t < times[i + 1] ? i : -1;
 }

@@ -8,7 +8,7 @@
 // playback, forwards or backwards, is O(1) per sample. Anything else
 // (scrubbing, random access, playback faster than a key per sample) looks the
 // time up in the track's bucket index (`track.index`, built by `createTrack`
-// for K ≥ 64 keys: one multiply, one table read and a short scan, O(1)
+// for K ≥ 64 keys: a multiply-add, at most one table read and a short scan, O(1)
 // expected for any spacing and nearly independent of K, see bracket.ts), and
 // binary-searches smaller tracks (at most 6 probes) and tracks without an
 // index: O(log K). For 'slerp' the pair-only

@@ -25,12 +25,13 @@ import { buildKeyIndex, type KeyIndex } from './bracket.ts';
  *   ≤ 88 KiB per group). Entries are keyed by the key values themselves, so
  *   editing `values` in place never makes them stale.
  * - `index`: for tracks of 64 keys or more, a bucket index over `times`
- *   (bracket.ts: K + 1 int32, 4 bytes per key) that makes random access O(1)
- *   expected instead of a binary search; null for smaller tracks (and for a
+ *   (bracket.ts) that makes random access O(1) expected instead of a binary
+ *   search: a table of K + 1 int32 (4 bytes per key) for irregular keys, no
+ *   table at all for evenly spaced ones. null for smaller tracks (and for a
  *   span of times too short or long to cut into K buckets). Built once by
- *   `createTrack`, read-only afterwards. Any value is safe: an index that no
- *   longer matches `times` (replaced or edited in place) only costs a binary
- *   search.
+ *   `createTrack` in O(K), read-only afterwards. Any value is safe: an index
+ *   that no longer matches `times` (replaced or edited in place) only costs
+ *   a binary search.
  * Hence a track object must stay writable (not frozen).
  */
 export type Track = {

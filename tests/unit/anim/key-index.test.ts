@@ -105,44 +105,62 @@ function bare(track: Track): Track {
 }
 
 describe('createTrack: key index', () => {
-  it('is built for 64 keys or more, K + 1 entries, and is null below', () => {
+  it('is built for 64 keys or more and is null below', () => {
     const small = createTrack(irregularTimes(63, 1), valuesFor(63, 1, 1), 1);
     expect(small.index).toBeNull();
     const large = createTrack(irregularTimes(64, 1), valuesFor(64, 1, 1), 1);
     expect(large.index).not.toBeNull();
-    expect(large.index?.start).toBeInstanceOf(Int32Array);
-    expect(large.index?.start.length).toBe(65);
   });
 
-  it('brackets every time: start[b] ≤ its interval ≤ start[b + 1] for its bucket b', () => {
+  it('keeps a table of K + 1 entries for irregular keys and none for evenly spaced ones', () => {
+    const irregular = createTrack(irregularTimes(500, 2), new Float64Array(500), 1);
+    expect(irregular.index?.start).toBeInstanceOf(Int32Array);
+    expect(irregular.index?.start?.length).toBe(501);
+    for (const [first, step] of [
+      [0, 1],
+      [0, 3],
+      [-12.5, 0.1],
+      [1e6, 1 / 3],
+    ]) {
+      const times = Float64Array.from({ length: 1000 }, (_, i) => first + i * step);
+      const track = createTrack(times, new Float64Array(1000), 1);
+      expect(track.index).not.toBeNull();
+      expect(track.index?.start).toBeNull();
+    }
+  });
+
+  it('brackets every time: its interval is between the start keys of its bucket and the next', () => {
     // The documented layout, checked directly: the samplers' fallback would
     // otherwise hide a wrong table behind correct (but slower) results.
     for (const times of [
       irregularTimes(3000, 20),
       Float64Array.from({ length: 3000 }, (_, i) => i),
+      Float64Array.from({ length: 3000 }, (_, i) => 7 + i * 0.1),
     ]) {
       const track = createTrack(times, new Float64Array(times.length), 1);
       const index = track.index!;
-      const buckets = index.start.length - 1;
-      expect(index.start[0]).toBe(0);
-      expect(index.start[buckets]).toBe(times.length - 1);
+      const buckets = times.length;
+      const startOf = (b: number) => (index.start === null ? Math.max(b - 1, 0) : index.start[b]);
+      if (index.start !== null) expect(index.start.length).toBe(buckets + 1);
+      expect(startOf(0)).toBe(0);
+      expect(startOf(buckets)).toBe(times.length - 1);
       for (const t of probeTimes(times, 21)) {
         if (!(t >= times[0] && t < times[times.length - 1])) continue;
-        const x = (t - index.origin) * index.scale;
+        const x = (t - index.origin) * index.scale + 0.5;
         const b = x < buckets ? Math.floor(x) : buckets - 1;
         const i = linearScan(times, t);
-        expect(index.start[b]).toBeLessThanOrEqual(i);
-        expect(i).toBeLessThanOrEqual(index.start[b + 1]);
+        expect(startOf(b)).toBeLessThanOrEqual(i);
+        expect(i).toBeLessThanOrEqual(startOf(b + 1));
       }
     }
   });
 
   it('is null when the span is too short or too long to cut into K buckets', () => {
-    // 64 subnormal times: K / span overflows to Infinity.
+    // 64 subnormal times: (K − 1) / span overflows to Infinity.
     const tiny = Float64Array.from({ length: 64 }, (_, i) => i * 5e-324);
     const tinyTrack = createTrack(tiny, new Float64Array(64), 1);
     expect(tinyTrack.index).toBeNull();
-    // times[last] − times[0] overflows to Infinity: K / span is 0.
+    // times[last] − times[0] overflows to Infinity: (K − 1) / span is 0.
     const huge = Float64Array.from({ length: 64 }, (_, i) => (i - 31.5) * 5.3e306);
     const hugeTrack = createTrack(huge, new Float64Array(64), 1);
     expect(hugeTrack.index).toBeNull();
