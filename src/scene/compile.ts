@@ -3,7 +3,8 @@
 // compileScene builds every channel's Track once (src/anim createTrack,
 // validated there) and hands them, in nodeIds order, to segment-cache banks
 // that keep each track's current interval in one contiguous block: O(1) per
-// sample during playback, O(log K) when scrubbing. sample() runs one tight
+// sample during playback, and when scrubbing too for tracks of 64 keys or
+// more (src/anim's key index; O(log K) below). sample() runs one tight
 // loop per channel bank, writing into a caller-owned Float64Array: no Map, no
 // closure, no allocation once a buffer exists.
 //

@@ -9,9 +9,13 @@
 // what depends only on its current interval: the interval's bounds, the four
 // Catmull-Rom / linear neighbour values, or the two quaternions with their
 // angle and norms. A sample inside the cached interval touches only that
-// block; leaving it costs one binary search (`bracket`) and a refill — once
-// per key during playback, O(log K) when scrubbing. (STYLE: "precompute what
-// depends only on the interval when the interval changes".)
+// block; leaving it costs a look-up and a refill — once per key during
+// playback. The look-up tries the neighbouring region first (playback), else
+// `locateKey`: the track's bucket index (src/anim builds one for tracks of 64
+// keys or more), so random scrubbing costs O(1) expected per track rather
+// than a binary search's O(log K) cache misses; a binary search for smaller
+// tracks. (STYLE: "precompute what depends only on the interval when the
+// interval changes".)
 //
 // Linear and Catmull-Rom use sampleTrack's formulas (src/anim/sample.ts:
 // lerp v1 + (v2 − v1)·t, uniform Catmull-Rom weights, end keys duplicated).
@@ -26,9 +30,9 @@
 //
 // Regions of a track with K keys: r = −1 is (−∞, times[0]) holding key 0;
 // r in 0..K−2 is [times[r], times[r+1]); r = K−1 is [times[K−1], +∞) holding
-// the last key — exactly `bracket`'s answer for a time.
+// the last key — exactly `bracket`'s (and `locateKey`'s) answer for a time.
 
-import { bracket, type Track } from '../anim/index.ts';
+import { locateKey, type Track } from '../anim/index.ts';
 import type { Interpolation } from './types.ts';
 
 /** c[to ..] = values[from ..], n numbers (no subarray views: this runs once per key passed). */
@@ -37,11 +41,12 @@ function copy(c: Float64Array, to: number, values: Float64Array, from: number, n
 }
 
 /**
- * The region holding `time`: a neighbour of `previous` when playback has just
- * crossed into it, forwards or backwards (the common case, O(1)), else a
- * binary search.
+ * The region of `track` holding `time`: a neighbour of `previous` when
+ * playback has just crossed into it, forwards or backwards (the common case,
+ * O(1)), else `locateKey` (the track's index, or a binary search).
  */
-function locate(times: Float64Array, previous: number, time: number): number {
+function locate(track: Track, previous: number, time: number): number {
+  const times = track.times;
   const last = times.length - 1;
   const next = previous + 1;
   if (
@@ -61,7 +66,7 @@ function locate(times: Float64Array, previous: number, time: number): number {
   ) {
     return before;
   }
-  return bracket(times, time);
+  return locateKey(track, time);
 }
 
 // Cache slots shared by both banks: the region's bounds t0 ≤ time < t1 and
@@ -94,12 +99,13 @@ export class VectorBank {
   }
 
   #load(j: number, time: number): void {
-    const { times, values } = this.#tracks[j];
+    const track = this.#tracks[j];
+    const { times, values } = track;
     const s = this.#stride;
     const c = this.#cache;
     const base = j * this.#width;
     const last = times.length - 1;
-    const r = locate(times, this.#region[j], time);
+    const r = locate(track, this.#region[j], time);
     this.#region[j] = r;
     c[base + T0] = r < 0 ? -Infinity : times[r];
     c[base + T1] = r >= last ? Infinity : times[r + 1];
@@ -198,11 +204,12 @@ export class RotationBank {
   }
 
   #load(j: number, time: number): void {
-    const { times, values } = this.#tracks[j];
+    const track = this.#tracks[j];
+    const { times, values } = track;
     const c = this.#cache;
     const base = j * R_WIDTH;
     const last = times.length - 1;
-    const r = locate(times, this.#region[j], time);
+    const r = locate(track, this.#region[j], time);
     this.#region[j] = r;
     c[base + T0] = r < 0 ? -Infinity : times[r];
     c[base + T1] = r >= last ? Infinity : times[r + 1];

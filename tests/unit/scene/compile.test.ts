@@ -149,6 +149,58 @@ describe('compileScene', () => {
     );
   });
 
+  it('matches evaluateScene when scrubbing at random over long tracks (key index) of every spacing', () => {
+    // Tracks of 64+ keys are located through src/anim's key index: with a
+    // table (irregular frames) and without (a key every 2 frames).
+    const scene = createScene({ endFrame: 2000 });
+    let seed = 12345;
+    const random = () => {
+      seed = (seed * 1103515245 + 12345) % 2147483648;
+      return seed / 2147483648;
+    };
+    const irregular = createLight(scene, 'point', 'Irregular');
+    const regular = createMesh(scene, 'box', 'Regular');
+    addNode(scene, 'root', irregular);
+    addNode(scene, 'root', regular);
+    const keyed = (frame: number): NodeState => ({
+      translation: [random() * 10 - 5, random(), frame],
+      rotation: [random() * 360, random() * 90, random() * 720 - 360],
+      scale: [0.5 + random(), 1, 1],
+      color: [random(), random(), random()],
+      intensity: random() * 3,
+    });
+    for (let frame = 0, k = 0; k < 300; k++) {
+      keyNode(irregular, frame, keyed(frame));
+      frame += 1 + Math.floor(random() * random() * 12);
+    }
+    for (let k = 0; k < 400; k++) {
+      const { color, intensity, ...state } = keyed(2 * k);
+      keyNode(regular, 2 * k, state);
+    }
+    const compiled = compileScene(scene);
+    const frames: number[] = [-3, 0, 1e6];
+    for (const node of [irregular, regular]) for (const key of node.keys) frames.push(key.frame);
+    for (let n = 0; n < 400; n++) frames.push(random() * 1200 - 50, Math.floor(random() * 900));
+    for (let i = frames.length - 1; i > 0; i--) {
+      const j = Math.floor(random() * (i + 1));
+      [frames[i], frames[j]] = [frames[j], frames[i]];
+    }
+    for (const mode of ['linear', 'catmull-rom'] as const) {
+      for (const frame of frames) {
+        const out = compiled.sample(frame, mode);
+        const lights = compiled.sampleLights(frame, mode);
+        const poses = evaluateScene(scene, frame, mode);
+        compiled.nodeIds.forEach((id, i) => {
+          const pose = poses.get(id)!;
+          const expected = [...pose.translation, ...pose.quaternion, ...pose.scale];
+          for (let c = 0; c < POSE_STRIDE; c++) expectClose(out[i * POSE_STRIDE + c], expected[c]);
+        });
+        const lamp = poses.get(irregular.id)!;
+        expectClose(lights[3], lamp.intensity!);
+      }
+    }
+  });
+
   it('lists nodes depth-first, root first, with parent indices and lights', () => {
     const scene = createScene();
     const a = createGroup(scene, 'A');
