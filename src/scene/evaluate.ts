@@ -6,12 +6,14 @@
 // both modes (the original modeler's rule). Before a channel's first key it
 // holds the first value, after its last key the last one.
 //
-// This path builds tracks on every call: fine for the inspector, a key
-// snapshot or a test; playback uses compileScene, which builds them once.
+// This path builds the node's tracks on every call unless the caller passes
+// the ones it keeps (buildNodeTracks; the editor caches them per node until
+// the document changes): fine for the inspector, a key snapshot or a test;
+// playback uses compileScene, which builds them once.
 
 import { type InterpolationMode, quatToEuler, sampleTrack, type Track } from '../anim/index.ts';
 import { searchKeys } from './frames.ts';
-import { buildNodeTracks } from './tracks.ts';
+import { buildNodeTracks, type NodeTracks } from './tracks.ts';
 import { walkNodes } from './tree.ts';
 import type {
   Interpolation,
@@ -39,14 +41,16 @@ function sampleToArray(track: Track, frame: number, mode: InterpolationMode): nu
  * key — otherwise undefined (the caller converts the slerped quaternion).
  */
 function keyedEuler(node: SceneNode, frame: number): Vec3 | undefined {
-  let first: Key | undefined;
-  let last: Key | undefined;
-  for (const key of node.keys) {
-    if (key.rotation === undefined) continue;
-    first ??= key;
-    last = key;
-  }
-  if (first === undefined || last === undefined) return undefined;
+  // The first and last keys that carry rotation, searched from either end:
+  // O(1) in the usual case (frame 0 carries every channel), not O(K).
+  const keys = node.keys;
+  let firstIndex = 0;
+  while (firstIndex < keys.length && keys[firstIndex].rotation === undefined) firstIndex++;
+  if (firstIndex === keys.length) return undefined;
+  let lastIndex = keys.length - 1;
+  while (keys[lastIndex].rotation === undefined) lastIndex--;
+  const first: Key = keys[firstIndex];
+  const last: Key = keys[lastIndex];
   if (frame <= first.frame) return [...first.rotation!];
   if (frame >= last.frame) return [...last.rotation!];
   if (!Number.isInteger(frame)) return undefined;
@@ -59,14 +63,18 @@ function assertFiniteFrame(frame: number): void {
   if (!Number.isFinite(frame)) throw new RangeError(`Frame must be a finite number, got ${frame}`);
 }
 
-/** The pose of one node at `frame` (any finite real number), in its parent's space. */
+/**
+ * The pose of one node at `frame` (any finite real number), in its parent's
+ * space. `tracks`: the node's `buildNodeTracks(node)`, for callers that keep
+ * them between calls; they must have been built from the node's current keys.
+ */
 export function evaluateNode(
   node: SceneNode,
   frame: number,
   interpolation: Interpolation,
+  tracks: NodeTracks = buildNodeTracks(node),
 ): NodePose {
   assertFiniteFrame(frame);
-  const tracks = buildNodeTracks(node);
   const quaternion = sampleToArray(tracks.rotation, frame, 'slerp') as Quat;
   const rotation =
     keyedEuler(node, frame) ?? (Array.from(quatToEuler(quaternion)).slice(0, 3) as Vec3);

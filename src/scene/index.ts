@@ -47,6 +47,7 @@ export {
   sceneJsonSchema,
   sceneJsonSchemaText,
 } from './schema.ts';
+export { buildNodeTracks, type NodeTracks } from './tracks.ts';
 export {
   addNode,
   cloneNode,

@@ -64,6 +64,11 @@ function rotationTrack(node: SceneNode): Track {
   return createTrack(times, alignQuatHemispheres(values), 4);
 }
 
+/**
+ * One src/anim Track per channel of `node` (colour and intensity on lights
+ * only), over the keys that carry the channel; rotations as hemisphere-aligned
+ * unit quaternions. A snapshot of the keys: rebuild after editing them.
+ */
 export function buildNodeTracks(node: SceneNode): NodeTracks {
   const tracks: NodeTracks = {
     translation: vectorTrack(node, 'translation'),
