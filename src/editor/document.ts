@@ -1,12 +1,14 @@
 // The document holder: the current Scene plus caches derived from it (an
-// id → node/parent index, the compiled sampler, the keyframe list), rebuilt
-// lazily after a change. Only Transaction / undo / redo write the scene, and
+// id → node/parent index, the compiled sampler, the keyframe list, each
+// node's interpolation tracks), rebuilt lazily after a change. Only Transaction / undo / redo write the scene, and
 // they tell the store what kind of change happened, so the caches stay true.
 
 import {
+  buildNodeTracks,
   type CompiledScene,
   compileScene,
   keyframeList,
+  type NodeTracks,
   type Scene,
   type SceneNode,
 } from '../scene/index.ts';
@@ -25,6 +27,8 @@ export class DocumentStore {
   #nodeIndex: Map<string, number> | null = null;
   #lightIndex: Map<string, number> | null = null;
   #keyframes: readonly number[] | null = null;
+  /** Per node, built on first use (poseOf); dropped on every change. */
+  #tracks = new Map<SceneNode, NodeTracks>();
 
   constructor(scene: Scene) {
     this.#scene = scene;
@@ -52,6 +56,7 @@ export class DocumentStore {
     this.#nodeIndex = null;
     this.#lightIndex = null;
     this.#keyframes = null;
+    this.#tracks.clear();
   }
 
   node(id: string): SceneNode | undefined {
@@ -99,6 +104,19 @@ export class DocumentStore {
       this.#lightIndex = new Map(ids.map((lightId, i) => [lightId, i]));
     }
     return this.#lightIndex.get(id) ?? -1;
+  }
+
+  /**
+   * The node's interpolation tracks (buildNodeTracks), kept until the next
+   * change, so that evaluating one node repeatedly does not rebuild them.
+   */
+  nodeTracks(node: SceneNode): NodeTracks {
+    let tracks = this.#tracks.get(node);
+    if (tracks === undefined) {
+      tracks = buildNodeTracks(node);
+      this.#tracks.set(node, tracks);
+    }
+    return tracks;
   }
 
   keyframes(): readonly number[] {

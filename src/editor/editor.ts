@@ -174,7 +174,7 @@ export class Editor {
     const node = this.#store.node(id);
     if (node === undefined) throw new RangeError(`There is no node '${id}'`);
     return overlayPose(
-      evaluateNode(node, this.#frame, this.scene.interpolation),
+      evaluateNode(node, this.#frame, this.scene.interpolation, this.#store.nodeTracks(node)),
       this.#overlay.overlayOf(id),
     );
   }

@@ -7,6 +7,7 @@
 // of (slot, overlay) pairs rebuilt only when the overlays or the document
 // change — no Map lookups or allocation per frame.
 
+import { eulerToQuat } from '../anim/index.ts';
 import {
   type Interpolation,
   LIGHT_STRIDE,
@@ -116,34 +117,12 @@ export class PoseOverlay {
   }
 }
 
-const DEG_TO_RAD = Math.PI / 180;
-
 /**
- * Writes the unit quaternion [x, y, z, w] of Euler angles in DEGREES (rotate
- * about X, then Y, then Z: q = qz·qy·qx, the document's convention; three.js
- * order 'ZYX') into out[offset..offset+3].
+ * Scratch for one overlay rotation's quaternion before it is copied into a
+ * pose buffer at its offset (eulerToQuat writes from index 0); module-level so
+ * that sampling allocates nothing per frame.
  */
-export function eulerDegToQuat(
-  out: Float64Array | number[],
-  offset: number,
-  xDeg: number,
-  yDeg: number,
-  zDeg: number,
-): void {
-  const hx = xDeg * DEG_TO_RAD * 0.5;
-  const hy = yDeg * DEG_TO_RAD * 0.5;
-  const hz = zDeg * DEG_TO_RAD * 0.5;
-  const sx = Math.sin(hx);
-  const cx = Math.cos(hx);
-  const sy = Math.sin(hy);
-  const cy = Math.cos(hy);
-  const sz = Math.sin(hz);
-  const cz = Math.cos(hz);
-  out[offset] = sx * cy * cz - cx * sy * sz;
-  out[offset + 1] = cx * sy * cz + sx * cy * sz;
-  out[offset + 2] = cx * cy * sz - sx * sy * cz;
-  out[offset + 3] = cx * cy * cz + sx * sy * sz;
-}
+const quatScratch = new Float64Array(4);
 
 /** A copy of `pose` with the overlay's channels in place of the evaluated ones. */
 export function overlayPose(pose: NodePose, overlay: Partial<NodeState> | undefined): NodePose {
@@ -154,9 +133,7 @@ export function overlayPose(pose: NodePose, overlay: Partial<NodeState> | undefi
   if (overlay.rotation !== undefined) {
     const [x, y, z] = overlay.rotation;
     out.rotation = [x, y, z];
-    const q: [number, number, number, number] = [0, 0, 0, 1];
-    eulerDegToQuat(q, 0, x, y, z);
-    out.quaternion = q;
+    out.quaternion = eulerToQuat(out.rotation, [0, 0, 0, 1]);
   }
   if (overlay.color !== undefined && pose.color !== undefined) out.color = [...overlay.color];
   if (overlay.intensity !== undefined && pose.intensity !== undefined) {
@@ -199,7 +176,13 @@ export class DisplaySampler {
         buffer[o + 2] = t[2];
       }
       const r = overlay.rotation;
-      if (r !== undefined) eulerDegToQuat(buffer, o + 3, r[0], r[1], r[2]);
+      if (r !== undefined) {
+        const q = eulerToQuat(r, quatScratch);
+        buffer[o + 3] = q[0];
+        buffer[o + 4] = q[1];
+        buffer[o + 5] = q[2];
+        buffer[o + 6] = q[3];
+      }
       const s = overlay.scale;
       if (s !== undefined) {
         buffer[o + 7] = s[0];
