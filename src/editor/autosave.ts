@@ -362,23 +362,27 @@ export class Autosave {
     });
     this.#unsavedSince = null;
     this.#queued = { plan, urgent };
-    this.#running ??= this.#drain().finally(() => {
-      this.#running = null;
-    });
+    this.#running ??= this.#drain();
   }
 
   async #drain(): Promise<void> {
-    while (this.#queued !== null) {
-      const { plan, urgent } = this.#queued;
-      this.#queued = null;
-      try {
-        await this.#write(plan, urgent);
-        this.#onSaved(plan.manifest);
-      } catch (error) {
-        this.#report(problemOf(error));
-        // Retried with the next change; no automatic retry (a full disk stays full).
-        if (this.#queued === null) this.#unsavedSince ??= this.#timers.now();
+    try {
+      while (this.#queued !== null) {
+        const { plan, urgent } = this.#queued;
+        this.#queued = null;
+        try {
+          await this.#write(plan, urgent);
+          this.#onSaved(plan.manifest);
+        } catch (error) {
+          this.#report(problemOf(error));
+          // Retried with the next change; no automatic retry (a full disk stays full).
+          if (this.#queued === null) this.#unsavedSince ??= this.#timers.now();
+        }
       }
+    } finally {
+      // In the same step as the last look at the queue: a capture right after
+      // this starts a new drain instead of queueing behind one that has ended.
+      this.#running = null;
     }
   }
 

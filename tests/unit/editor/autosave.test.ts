@@ -252,6 +252,33 @@ describe('debounced saving', () => {
     expect(store.saves).toBe(1);
   });
 
+  it('a change made as a save completes is saved too', async () => {
+    let again = true;
+    const { store, timers, editor, autosave } = await setup({
+      autosave: {
+        onSaved: () => {
+          if (!again) return;
+          again = false;
+          // Runs before the finished save's promise has settled.
+          queueMicrotask(() => {
+            editor.renameNode('wrist', 'Hand');
+            void autosave.flush();
+          });
+        },
+      },
+    });
+    editor.renameNode('box', 'Crate');
+    await autosave.flush();
+    await timers.advance(2000);
+    expect(store.saves).toBe(2);
+    const probe = await startAutosave({
+      store,
+      presence: new FakeTabs().presence('probe'),
+      newSlot: () => 'probe',
+    });
+    expect(serializeScene(probe.restored!.scene)).toBe(serializeScene(editor.scene));
+  });
+
   it('a flush with nothing unsaved writes nothing', async () => {
     const { store, autosave } = await setup();
     await autosave.flush();
