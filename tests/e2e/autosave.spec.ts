@@ -4,6 +4,7 @@
 // guards; two tabs; and storage that is missing or full.
 
 import type { BrowserContext, Page } from '@playwright/test';
+import { serializeScene } from '../../src/scene/index.ts';
 import { expect, menu, openApp, openScene, openText, test, testScene, treeItem } from './app.ts';
 
 interface StoredSlot {
@@ -205,7 +206,9 @@ test('a rejected file changes nothing: document, undo, autosave', async ({ page 
   expect(after).toEqual(before);
 });
 
-test('closing with unsaved changes asks first, also for restored work', async ({ page }) => {
+test('closing, New and Open over unsaved changes ask first, also for restored work', async ({
+  page,
+}) => {
   await editTestScene(page);
   await reload(page);
   await expect(restoredNotice(page)).toBeVisible();
@@ -216,6 +219,12 @@ test('closing with unsaved changes asks first, also for restored work', async ({
   await expect(dialog).toContainText('unsaved changes');
   await dialog.getByRole('button', { name: 'Cancel' }).click();
   await expect(treeItem(page, 'Crate')).toBeVisible();
+  // So does Open (once the file has loaded).
+  await openText(page, 'Other.json', serializeScene(testScene('Other')));
+  await expect(dialog).toContainText('unsaved changes');
+  await dialog.getByRole('button', { name: 'Cancel' }).click();
+  await expect(dialog).toHaveCount(0);
+  await expect(page).toHaveTitle('• Test scene — Keyframe Editor');
 
   const asked: string[] = [];
   page.on('dialog', async (d) => {
