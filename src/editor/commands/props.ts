@@ -11,6 +11,7 @@ import type {
   Scene,
   SceneNode,
 } from '../../scene/index.ts';
+import { SCENE_LIMITS } from '../../scene/index.ts';
 import type { Transaction } from './edits.ts';
 import { requireNode } from './nodes.ts';
 import { refuse } from './refusal.ts';
@@ -18,7 +19,6 @@ import type { CommandInfo } from './types.ts';
 import { checkMaterial, checkPrimitive, isFiniteNumber, patchLightParams } from './validate.ts';
 
 /** Highest frame rate accepted; beyond it frames are shorter than any display refresh. */
-export const MAX_FPS = 1000;
 
 function sortedFields(patch: object): string {
   return Object.keys(patch).sort().join(',');
@@ -64,8 +64,10 @@ export function setInterpolation(tx: Transaction, mode: Interpolation): CommandI
 }
 
 export function setFps(tx: Transaction, fps: number): CommandInfo {
-  if (!(isFiniteNumber(fps) && fps > 0 && fps <= MAX_FPS)) {
-    refuse(`Frame rate must be a number between 0 and ${MAX_FPS} (exclusive of 0), got ${fps}`);
+  // The file format's limits, so that every scene the editor makes can be saved and read back.
+  const { minFps, maxFps } = SCENE_LIMITS;
+  if (!(isFiniteNumber(fps) && fps >= minFps && fps <= maxFps)) {
+    refuse(`Frame rate must be a number from ${minFps} to ${maxFps}, got ${fps}`);
   }
   if (fps !== tx.scene.fps) tx.setSceneFields({ fps });
   return { label: 'Set frame rate', mergeKey: 'scene:fps' };
@@ -73,8 +75,8 @@ export function setFps(tx: Transaction, fps: number): CommandInfo {
 
 /** End frame: a whole number >= 1. Keys past it are kept (they come back if the end grows again). */
 export function setEndFrame(tx: Transaction, endFrame: number): CommandInfo {
-  if (!(Number.isInteger(endFrame) && endFrame >= 1)) {
-    refuse(`End frame must be a whole number >= 1, got ${endFrame}`);
+  if (!(Number.isInteger(endFrame) && endFrame >= 1 && endFrame <= SCENE_LIMITS.maxFrame)) {
+    refuse(`End frame must be a whole number from 1 to ${SCENE_LIMITS.maxFrame}, got ${endFrame}`);
   }
   if (endFrame !== tx.scene.endFrame) tx.setSceneFields({ endFrame });
   const lastKey = tx.store.keyframes().at(-1) ?? 0;

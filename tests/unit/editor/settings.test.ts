@@ -25,6 +25,10 @@ describe('scene settings', () => {
     ['fps NaN', (e: Editor) => e.setFps(Number.NaN)],
     ['fps negative', (e: Editor) => e.setFps(-30)],
     ['fps infinite', (e: Editor) => e.setFps(Number.POSITIVE_INFINITY)],
+    // Beyond what the file format reads back (1–240 fps, frames ≤ 1 000 000).
+    ['fps below the format', (e: Editor) => e.setFps(0.5)],
+    ['fps above the format', (e: Editor) => e.setFps(500)],
+    ['end frame above the format', (e: Editor) => e.setEndFrame(2_000_000)],
     ['end frame 0', (e: Editor) => e.setEndFrame(0)],
     ['end frame negative', (e: Editor) => e.setEndFrame(-5)],
     ['end frame fractional', (e: Editor) => e.setEndFrame(10.5)],
