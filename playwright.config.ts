@@ -1,5 +1,5 @@
 import { defineConfig } from '@playwright/test';
-import { findChromium } from './tests/e2e/browser.mjs';
+import { CHROMIUM_ARGS, findChromium } from './tests/e2e/browser.mjs';
 
 // The browser is never downloaded: see tests/e2e/browser.mjs for the search order.
 const chromium = findChromium();
@@ -26,14 +26,7 @@ export default defineConfig({
     launchOptions: {
       executablePath: chromium?.path,
       // This machine has no network: keep Chromium from trying to reach one.
-      args: [
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-        '--disable-quic',
-        '--no-first-run',
-        '--enable-unsafe-swiftshader',
-      ],
+      args: CHROMIUM_ARGS,
     },
   },
   projects: [{ name: 'chromium', use: { browserName: 'chromium' } }],

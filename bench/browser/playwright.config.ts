@@ -8,7 +8,7 @@
 // `vite preview` on its own port, so it can run beside the e2e suite.
 
 import { defineConfig } from '@playwright/test';
-import { findChromium } from '../../tests/e2e/browser.mjs';
+import { CHROMIUM_ARGS, findChromium } from '../../tests/e2e/browser.mjs';
 
 const chromium = findChromium();
 const port = 4185;
@@ -36,12 +36,7 @@ export default defineConfig({
     launchOptions: {
       executablePath: chromium?.path,
       args: [
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-        '--disable-quic',
-        '--no-first-run',
-        '--enable-unsafe-swiftshader',
+        ...CHROMIUM_ARGS,
         // Keep rAF and timers at full rate even if the window counts as hidden.
         '--disable-background-timer-throttling',
         '--disable-renderer-backgrounding',

@@ -18,3 +18,13 @@ export function findChromium() {
   }
   return null;
 }
+
+/** Chromium flags for this network-less machine, shared by the test and bench configs. */
+export const CHROMIUM_ARGS = [
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--disable-quic',
+  '--no-first-run',
+  '--enable-unsafe-swiftshader',
+];
