@@ -1,5 +1,5 @@
 // Writes scenes/scene.schema.json from the zod definitions the loader
-// validates with (src/scene/schema.ts), so the published JSON Schema cannot
+// validates with (src/scene/io/schema.ts), so the published JSON Schema cannot
 // drift from the code: tests/unit/scene/schema.test.ts fails when the
 // committed file differs from a fresh generation.
 //

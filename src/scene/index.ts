@@ -2,16 +2,28 @@
 // never three.js or the DOM — so it runs headless in Node.
 
 // --- model, ids, keyframes, evaluation, compile (scene core) ---
-export { type CompiledScene, compileScene, LIGHT_STRIDE, POSE_STRIDE } from './compile.ts';
-export { evaluateNode, evaluateScene, stateAt } from './evaluate.ts';
+export { type CompiledScene, compileScene, LIGHT_STRIDE, POSE_STRIDE } from './eval/compile.ts';
+export { evaluateNode, evaluateScene, stateAt } from './eval/evaluate.ts';
+export { buildNodeTracks, type NodeTracks } from './eval/tracks.ts';
 export {
   parseScene,
   SceneFormatError,
   type SceneFormatProblem,
   type SceneReadOptions,
   serializeScene,
-} from './format.ts';
-export { newId, newIds, slugify } from './ids.ts';
+} from './io/format.ts';
+export { importLegacyScene, type LegacyImportOptions } from './io/legacy.ts';
+export {
+  SCENE_FORMAT,
+  SCENE_FORMAT_VERSION,
+  SCENE_LIMITS,
+  type SceneFileInput,
+  SceneFileSchema,
+  SceneNodeSchema,
+  sceneJsonSchema,
+  sceneJsonSchemaText,
+} from './io/schema.ts';
+export { newId, newIds, slugify } from './model/ids.ts';
 export {
   hasKey,
   keyAll,
@@ -21,8 +33,7 @@ export {
   moveKeyframe,
   removeKeyframe,
   unkeyNode,
-} from './keys.ts';
-export { importLegacyScene, type LegacyImportOptions } from './legacy.ts';
+} from './model/keys.ts';
 export {
   completeFrameZeroKey,
   createGroup,
@@ -36,18 +47,7 @@ export {
   nodeChannels,
   ROOT_ID,
   type SceneInit,
-} from './model.ts';
-export {
-  SCENE_FORMAT,
-  SCENE_FORMAT_VERSION,
-  SCENE_LIMITS,
-  type SceneFileInput,
-  SceneFileSchema,
-  SceneNodeSchema,
-  sceneJsonSchema,
-  sceneJsonSchemaText,
-} from './schema.ts';
-export { buildNodeTracks, type NodeTracks } from './tracks.ts';
+} from './model/model.ts';
 export {
   addNode,
   cloneNode,
@@ -59,7 +59,7 @@ export {
   removeNode,
   walkNodes,
   walkSubtree,
-} from './tree.ts';
-export * from './types.ts';
+} from './model/tree.ts';
+export * from './model/types.ts';
 
 // --- JSON format, schema, legacy import (scene I/O) ---

@@ -38,6 +38,7 @@ import {
   isSeq,
   parseDocument,
 } from 'yaml';
+import type { Scene, WarningHandler } from '../model/types.ts';
 import { parseScene, type SceneReadOptions } from './format.ts';
 import {
   asSceneFormatError,
@@ -57,7 +58,6 @@ import {
   LEGACY_SUMMARY,
 } from './legacy-nodes.ts';
 import { SCENE_FORMAT, SCENE_FORMAT_VERSION, SCENE_LIMITS } from './schema.ts';
-import type { Scene, WarningHandler } from './types.ts';
 
 /**
  * Most YAML nodes the aliases of one file may stand for, all together (an

@@ -4,10 +4,10 @@
 // unique ids, key order and duplicate frames, the frame-0 key and light-only
 // channels (repaired with a warning), and unknown fields (ignored, one warning).
 
+import { defaultState, nodeChannels } from '../model/model.ts';
+import type { Channel, Key, SceneNode, WarningHandler } from '../model/types.ts';
 import { childPath, fail, isRecord, type SceneFormatProblem } from './format-errors.ts';
-import { defaultState, nodeChannels } from './model.ts';
 import { SCENE_LIMITS } from './schema.ts';
-import type { Channel, Key, SceneNode, WarningHandler } from './types.ts';
 
 // ---------------------------------------------------------------- 3. tree shape
 

@@ -2,8 +2,8 @@
 // build its `path: problem` lines. Shared by format.ts (JSON), format-write.ts
 // and legacy.ts (the CS 4621 importer).
 
+import type { WarningHandler } from '../model/types.ts';
 import { SCENE_LIMITS } from './schema.ts';
-import type { WarningHandler } from './types.ts';
 
 export interface SceneFormatProblem {
   /** Where, e.g. `root.children[2].keys[3].rotation`; '' for the file as a whole. */

@@ -32,8 +32,8 @@
 // r in 0..K−2 is [times[r], times[r+1]); r = K−1 is [times[K−1], +∞) holding
 // the last key — exactly `bracket`'s (and `locateKey`'s) answer for a time.
 
-import { locateKey, type Track } from '../anim/index.ts';
-import type { Interpolation } from './types.ts';
+import { locateKey, type Track } from '../../anim/index.ts';
+import type { Interpolation } from '../model/types.ts';
 
 /** c[to ..] = values[from ..], n numbers (no subarray views: this runs once per key passed). */
 function copy(c: Float64Array, to: number, values: Float64Array, from: number, n: number): void {

@@ -20,6 +20,7 @@
 // engine gives no position for in format-json-syntax.ts. See scenes/README.md
 // for the format and what is repaired vs rejected.
 
+import type { Scene, SceneNode, WarningHandler } from '../model/types.ts';
 import {
   asSceneFormatError,
   cappedWarnings,
@@ -39,7 +40,6 @@ import {
   SceneFileSchema,
   VECTOR_MESSAGE_PREFIX,
 } from './schema.ts';
-import type { Scene, SceneNode, WarningHandler } from './types.ts';
 
 export { SceneFormatError, type SceneFormatProblem } from './format-errors.ts';
 export { serializeScene } from './format-write.ts';

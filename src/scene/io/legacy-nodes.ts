@@ -2,10 +2,8 @@
 // mapping and the reading of the YAML). One Importer walks one file's node
 // tree, collecting problems (reported together) and warnings (repairs).
 
-import { describeValue, fail, isRecord, type SceneFormatProblem } from './format-errors.ts';
-import { newId, slugify } from './ids.ts';
-import { createScene, ROOT_ID } from './model.ts';
-import { SCENE_LIMITS } from './schema.ts';
+import { newId, slugify } from '../model/ids.ts';
+import { createScene, ROOT_ID } from '../model/model.ts';
 import type {
   Color,
   Key,
@@ -15,7 +13,9 @@ import type {
   SceneNode,
   Vec3,
   WarningHandler,
-} from './types.ts';
+} from '../model/types.ts';
+import { describeValue, fail, isRecord, type SceneFormatProblem } from './format-errors.ts';
+import { SCENE_LIMITS } from './schema.ts';
 
 export const LEGACY_SUMMARY = 'Cannot import the legacy scene';
 /** The original's Animation panel ran 0–300. */

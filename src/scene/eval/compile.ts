@@ -14,11 +14,11 @@
 // rounding, see segment-cache.ts); only the Euler angles, which
 // evaluateScene adds, are absent.
 
-import type { Track } from '../anim/index.ts';
+import type { Track } from '../../anim/index.ts';
+import { walkNodes } from '../model/tree.ts';
+import type { Interpolation, Scene } from '../model/types.ts';
 import { RotationBank, VectorBank } from './segment-cache.ts';
 import { buildNodeTracks } from './tracks.ts';
-import { walkNodes } from './tree.ts';
-import type { Interpolation, Scene } from './types.ts';
 
 /** Numbers per node in sample()'s buffer: tx ty tz, qx qy qz qw, sx sy sz. */
 export const POSE_STRIDE = 10;

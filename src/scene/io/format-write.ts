@@ -12,9 +12,9 @@
 // It is written for speed (plain string appends, no per-value path tracking):
 // the path of a bad number is found by a second walk only when one is met.
 
+import type { Key, Scene, SceneNode } from '../model/types.ts';
 import { formatPath, type PathSegment, SceneFormatError } from './format-errors.ts';
 import { SCENE_FORMAT, SCENE_FORMAT_VERSION, SCENE_LIMITS } from './schema.ts';
-import type { Key, Scene, SceneNode } from './types.ts';
 
 const WRITE_SUMMARY = 'Cannot save the scene';
 

@@ -11,10 +11,9 @@
 // the document changes): fine for the inspector, a key snapshot or a test;
 // playback uses compileScene, which builds them once.
 
-import { type InterpolationMode, quatToEuler, sampleTrack, type Track } from '../anim/index.ts';
-import { searchKeys } from './frames.ts';
-import { buildNodeTracks, type NodeTracks } from './tracks.ts';
-import { walkNodes } from './tree.ts';
+import { type InterpolationMode, quatToEuler, sampleTrack, type Track } from '../../anim/index.ts';
+import { searchKeys } from '../model/frames.ts';
+import { walkNodes } from '../model/tree.ts';
 import type {
   Interpolation,
   Key,
@@ -24,7 +23,8 @@ import type {
   Scene,
   SceneNode,
   Vec3,
-} from './types.ts';
+} from '../model/types.ts';
+import { buildNodeTracks, type NodeTracks } from './tracks.ts';
 
 // One sample of any channel lands here before being copied into plain arrays.
 const scratch = new Float64Array(4);

@@ -5,7 +5,7 @@
 // channel can be unkeyed there. Frames are integers >= 0 (RangeError
 // otherwise); an operation that cannot apply throws before changing anything.
 
-import { stateAt } from './evaluate.ts';
+import { stateAt } from '../eval/evaluate.ts';
 import { assertFrame, copyChannel, searchKeys } from './frames.ts';
 import { nodeChannels } from './model.ts';
 import { walkNodes } from './tree.ts';

@@ -7,9 +7,9 @@
 // needed so that its dot product with the previous one is >= 0). Slerp between
 // neighbours then always takes the short way, whatever the Euler winding.
 
-import { alignQuatHemispheres, createTrack, eulerToQuat, type Track } from '../anim/index.ts';
-import { defaultState } from './model.ts';
-import type { Channel, Key, SceneNode } from './types.ts';
+import { alignQuatHemispheres, createTrack, eulerToQuat, type Track } from '../../anim/index.ts';
+import { defaultState } from '../model/model.ts';
+import type { Channel, Key, SceneNode } from '../model/types.ts';
 
 export interface NodeTracks {
   translation: Track;
