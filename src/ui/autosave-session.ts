@@ -15,9 +15,8 @@ import {
   startAutosave,
   type Unsubscribe,
 } from '../editor/index.ts';
-import type { SceneFiles } from './files.ts';
 import { idbAutosaveStore } from './idb-store.ts';
-import type { RestoreBanner } from './restore-banner.ts';
+import type { RestoreBanner, SceneFiles } from './shell/index.ts';
 import { BrowserTabPresence } from './tab-presence.ts';
 
 export interface AutosaveSession {

@@ -1,34 +1,43 @@
-// Public face of src/ui: the plain-DOM widgets and the application shell.
-// Importing it also installs the theme (CSS variables and base styles).
-import './theme.css';
+// Public face of src/ui: the plain-DOM panels and the application shell.
+// Importing it also installs the theme (CSS variables and base styles) and
+// the panels' stylesheets.
+//   kit/        widgets and DOM helpers every panel shares
+//   shell/      the frame: layout, menus, shortcuts, toolbar, title, alerts, files
+//   outliner/   the scene tree
+//   inspector/  the primary selection's properties
+//   animation/  transport, timeline and keyframe list
+// The cascade order of the stylesheets (a later sheet wins at equal
+// specificity, e.g. panel.css vs number-field.css). Each module imports its
+// own sheet too, so a harness (dev/) works with any subset; the first import
+// of a sheet fixes its place, and this list comes first.
+import './kit/theme.css';
+import './kit/overlays.css';
+import './animation/panel.css';
+import './kit/number-field.css';
+import './inspector/inspector.css';
+import './shell/layout.css';
+import './outliner/outliner.css';
+import './shell/restore-banner.css';
+import './shell/toolbar.css';
 
-export { Alerts } from './alerts.ts';
-export { AnimationPanel } from './animation-panel.ts';
+export { AnimationPanel } from './animation/index.ts';
 export { type AutosaveSession, bindAutosave, openAutosaveSession } from './autosave-session.ts';
-export { AppCommands, type ViewControls } from './commands.ts';
-export { confirmDialog, promptDialog } from './dialog.ts';
+export { Inspector } from './inspector/index.ts';
+export { Outliner } from './outliner/index.ts';
 export {
-  type SampleScene,
-  SCENE_FILE_ACCEPT,
-  SceneFiles,
-  sampleLabel,
-  sampleScenes,
-} from './files.ts';
-export { Inspector } from './inspector.ts';
-export { KeyframeList } from './keyframe-list.ts';
-export { AppLayout } from './layout.ts';
-export { MenuBar, type MenuEntry, type MenuSpec } from './menubar.ts';
-export { appMenus } from './menus.ts';
-export { NumberField } from './number-field.ts';
-export { Outliner, ROW_HEIGHT } from './outliner.ts';
-export {
+  Alerts,
+  AppCommands,
+  AppLayout,
+  appMenus,
+  bindDocumentTitle,
+  installShortcuts,
   loadStoredPrefs,
-  PREFS_STORAGE_KEY,
-  parseStoredPrefs,
+  MenuBar,
+  RestoreBanner,
+  SceneFiles,
+  SceneTitle,
+  sampleScenes,
   savePrefsOnChange,
-} from './prefs.ts';
-export { RestoreBanner } from './restore-banner.ts';
-export { installShortcuts, type ShortcutScopes } from './shortcuts.ts';
-export { Timeline } from './timeline.ts';
-export { APP_NAME, bindDocumentTitle, documentTitle, SceneTitle } from './title.ts';
-export { ViewportToolbar } from './toolbar.ts';
+  type ViewControls,
+  ViewportToolbar,
+} from './shell/index.ts';

@@ -28,7 +28,7 @@ import { buildGrid, disposeGrid } from './grid.ts';
 import { NODE_ID } from './lights.ts';
 import { AxisNavigator } from './navigator.ts';
 import { APPLY_MEASURE, MeasureTiming, RENDER_MEASURE } from './perf.ts';
-import { SelectionOutline } from './selection.ts';
+import { SelectionOutline } from './selection-outline.ts';
 import './viewport.css';
 
 /** The viewport's clear colour: a shade below the shell's --panel. */
@@ -80,7 +80,7 @@ export class Viewport {
     this.dom = document.createElement('div');
     this.dom.className = 'kf-viewport';
 
-    // The stencil buffer is for the selection outline (selection.ts).
+    // The stencil buffer is for the selection outline (selection-outline.ts).
     this.#renderer = new THREE.WebGLRenderer({
       antialias: true,
       stencil: true,

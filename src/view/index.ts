@@ -13,7 +13,7 @@
 // deselects; light icons are clickable too), the gizmo sits on the primary
 // selection (the root included) and follows editor.prefs.gizmoMode /
 // gizmoSpace, turning a drag into beginDrag / previewDrag / commitDrag
-// (Escape cancels). The selection is outlined in --accent (selection.ts).
+// (Escape cancels). The selection is outlined in --accent (selection-outline.ts).
 //
 // Rendering is on demand: nothing is drawn while the editor is idle; editor
 // events (document, selection, frame, pose, pending, prefs), camera moves and

@@ -1,5 +1,9 @@
 import { describe, expect, it } from 'vitest';
-import { formatFixed, formatTrimmed, parseNumberExpression } from '../../../src/ui/parse-number.ts';
+import {
+  formatFixed,
+  formatTrimmed,
+  parseNumberExpression,
+} from '../../../src/ui/kit/parse-number.ts';
 
 describe('parseNumberExpression', () => {
   it('reads plain numbers', () => {

@@ -16,9 +16,9 @@ import {
   dropTargetAt,
   isValidDrop,
   type TreeRow,
-} from '../../../src/ui/outliner-drop.ts';
-import { parseStoredPrefs } from '../../../src/ui/prefs.ts';
-import { documentTitle } from '../../../src/ui/title.ts';
+} from '../../../src/ui/outliner/drop.ts';
+import { parseStoredPrefs } from '../../../src/ui/shell/prefs.ts';
+import { documentTitle } from '../../../src/ui/shell/title.ts';
 
 /** Root ▸ [g ▸ [a, b], c, d] with readable ids. */
 function makeEditor(): Editor {

@@ -4,9 +4,8 @@
 // (the shortcuts and a restored session change them too).
 
 import './toolbar.css';
-import type { Editor, EditorPrefs, Unsubscribe } from '../editor/index.ts';
-import { h } from './dom.ts';
-import { type IconName, icon } from './icons.ts';
+import type { Editor, EditorPrefs, Unsubscribe } from '../../editor/index.ts';
+import { h, type IconName, icon } from '../kit/index.ts';
 
 type Mode = EditorPrefs['gizmoMode'];
 type Space = EditorPrefs['gizmoSpace'];

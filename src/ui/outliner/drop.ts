@@ -2,7 +2,7 @@
 // Kept apart from the tree widget: it is plain arithmetic over the flat row
 // list plus the editor's moveNode command.
 
-import type { Editor } from '../editor/index.ts';
+import type { Editor } from '../../editor/index.ts';
 
 /** One visible outliner row (the flattened, expanded part of the tree). */
 export interface TreeRow {

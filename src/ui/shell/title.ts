@@ -1,7 +1,7 @@
 // The window title follows the document: `<scene name> — Keyframe Editor`,
 // with a leading "• " while there are unsaved changes.
 
-import type { Editor, Unsubscribe } from '../editor/index.ts';
+import type { Editor, Unsubscribe } from '../../editor/index.ts';
 
 export const APP_NAME = 'Keyframe Editor';
 

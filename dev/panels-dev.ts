@@ -1,10 +1,10 @@
 // Dev harness (not part of the app): the Inspector and the Animation panel on
 // a small animated scene, with buttons to select nodes.
-import './theme.css';
-import { Editor } from '../editor/index.ts';
-import { addNode, createGroup, createLight, createMesh, createScene } from '../scene/index.ts';
-import { AnimationPanel } from './animation-panel.ts';
-import { Inspector } from './inspector.ts';
+import '../src/ui/kit/theme.css';
+import { Editor } from '../src/editor/index.ts';
+import { addNode, createGroup, createLight, createMesh, createScene } from '../src/scene/index.ts';
+import { AnimationPanel } from '../src/ui/animation/panel.ts';
+import { Inspector } from '../src/ui/inspector/inspector.ts';
 
 const scene = createScene({ name: 'Dev' });
 const base = createMesh(scene, { kind: 'box', width: 1, height: 0.4, depth: 1 }, 'Base');

@@ -10,10 +10,9 @@
 // plus the selected one, which aria-activedescendant points at) are in the
 // DOM. Lists up to VIRTUALISE_ABOVE rows are rendered whole.
 
-import type { Editor, Unsubscribe } from '../editor/index.ts';
-import { h } from './dom.ts';
+import type { Editor, Unsubscribe } from '../../editor/index.ts';
+import { formatTrimmed, h } from '../kit/index.ts';
 import { openKeyframeMenu } from './keyframe-menu.ts';
-import { formatTrimmed } from './parse-number.ts';
 import { lowerBound } from './timeline-draw.ts';
 
 const ROW_HEIGHT = 22;

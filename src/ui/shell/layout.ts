@@ -7,8 +7,7 @@
 // main.ts fills with widgets.
 
 import './layout.css';
-import { h } from './dom.ts';
-import { icon } from './icons.ts';
+import { h, icon } from '../kit/index.ts';
 
 export const LAYOUT_STORAGE_KEY = 'keyframe-editor.layout';
 

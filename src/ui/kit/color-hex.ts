@@ -2,7 +2,7 @@
 // hex. Converting with the sRGB transfer function (IEC 61966-2-1) makes the
 // swatch look like the rendered colour, as three.js's editor does.
 
-import type { Color } from '../scene/index.ts';
+import type { Color } from '../../scene/index.ts';
 
 function linearToSrgb(c: number): number {
   return c <= 0.0031308 ? c * 12.92 : 1.055 * c ** (1 / 2.4) - 0.055;

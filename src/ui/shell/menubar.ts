@@ -9,8 +9,7 @@
 // ("Undo Move UpperArm"), enabled and checked states are always current
 // without the menu bar having to listen to anything.
 
-import { h } from './dom.ts';
-import { icon } from './icons.ts';
+import { h, icon } from '../kit/index.ts';
 
 export type MenuEntry =
   | {

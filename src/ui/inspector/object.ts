@@ -4,7 +4,7 @@
 // one undo step each); a light's colour and intensity are channels and go
 // through the editing rules like the transform.
 
-import type { Editor } from '../editor/index.ts';
+import type { Editor } from '../../editor/index.ts';
 import {
   type Color,
   defaultPrimitive,
@@ -15,11 +15,9 @@ import {
   type MeshNode,
   type Primitive,
   type PrimitiveKind,
-} from '../scene/index.ts';
-import { hexToLinear, linearToHex } from './color-hex.ts';
-import { h } from './dom.ts';
-import { channelKeyState, type InspectorPart, intensityRow } from './inspector-channels.ts';
-import { NumberField } from './number-field.ts';
+} from '../../scene/index.ts';
+import { h, hexToLinear, linearToHex, NumberField } from '../kit/index.ts';
+import { channelKeyState, type InspectorPart, intensityRow } from './channels.ts';
 import { keyDiamond, row, section, setKeyState } from './property-rows.ts';
 
 /** Visible (and accessible) names of the primitive parameters. */

@@ -6,12 +6,10 @@
 //   [|◀ ◆◀ ▶Play ▶◆ ▶|] [Frame 12] / 300  1.67 s  [◆ Keyframe it] (Not keyed…)   [Cubic] [Loop] [Auto-key]  FPS End
 //   ┌ timeline (slider "Frame") ─────────────────────────────────┐┌ Keyframes ┐
 
-import type { Editor, Unsubscribe } from '../editor/index.ts';
-import './animation-panel.css';
-import { h } from './dom.ts';
+import type { Editor, Unsubscribe } from '../../editor/index.ts';
+import './panel.css';
+import { formatFixed, formatTrimmed, h, NumberField } from '../kit/index.ts';
 import { KeyframeList } from './keyframe-list.ts';
-import { NumberField } from './number-field.ts';
-import { formatFixed, formatTrimmed } from './parse-number.ts';
 import { Timeline } from './timeline.ts';
 import { lowerBound } from './timeline-draw.ts';
 import { type TransportIconName, transportIcon } from './transport-icons.ts';

@@ -1,8 +1,8 @@
 // The app's menus: File, Edit, Add, View. Built fresh each time a menu opens
 // (see MenuBar), so Undo/Redo labels and enabled states are always current.
 
-import type { NewNodeKind } from '../editor/index.ts';
-import type { AppCommands } from './commands.ts';
+import type { NewNodeKind } from '../../editor/index.ts';
+import type { AppCommands } from './app-commands.ts';
 import type { MenuEntry, MenuSpec } from './menubar.ts';
 
 const SEPARATOR: MenuEntry = { kind: 'separator' };

@@ -3,9 +3,9 @@
 // through the editor core; view operations through whatever the viewport
 // offers (main.ts passes them in — ui never imports view).
 
-import type { Editor, NewNodeKind } from '../editor/index.ts';
+import type { Editor, NewNodeKind } from '../../editor/index.ts';
+import type { Outliner } from '../outliner/index.ts';
 import type { SceneFiles } from './files.ts';
-import type { Outliner } from './outliner.ts';
 
 /** What the viewport offers the shell (wired in main.ts). Optional parts appear in the View menu only when present. */
 export interface ViewControls {

@@ -6,12 +6,10 @@
 // document as one undoable step or throws without touching anything; on a
 // throw we only show the loader's message — nothing else is reset.
 
-import './overlays.css';
-import { type Editor, type LoadedFile, loadSceneFile } from '../editor/index.ts';
+import '../kit/overlays.css';
+import { type Editor, type LoadedFile, loadSceneFile } from '../../editor/index.ts';
+import { confirmDialog, h, icon, promptDialog } from '../kit/index.ts';
 import type { Alerts } from './alerts.ts';
-import { confirmDialog, promptDialog } from './dialog.ts';
-import { h } from './dom.ts';
-import { icon } from './icons.ts';
 
 /** What the Open… picker offers: JSON scenes, and the original modeler's text / YAML files. */
 export const SCENE_FILE_ACCEPT = '.json,.txt,.yaml,.yml';

@@ -19,8 +19,8 @@
 // layer and copied, since redrawing 1000 diamonds per frame is most of a
 // scrub step's main-thread time on a software-rendered machine.
 
-import type { Editor, Unsubscribe } from '../editor/index.ts';
-import { h } from './dom.ts';
+import type { Editor, Unsubscribe } from '../../editor/index.ts';
+import { h } from '../kit/index.ts';
 import { openKeyframeMenu } from './keyframe-menu.ts';
 import {
   drawCurrentKeys,

@@ -3,10 +3,9 @@
 // The editor core reports through `notice` events; the file handling reports
 // load failures through `error()` directly.
 
-import './overlays.css';
-import type { Editor, Unsubscribe } from '../editor/index.ts';
-import { h } from './dom.ts';
-import { type IconName, icon } from './icons.ts';
+import '../kit/overlays.css';
+import type { Editor, Unsubscribe } from '../../editor/index.ts';
+import { h, type IconName, icon } from '../kit/index.ts';
 
 /** How long a toast stays, in milliseconds (warnings get longer: they usually matter). */
 const TOAST_MS = { info: 3500, warning: 7000 } as const;

@@ -4,10 +4,9 @@
 // rules (editState: on a key, off a key pending, or auto-keyed). A label
 // scrub is one drag: beginDrag / previewDrag / commitDrag, one undo step.
 
-import type { Editor } from '../editor/index.ts';
-import type { NodePose, NodeState, SceneNode, Vec3 } from '../scene/index.ts';
-import { h } from './dom.ts';
-import { NumberField } from './number-field.ts';
+import type { Editor } from '../../editor/index.ts';
+import type { NodePose, NodeState, SceneNode, Vec3 } from '../../scene/index.ts';
+import { h, NumberField } from '../kit/index.ts';
 import { type KeyState, keyDiamond, row, setKeyState } from './property-rows.ts';
 
 export type VectorChannel = 'translation' | 'rotation' | 'scale';

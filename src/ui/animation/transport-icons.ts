@@ -2,7 +2,7 @@
 // shell's icons.ts: 16×16 viewBox in currentColor, always aria-hidden (the
 // button carrying one has its own accessible name).
 
-import { svgIcon } from './icons.ts';
+import { svgIcon } from '../kit/index.ts';
 
 const PATHS = {
   toStart: '<path d="M3.5 3v10"/><path d="M12.5 3.5 6 8l6.5 4.5z" fill="currentColor"/>',

@@ -11,17 +11,10 @@
 // for trees that don't nest their DOM).
 
 import './outliner.css';
-import type { Editor, Unsubscribe } from '../editor/index.ts';
-import type { SceneNode } from '../scene/index.ts';
-import { h, hasCommandModifier } from './dom.ts';
-import { type IconName, icon } from './icons.ts';
-import {
-  applyDrop,
-  type DropTarget,
-  dropTargetAt,
-  isValidDrop,
-  type TreeRow,
-} from './outliner-drop.ts';
+import type { Editor, Unsubscribe } from '../../editor/index.ts';
+import type { SceneNode } from '../../scene/index.ts';
+import { h, hasCommandModifier, type IconName, icon } from '../kit/index.ts';
+import { applyDrop, type DropTarget, dropTargetAt, isValidDrop, type TreeRow } from './drop.ts';
 
 export const ROW_HEIGHT = 22;
 /** Extra rows rendered above and below the viewport, so fast scrolling shows no gaps. */

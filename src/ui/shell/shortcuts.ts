@@ -4,8 +4,8 @@
 // recognised from the event target below. Modal dialogs and open menus own
 // the keyboard while they are up.
 
-import type { AppCommands } from './commands.ts';
-import { isTextEntry } from './dom.ts';
+import { isTextEntry } from '../kit/index.ts';
+import type { AppCommands } from './app-commands.ts';
 
 export interface ShortcutScopes {
   /** Where Delete / Backspace delete the selected nodes: the tree and the viewport (plus no focus at all). */

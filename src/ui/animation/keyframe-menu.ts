@@ -5,8 +5,8 @@
 // focus to where it came from. It lives on <body> only while open, so no
 // ancestor's overflow can clip it.
 
-import type { Editor } from '../editor/index.ts';
-import { h } from './dom.ts';
+import type { Editor } from '../../editor/index.ts';
+import { h } from '../kit/index.ts';
 
 interface MenuAction {
   label: string;

@@ -1,7 +1,7 @@
 // Building blocks of the inspector's layout: collapsible sections and
 // label | control rows on a shared grid, so every label lines up.
 
-import { h } from './dom.ts';
+import { h } from '../kit/index.ts';
 
 export type KeyState = 'keyed' | 'animated' | 'static';
 

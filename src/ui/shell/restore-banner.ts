@@ -4,8 +4,7 @@
 // than a toast), and each kind is shown at most once at a time.
 
 import './restore-banner.css';
-import { h } from './dom.ts';
-import { type IconName, icon } from './icons.ts';
+import { h, type IconName, icon } from '../kit/index.ts';
 
 export type OtherTabNotice = 'already-open' | 'opened-later';
 

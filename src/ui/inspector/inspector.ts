@@ -6,13 +6,12 @@
 // light kind changes; every other event just refreshes values, and fields
 // write the DOM only when their text changes (playback calls this per tick).
 
-import type { Editor, Unsubscribe } from '../editor/index.ts';
-import type { SceneNode } from '../scene/index.ts';
-import { h } from './dom.ts';
+import type { Editor, Unsubscribe } from '../../editor/index.ts';
+import type { SceneNode } from '../../scene/index.ts';
+import { h, type IconName, icon } from '../kit/index.ts';
 import './inspector.css';
-import { type IconName, icon } from './icons.ts';
-import { type InspectorPart, vectorRow } from './inspector-channels.ts';
-import { lightSection, meshSections } from './inspector-object.ts';
+import { type InspectorPart, vectorRow } from './channels.ts';
+import { lightSection, meshSections } from './object.ts';
 import { section } from './property-rows.ts';
 
 function nodeIcon(node: SceneNode): IconName {

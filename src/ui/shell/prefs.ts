@@ -2,7 +2,7 @@
 // saved across sessions but never part of undo. Stored values are checked
 // field by field, so a stale or hand-edited entry can't break start-up.
 
-import type { Editor, EditorPrefs, Unsubscribe } from '../editor/index.ts';
+import type { Editor, EditorPrefs, Unsubscribe } from '../../editor/index.ts';
 
 export const PREFS_STORAGE_KEY = 'keyframe-editor.prefs';
 

@@ -1,0 +1,8 @@
+// Public face of src/ui/kit: the small widgets and DOM helpers every panel
+// shares. Panels import the kit only through this file.
+export { hexToLinear, linearToHex } from './color-hex.ts';
+export { type ConfirmOptions, confirmDialog, type PromptOptions, promptDialog } from './dialog.ts';
+export { h, hasCommandModifier, isTextEntry } from './dom.ts';
+export { type IconName, icon, svgIcon } from './icons.ts';
+export { NumberField, type NumberFieldOptions, type ScrubHandlers } from './number-field.ts';
+export { formatFixed, formatTrimmed, parseNumberExpression } from './parse-number.ts';

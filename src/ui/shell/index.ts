@@ -1,0 +1,25 @@
+// Public face of src/ui/shell: the application frame around the panels —
+// layout, menu bar and menus, keyboard shortcuts, toolbar, title, alerts,
+// the restore banner and file open / save.
+export { Alerts } from './alerts.ts';
+export { AppCommands, type ViewControls } from './app-commands.ts';
+export {
+  type SampleScene,
+  SCENE_FILE_ACCEPT,
+  SceneFiles,
+  sampleLabel,
+  sampleScenes,
+} from './files.ts';
+export { AppLayout } from './layout.ts';
+export { MenuBar, type MenuEntry, type MenuSpec } from './menubar.ts';
+export { appMenus } from './menus.ts';
+export {
+  loadStoredPrefs,
+  PREFS_STORAGE_KEY,
+  parseStoredPrefs,
+  savePrefsOnChange,
+} from './prefs.ts';
+export { type OtherTabNotice, RestoreBanner } from './restore-banner.ts';
+export { installShortcuts, type ShortcutScopes } from './shortcuts.ts';
+export { APP_NAME, bindDocumentTitle, documentTitle, SceneTitle } from './title.ts';
+export { ViewportToolbar } from './toolbar.ts';
