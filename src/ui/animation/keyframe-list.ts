@@ -11,11 +11,10 @@
 // DOM. Lists up to VIRTUALISE_ABOVE rows are rendered whole.
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
-import { formatTrimmed, h } from '../kit/index.ts';
+import { formatTrimmed, h, ROW_HEIGHT_PX } from '../kit/index.ts';
 import { openKeyframeMenu } from './keyframe-menu.ts';
 import { lowerBound } from './timeline-draw.ts';
 
-const ROW_HEIGHT = 22;
 const VIRTUALISE_ABOVE = 200;
 /** Rows rendered above and below the visible window. */
 const OVERSCAN = 8;
@@ -84,7 +83,7 @@ export class KeyframeList {
         !sameFrames(frames, this.frames);
       this.frames = frames;
       this.fps = fps;
-      this.spacer.style.height = `${frames.length * ROW_HEIGHT}px`;
+      this.spacer.style.height = `${frames.length * ROW_HEIGHT_PX}px`;
       const n = String(frames.length);
       if (this.count.textContent !== n) this.count.textContent = n;
     }
@@ -124,10 +123,10 @@ export class KeyframeList {
   private windowRange(top: number, height: number): [number, number] {
     const n = this.frames.length;
     if (n <= VIRTUALISE_ABOVE) return [0, n];
-    const first = Math.max(0, Math.floor(top / ROW_HEIGHT) - OVERSCAN);
+    const first = Math.max(0, Math.floor(top / ROW_HEIGHT_PX) - OVERSCAN);
     const last = Math.min(
       n,
-      Math.ceil((top + (height || ROW_HEIGHT * 10)) / ROW_HEIGHT) + OVERSCAN,
+      Math.ceil((top + (height || ROW_HEIGHT_PX * 10)) / ROW_HEIGHT_PX) + OVERSCAN,
     );
     return [first, last];
   }
@@ -138,7 +137,7 @@ export class KeyframeList {
     let top = this.list.scrollTop;
     const height = this.list.clientHeight;
     if (this.scrollTarget !== null) {
-      top = scrolledTo(top, height, this.scrollTarget * ROW_HEIGHT);
+      top = scrolledTo(top, height, this.scrollTarget * ROW_HEIGHT_PX);
       this.scrollTarget = null;
       if (top !== this.list.scrollTop) this.list.scrollTop = top;
     }
@@ -191,7 +190,7 @@ export class KeyframeList {
       ],
     );
     el.dataset.frame = String(frame);
-    el.style.transform = `translateY(${index * ROW_HEIGHT}px)`;
+    el.style.transform = `translateY(${index * ROW_HEIGHT_PX}px)`;
     return el;
   }
 
@@ -240,7 +239,7 @@ export class KeyframeList {
         break;
       case 'PageUp':
       case 'PageDown': {
-        const page = Math.max(1, Math.floor(this.list.clientHeight / ROW_HEIGHT) - 1);
+        const page = Math.max(1, Math.floor(this.list.clientHeight / ROW_HEIGHT_PX) - 1);
         const i = lowerBound(frames, current) + (e.key === 'PageUp' ? -page : page);
         target = frames[Math.min(frames.length - 1, Math.max(0, i))];
         break;
@@ -271,7 +270,7 @@ export class KeyframeList {
 /** The scroll position that shows a row at `rowTop` with the least movement. */
 function scrolledTo(scrollTop: number, viewHeight: number, rowTop: number): number {
   if (rowTop < scrollTop) return rowTop;
-  if (rowTop + ROW_HEIGHT > scrollTop + viewHeight) return rowTop + ROW_HEIGHT - viewHeight;
+  if (rowTop + ROW_HEIGHT_PX > scrollTop + viewHeight) return rowTop + ROW_HEIGHT_PX - viewHeight;
   return scrollTop;
 }
 

@@ -20,7 +20,7 @@
 // scrub step's main-thread time on a software-rendered machine.
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
-import { h } from '../kit/index.ts';
+import { h, ROW_HEIGHT_PX } from '../kit/index.ts';
 import { openKeyframeMenu } from './keyframe-menu.ts';
 import {
   drawCurrentKeys,
@@ -34,8 +34,7 @@ import {
   xToFrame,
 } from './timeline-draw.ts';
 
-const RULER_HEIGHT = 22;
-const ROW_HEIGHT = 22;
+const RULER_HEIGHT = ROW_HEIGHT_PX;
 const HEADER_WIDTH = 104;
 /** Room right of the last frame so its diamond is not cut in half. */
 const PAD_RIGHT = 12;
@@ -232,7 +231,7 @@ export class Timeline {
       summary: true,
     };
     const rows = [summary];
-    const room = Math.floor((this.height - RULER_HEIGHT) / ROW_HEIGHT) - 1;
+    const room = Math.floor((this.height - RULER_HEIGHT) / ROW_HEIGHT_PX) - 1;
     const ids = editor.selection.slice(-Math.min(MAX_NODE_ROWS, Math.max(0, room)));
     for (const id of ids.reverse()) {
       const node = editor.node(id);
@@ -257,7 +256,7 @@ export class Timeline {
       width: this.width,
       height: this.height,
       rulerHeight: RULER_HEIGHT,
-      rowHeight: ROW_HEIGHT,
+      rowHeight: ROW_HEIGHT_PX,
       headerWidth: HEADER_WIDTH,
     };
     const scale = this.scale();
@@ -286,7 +285,7 @@ export class Timeline {
   private keyAt(clientX: number, clientY: number): number | undefined {
     const rect = this.dom.getBoundingClientRect();
     const y = clientY - rect.top;
-    if (y < RULER_HEIGHT || y > RULER_HEIGHT + ROW_HEIGHT) return undefined;
+    if (y < RULER_HEIGHT || y > RULER_HEIGHT + ROW_HEIGHT_PX) return undefined;
     const scale = this.scale();
     const frames = this.editor.keyframes();
     const frame = xToFrame(scale, clientX - rect.left);

@@ -8,24 +8,11 @@
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
 import type { SceneNode } from '../../scene/index.ts';
-import { h, type IconName, icon } from '../kit/index.ts';
+import { h, icon, nodeIcon } from '../kit/index.ts';
 import './inspector.css';
 import { type InspectorPart, vectorRow } from './channels.ts';
 import { lightSection, meshSections } from './object.ts';
 import { section } from './property-rows.ts';
-
-function nodeIcon(node: SceneNode): IconName {
-  switch (node.type) {
-    case 'group':
-      return 'group';
-    case 'mesh':
-      return node.primitive.kind;
-    case 'light':
-      return `${node.light.kind}Light` as IconName;
-    default:
-      return node satisfies never;
-  }
-}
 
 function typeCaption(node: SceneNode): string {
   switch (node.type) {

@@ -2,6 +2,8 @@
 // they follow the text colour (dim, hover, selected). Always aria-hidden —
 // the element carrying the icon has its own accessible name.
 
+import type { SceneNode } from '../../scene/index.ts';
+
 const PATHS = {
   // node types
   group:
@@ -50,6 +52,20 @@ const PATHS = {
 } as const;
 
 export type IconName = keyof typeof PATHS;
+
+/** The icon of a scene node in the outliner and the inspector: its kind (group, primitive, light). */
+export function nodeIcon(node: SceneNode): IconName {
+  switch (node.type) {
+    case 'group':
+      return 'group';
+    case 'mesh':
+      return node.primitive.kind;
+    case 'light':
+      return `${node.light.kind}Light` as IconName;
+    default:
+      return node satisfies never;
+  }
+}
 
 /** A new 16×16 (or `size`) aria-hidden SVG icon element. */
 export function icon(name: IconName, size = 16): SVGSVGElement {

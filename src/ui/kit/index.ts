@@ -3,6 +3,7 @@
 export { hexToLinear, linearToHex } from './color-hex.ts';
 export { type ConfirmOptions, confirmDialog, type PromptOptions, promptDialog } from './dialog.ts';
 export { h, hasCommandModifier, isTextEntry } from './dom.ts';
-export { type IconName, icon, svgIcon } from './icons.ts';
+export { type IconName, icon, nodeIcon, svgIcon } from './icons.ts';
+export { ROW_HEIGHT_PX } from './metrics.ts';
 export { NumberField, type NumberFieldOptions, type ScrubHandlers } from './number-field.ts';
 export { formatFixed, formatTrimmed, parseNumberExpression } from './parse-number.ts';

@@ -1,2 +1,2 @@
 // Public face of src/ui/outliner: the scene tree panel.
-export { Outliner, ROW_HEIGHT } from './outliner.ts';
+export { Outliner } from './outliner.ts';

@@ -5,7 +5,7 @@
 // Virtualised: the visible part of the tree is flattened into a row list
 // (rebuilt on document changes — cheap, O(nodes)), and only the rows inside
 // the scroll viewport (plus the focused / renaming row) exist in the DOM,
-// each ROW_HEIGHT px tall in an absolutely positioned spacer. So a
+// each ROW_HEIGHT_PX px tall in an absolutely positioned spacer. So a
 // 1000-node scene costs a few dozen elements, and scrolling only moves rows.
 // Rows are flat siblings with aria-level/-setsize/-posinset (APG's pattern
 // for trees that don't nest their DOM).
@@ -13,27 +13,15 @@
 import './outliner.css';
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
 import type { SceneNode } from '../../scene/index.ts';
-import { h, hasCommandModifier, type IconName, icon } from '../kit/index.ts';
+import { h, hasCommandModifier, icon, nodeIcon, ROW_HEIGHT_PX } from '../kit/index.ts';
 import { applyDrop, type DropTarget, dropTargetAt, isValidDrop, type TreeRow } from './drop.ts';
 
-export const ROW_HEIGHT = 22;
 /** Extra rows rendered above and below the viewport, so fast scrolling shows no gaps. */
 const OVERSCAN = 8;
 /** Indentation per tree level, px. */
 const INDENT = 14;
 /** Pointer travel (px) before a press on a row becomes a drag. */
 const DRAG_THRESHOLD = 4;
-
-function nodeIcon(node: SceneNode): IconName {
-  switch (node.type) {
-    case 'group':
-      return 'group';
-    case 'mesh':
-      return node.primitive.kind;
-    case 'light':
-      return `${node.light.kind}Light` as IconName;
-  }
-}
 
 interface PressState {
   id: string;
@@ -123,7 +111,7 @@ export class Outliner {
     const n = this.#rows.length;
     const count = this.#nodeCount();
     this.#count.textContent = count === 0 ? '' : count === 1 ? '1 object' : `${count} objects`;
-    this.#spacer.style.height = `${n * ROW_HEIGHT}px`;
+    this.#spacer.style.height = `${n * ROW_HEIGHT_PX}px`;
     this.#empty.hidden = this.#editor.scene.root.children.length > 0;
     this.#render();
   }
@@ -231,11 +219,11 @@ export class Outliner {
     if (changed) this.update();
     const index = this.#indexOf.get(id);
     if (index === undefined) return;
-    const top = index * ROW_HEIGHT;
+    const top = index * ROW_HEIGHT_PX;
     const view = this.tree.clientHeight;
     if (top < this.tree.scrollTop) this.tree.scrollTop = top;
-    else if (top + ROW_HEIGHT > this.tree.scrollTop + view)
-      this.tree.scrollTop = top + ROW_HEIGHT - view;
+    else if (top + ROW_HEIGHT_PX > this.tree.scrollTop + view)
+      this.tree.scrollTop = top + ROW_HEIGHT_PX - view;
     this.#render();
   }
 
@@ -245,8 +233,11 @@ export class Outliner {
     const top = this.tree.scrollTop;
     // Before the first layout clientHeight is 0: render a screenful anyway.
     const height = this.tree.clientHeight || 800;
-    const first = Math.max(0, Math.floor(top / ROW_HEIGHT) - OVERSCAN);
-    const last = Math.min(this.#rows.length - 1, Math.ceil((top + height) / ROW_HEIGHT) + OVERSCAN);
+    const first = Math.max(0, Math.floor(top / ROW_HEIGHT_PX) - OVERSCAN);
+    const last = Math.min(
+      this.#rows.length - 1,
+      Math.ceil((top + height) / ROW_HEIGHT_PX) + OVERSCAN,
+    );
     const wanted: number[] = [];
     const pinned = [this.#focusId, this.#renaming?.id];
     for (const id of pinned) {
@@ -299,7 +290,7 @@ export class Outliner {
 
   #updateRow(el: HTMLElement, row: TreeRow, index: number): void {
     const node = this.#editor.node(row.id)!;
-    el.style.transform = `translateY(${index * ROW_HEIGHT}px)`;
+    el.style.transform = `translateY(${index * ROW_HEIGHT_PX}px)`;
     el.style.setProperty('--indent', `${(row.level - 1) * INDENT}px`);
     setAttr(el, 'aria-level', String(row.level));
     setAttr(el, 'aria-posinset', String(row.posInSet));
@@ -419,10 +410,10 @@ export class Outliner {
     this.#ghost.style.transform = `translate(${e.clientX + 12}px, ${e.clientY + 8}px)`;
     const r = this.tree.getBoundingClientRect();
     // Near the top or bottom edge: scroll, so long trees can be crossed in one drag.
-    if (e.clientY < r.top + ROW_HEIGHT) this.tree.scrollTop -= ROW_HEIGHT / 2;
-    else if (e.clientY > r.bottom - ROW_HEIGHT) this.tree.scrollTop += ROW_HEIGHT / 2;
+    if (e.clientY < r.top + ROW_HEIGHT_PX) this.tree.scrollTop -= ROW_HEIGHT_PX / 2;
+    else if (e.clientY > r.bottom - ROW_HEIGHT_PX) this.tree.scrollTop += ROW_HEIGHT_PX / 2;
     const y = e.clientY - r.top + this.tree.scrollTop;
-    const target = dropTargetAt(this.#rows, y, ROW_HEIGHT, this.#editor.scene.root.id);
+    const target = dropTargetAt(this.#rows, y, ROW_HEIGHT_PX, this.#editor.scene.root.id);
     press.dragging.target = target;
     this.#showDropIndicator(target, isValidDrop(this.#editor, press.dragging.ids, target));
   };
@@ -495,27 +486,27 @@ export class Outliner {
     let indent: number;
     switch (target.mode) {
       case 'before':
-        top = target.rowIndex * ROW_HEIGHT;
+        top = target.rowIndex * ROW_HEIGHT_PX;
         indent = (level - 1) * INDENT;
         el.classList.add('is-line');
         break;
       case 'after':
-        top = (target.rowIndex + 1) * ROW_HEIGHT;
+        top = (target.rowIndex + 1) * ROW_HEIGHT_PX;
         indent = (level - 1) * INDENT;
         el.classList.add('is-line');
         break;
       case 'first':
-        top = (target.rowIndex + 1) * ROW_HEIGHT;
+        top = (target.rowIndex + 1) * ROW_HEIGHT_PX;
         indent = level * INDENT;
         el.classList.add('is-line');
         break;
       case 'into':
         if (row === undefined) {
-          top = this.#rows.length * ROW_HEIGHT;
+          top = this.#rows.length * ROW_HEIGHT_PX;
           indent = 0;
           el.classList.add('is-line');
         } else {
-          top = target.rowIndex * ROW_HEIGHT;
+          top = target.rowIndex * ROW_HEIGHT_PX;
           indent = (level - 1) * INDENT;
           el.classList.add('is-box');
         }
@@ -585,10 +576,10 @@ export class Outliner {
         go(this.#rows.length - 1);
         break;
       case 'PageDown':
-        go(index + Math.max(1, Math.floor(this.tree.clientHeight / ROW_HEIGHT) - 1));
+        go(index + Math.max(1, Math.floor(this.tree.clientHeight / ROW_HEIGHT_PX) - 1));
         break;
       case 'PageUp':
-        go(index - Math.max(1, Math.floor(this.tree.clientHeight / ROW_HEIGHT) - 1));
+        go(index - Math.max(1, Math.floor(this.tree.clientHeight / ROW_HEIGHT_PX) - 1));
         break;
       case 'ArrowRight':
         if (row.hasChildren && !row.expanded) this.#setExpanded(id, true);
