@@ -2,6 +2,7 @@
 // and wires them together. Wiring only — behaviour lives in the modules.
 
 import { Editor } from './editor/index.ts';
+import { bindAutosave, openAutosaveSession } from './persist/index.ts';
 import {
   addNode,
   createLight,
@@ -17,14 +18,12 @@ import {
   AppCommands,
   AppLayout,
   appMenus,
-  bindAutosave,
   bindDocumentTitle,
   Inspector,
   installShortcuts,
   loadStoredPrefs,
   MenuBar,
   Outliner,
-  openAutosaveSession,
   RestoreBanner,
   SceneFiles,
   SceneTitle,
@@ -78,7 +77,7 @@ document.getElementById('app')!.append(layout.dom);
 const alerts = new Alerts();
 layout.overlays.append(alerts.dom);
 
-// Unsaved work of a closed or crashed tab comes back first (src/ui/autosave-session.ts).
+// Unsaved work of a closed or crashed tab comes back first (src/persist/autosave-session.ts).
 const session = await openAutosaveSession();
 const restored = session.start.restored;
 const { scene, fileName } = restored ?? (await startupScene(alerts));

@@ -1,17 +1,4 @@
 // Public face of the headless editor core (src/editor): see CONTRACT.md.
-export {
-  Autosave,
-  type AutosaveManifest,
-  type AutosaveOptions,
-  type AutosaveProblem,
-  type AutosaveStart,
-  type AutosaveStore,
-  type AutosaveTimers,
-  type RestoredWork,
-  restoreCandidates,
-  startAutosave,
-  type TabPresence,
-} from './autosave.ts';
 export { ManualClock, systemClock } from './clock.ts';
 export { Editor, type EditorOptions } from './editor.ts';
 export { type LoadedFile, loadSceneFile } from './files.ts';

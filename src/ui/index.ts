@@ -4,7 +4,6 @@ import './theme.css';
 
 export { Alerts } from './alerts.ts';
 export { AnimationPanel } from './animation-panel.ts';
-export { type AutosaveSession, bindAutosave, openAutosaveSession } from './autosave-session.ts';
 export { AppCommands, type ViewControls } from './commands.ts';
 export { confirmDialog, promptDialog } from './dialog.ts';
 export {

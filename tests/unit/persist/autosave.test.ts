@@ -2,6 +2,7 @@
 // IndexedDB, and able to fail), fake timers and a fake tab registry.
 
 import { describe, expect, it } from 'vitest';
+import { Editor, ManualClock } from '../../../src/editor/index.ts';
 import {
   Autosave,
   type AutosaveManifest,
@@ -10,12 +11,10 @@ import {
   type AutosaveStart,
   type AutosaveStore,
   type AutosaveTimers,
-  Editor,
-  ManualClock,
   restoreCandidates,
   startAutosave,
   type TabPresence,
-} from '../../../src/editor/index.ts';
+} from '../../../src/persist/index.ts';
 import {
   addNode,
   createMesh,
@@ -24,7 +23,7 @@ import {
   SceneFormatError,
   serializeScene,
 } from '../../../src/scene/index.ts';
-import { sampleScene } from './helpers.ts';
+import { sampleScene } from '../editor/helpers.ts';
 
 /** An in-memory store that clones on the way in and out, logs transactions and can be made to fail. */
 class FakeStore implements AutosaveStore {

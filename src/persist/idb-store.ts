@@ -5,7 +5,7 @@
 // passed on as it is (the core reports it as "storage full").
 
 import { createStore, getMany, keys, promisifyRequest, type UseStore } from 'idb-keyval';
-import type { AutosaveStore } from '../editor/index.ts';
+import type { AutosaveStore } from './autosave.ts';
 
 export const AUTOSAVE_DB_NAME = 'keyframe-editor';
 export const AUTOSAVE_STORE_NAME = 'autosave';

@@ -8,7 +8,8 @@
 // same instant is the only gap). The same channel carries a 'hello' when a tab
 // starts, so tabs already open can say that another one appeared.
 
-import type { TabPresence, Unsubscribe } from '../editor/index.ts';
+import type { Unsubscribe } from '../editor/index.ts';
+import type { TabPresence } from './autosave.ts';
 
 export const TAB_CHANNEL_NAME = 'keyframe-editor';
 const LOCK_PREFIX = 'keyframe-editor:slot:';

@@ -1,24 +1,34 @@
 // Autosave in the page: before the editor exists, find this tab's slot and any
 // work to restore (openAutosaveSession); once it exists, keep it saved, flush
 // when the page is hidden or closed, and show the notices (bindAutosave).
-// The policy itself (slots per tab, timing, failures) is in src/editor/autosave.ts.
+// The policy itself (slots per tab, timing, failures) is in autosave.ts.
+// The notices and the sample files are src/ui's: they come in through the two
+// small interfaces below (persist and ui are siblings; neither imports the other).
 //
 // "Start fresh" opens the start-up sample as an ordinary, undoable Open (so
 // Edit ▸ Undo brings the restored work back) and does not autosave that
 // change: the store keeps the restored work until the next change, so a
 // reload right after Start fresh still offers it.
 
-import {
-  Autosave,
-  type AutosaveStart,
-  type Editor,
-  startAutosave,
-  type Unsubscribe,
-} from '../editor/index.ts';
-import type { SceneFiles } from './files.ts';
+import type { Editor, Unsubscribe } from '../editor/index.ts';
+import { Autosave, type AutosaveStart, startAutosave } from './autosave.ts';
 import { idbAutosaveStore } from './idb-store.ts';
-import type { RestoreBanner } from './restore-banner.ts';
 import { BrowserTabPresence } from './tab-presence.ts';
+
+/** Where the session's notices appear (src/ui's RestoreBanner). */
+export interface AutosaveNotices {
+  /** Restored work is shown; `startFresh` replaces it with the start-up sample. */
+  showRestored(savedAt: number, startFresh: () => Promise<void>): unknown;
+  showOtherTab(notice: 'already-open' | 'opened-later'): unknown;
+  showStorageProblem(message: string): unknown;
+}
+
+/** The bundled samples and a way to open one as an ordinary, undoable Open (src/ui's SceneFiles). */
+export interface SampleFiles {
+  readonly samples: readonly { id: string; fileName: string; load(): Promise<string> }[];
+  /** Opens `text` as `fileName`; false (and the user told) when it cannot be read. */
+  replaceWithText(fileName: string, text: string): boolean;
+}
 
 export interface AutosaveSession {
   readonly start: AutosaveStart;
@@ -51,7 +61,7 @@ export async function openAutosaveSession(): Promise<AutosaveSession> {
 }
 
 export interface AutosaveBindingOptions {
-  files: SceneFiles;
+  files: SampleFiles;
   /** The sample "Start fresh" opens (the start-up scene). */
   defaultSample: string;
 }
@@ -60,7 +70,7 @@ export interface AutosaveBindingOptions {
 export function bindAutosave(
   editor: Editor,
   session: AutosaveSession,
-  banner: RestoreBanner,
+  banner: AutosaveNotices,
   options: AutosaveBindingOptions,
 ): { autosave: Autosave; dispose: Unsubscribe } {
   const autosave = new Autosave(editor, session.start, {

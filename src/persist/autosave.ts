@@ -21,6 +21,7 @@
 // full), onProblem is called ONCE; editing goes on and the in-memory
 // document is untouched; later changes keep trying quietly.
 
+import type { Editor, Unsubscribe } from '../editor/index.ts';
 import type { Scene } from '../scene/index.ts';
 import {
   type AutosaveManifest,
@@ -32,8 +33,6 @@ import {
   SnapshotWriter,
   slotOfKey,
 } from './autosave-records.ts';
-import type { Editor } from './editor.ts';
-import type { Unsubscribe } from './types.ts';
 
 export type { AutosaveManifest } from './autosave-records.ts';
 
