@@ -24,6 +24,7 @@ import {
   type SceneNode,
   serializeScene,
 } from '../scene/index.ts';
+import { BatchRecorder, type ChangeOptions } from './batch.ts';
 import { systemClock } from './clock.ts';
 import { applyEdits, type Edit, mergeEdits, revertEdits, Transaction } from './commands/edits.ts';
 import { moveKeyframeTo, removeKeyframeAt } from './commands/keys.ts';
@@ -65,15 +66,6 @@ export interface EditorOptions {
   unsaved?: boolean;
 }
 
-interface ChangeOptions {
-  /** Drop every pending edit (undo, redo, New, Open) instead of only those of vanished nodes. */
-  discardPending?: boolean;
-  /** Clear the selection and go to frame 0 (New, Open). */
-  reset?: boolean;
-  /** The new state is the saved one (New, Open). */
-  markSaved?: boolean;
-}
-
 const SELECT_MODES = new Set<SelectMode>(['replace', 'toggle', 'add']);
 
 export class Editor {
@@ -89,6 +81,8 @@ export class Editor {
   #prefs: Readonly<EditorPrefs>;
   #frame = 0;
   #sourceName: string;
+  /** The open batch (outermost level), or null. */
+  #batch: BatchRecorder | null = null;
   /** The last `file` event's content, so it is only emitted on a change. */
   #lastFile: { name: string; dirty: boolean };
 
@@ -305,9 +299,66 @@ export class Editor {
     this.#run((tx) => props.setSceneName(tx, name));
   }
 
+  // ------------------------------------------------------------ batches (batch.ts)
+
+  /**
+   * Runs `fn` (which calls commands) as ONE undo step labelled `label`, with one
+   * `document` and one `history` event at the end. A command refused inside it
+   * gives its notice and the others go on; an exception thrown by `fn` reverts
+   * everything this batch did, becomes an 'error' notice and makes it return
+   * false. Nested batches fold into the outermost one (its label wins). A batch
+   * that changed nothing adds no step and emits no document event.
+   */
+  batch(label: string, fn: () => void): boolean {
+    if (typeof label !== 'string' || label.trim() === '') {
+      this.#notice('warning', 'A batch needs a label (what Undo will say)');
+      return false;
+    }
+    if (typeof fn !== 'function') {
+      this.#notice('warning', `Batch '${label}' needs a function to run`);
+      return false;
+    }
+    const outer = this.#batch;
+    const batch = outer ?? new BatchRecorder();
+    const mark = batch.mark();
+    this.#batch = batch;
+    let ok = true;
+    try {
+      fn();
+    } catch (error) {
+      ok = false;
+      batch.revertTo(this.#store, mark);
+      const reason = error instanceof Error ? error.message : String(error);
+      this.#notice('error', `${label} failed and was undone: ${reason}`);
+    }
+    if (outer !== null) return ok;
+    this.#batch = null;
+    this.#finishBatch(label.trim(), batch);
+    return ok;
+  }
+
+  /** Whether a batch is open (commands are being gathered into one undo step). */
+  get batching(): boolean {
+    return this.#batch !== null;
+  }
+
+  #finishBatch(label: string, batch: BatchRecorder): void {
+    if (batch.edits.length > 0) {
+      // No merge key: a batch is a gesture of its own, never folded into the previous step.
+      this.#history.push(label, batch.edits, undefined, this.#clock.now());
+      if (batch.options.markSaved) this.#history.markSaved();
+      this.#documentChanged(label, batch.options, batch.selectionChanged);
+      return;
+    }
+    // Nothing to record; a reverted exception may still have left selection on vanished ids.
+    const pruned = batch.reverted && this.#selection.prune((id) => this.#store.has(id));
+    if (pruned || batch.selectionChanged) this.#emitSelection();
+  }
+
   // ------------------------------------------------------------ history
 
   undo(): void {
+    if (this.#refuseInBatch('Undo')) return;
     this.cancelDrag();
     const entry = this.#history.undo();
     if (entry === undefined) return;
@@ -316,6 +367,7 @@ export class Editor {
   }
 
   redo(): void {
+    if (this.#refuseInBatch('Redo')) return;
     this.cancelDrag();
     const entry = this.#history.redo();
     if (entry === undefined) return;
@@ -464,7 +516,9 @@ export class Editor {
       this.#report(error);
       return null;
     }
-    if (tx.edits.length > 0) {
+    if (this.#batch !== null) {
+      this.#batch.record(tx.edits, options);
+    } else if (tx.edits.length > 0) {
       this.#history.push(info.label, tx.edits, info.mergeKey, this.#clock.now());
       if (options.markSaved) this.#history.markSaved();
       this.#documentChanged(info.label, options);
@@ -474,16 +528,17 @@ export class Editor {
   }
 
   /** After the document changed: keep the ephemeral state consistent with it, then tell everyone. */
-  #documentChanged(reason: string, options: ChangeOptions): void {
+  #documentChanged(reason: string, options: ChangeOptions, selectionHeld = false): void {
     const exists = (id: string) => this.#store.has(id);
     const drag = this.#overlay.drag;
     if (drag !== null && !exists(drag.id)) this.#overlay.endDrag();
     const pendingBefore = this.pendingIds.length;
     if (options.discardPending) this.#overlay.clearPending();
     else this.#overlay.prunePending(exists);
-    const selectionChanged = options.reset
-      ? this.#selection.select(null, 'replace', exists)
-      : this.#selection.prune(exists);
+    const selectionChanged =
+      (options.reset
+        ? this.#selection.select(null, 'replace', exists)
+        : this.#selection.prune(exists)) || selectionHeld;
     const frame = options.reset ? 0 : Math.min(this.#frame, this.scene.endFrame);
     const frameChanged = frame !== this.#frame;
     this.#frame = frame;
@@ -510,6 +565,11 @@ export class Editor {
   }
 
   #emitSelection(): void {
+    // Inside a batch the UI has not seen the new document yet: say it once, at the end.
+    if (this.#batch !== null) {
+      this.#batch.selectionChanged = true;
+      return;
+    }
     this.#emitter.emit('selection', { ids: this.#selection.ids });
   }
 
@@ -518,6 +578,12 @@ export class Editor {
     if (file.name === this.#lastFile.name && file.dirty === this.#lastFile.dirty) return;
     this.#lastFile = file;
     this.#emitter.emit('file', file);
+  }
+
+  #refuseInBatch(what: string): boolean {
+    if (this.#batch === null) return false;
+    this.#notice('warning', `${what} is not possible inside a batch`);
+    return true;
   }
 
   #notice(level: NoticeLevel, message: string): void {
