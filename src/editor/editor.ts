@@ -19,7 +19,6 @@ import {
   type Material,
   type NodePose,
   type NodeState,
-  type Primitive,
   type Scene,
   type SceneNode,
   serializeScene,
@@ -32,6 +31,7 @@ import * as nodes from './commands/nodes.ts';
 import * as props from './commands/props.ts';
 import { Refusal } from './commands/refusal.ts';
 import type { CommandInfo } from './commands/types.ts';
+import type { PrimitivePatch } from './commands/validate.ts';
 import { DocumentStore } from './document.ts';
 import { StateEditing } from './editing.ts';
 import { Emitter } from './events.ts';
@@ -271,8 +271,9 @@ export class Editor {
     return created;
   }
 
-  setPrimitive(id: string, primitive: Primitive): void {
-    this.#run((tx) => props.setPrimitive(tx, id, primitive));
+  /** A kind change starts from that kind's defaults; `{ kind: 'sphere' }` is enough. */
+  setPrimitive(id: string, patch: PrimitivePatch): void {
+    this.#run((tx) => props.setPrimitive(tx, id, patch));
   }
 
   setMaterial(id: string, material: Partial<Material>): void {

@@ -5,16 +5,15 @@
 // through the editing rules like the transform.
 
 import type { Editor } from '../editor/index.ts';
-import {
-  type Color,
-  defaultPrimitive,
-  type LightKind,
-  type LightNode,
-  type LightParams,
-  type Material,
-  type MeshNode,
-  type Primitive,
-  type PrimitiveKind,
+import type {
+  Color,
+  LightKind,
+  LightNode,
+  LightParams,
+  Material,
+  MeshNode,
+  Primitive,
+  PrimitiveKind,
 } from '../scene/index.ts';
 import { hexToLinear, linearToHex } from './color-hex.ts';
 import { h } from './dom.ts';
@@ -108,7 +107,7 @@ export function meshSections(editor: Editor, id: string): InspectorPart {
   const fields: NumberField[] = [];
 
   const shape = select('Primitive', PRIMITIVE_KINDS, (value) => {
-    if (mesh()?.primitive.kind !== value) editor.setPrimitive(id, defaultPrimitive(value));
+    if (mesh()?.primitive.kind !== value) editor.setPrimitive(id, { kind: value });
   });
   if (kind === 'placeholder') {
     shape.prepend(h('option', '', { value: 'placeholder', disabled: true }, ['Unsupported']));

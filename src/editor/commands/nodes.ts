@@ -13,18 +13,7 @@ import type { NewNodeKind } from '../types.ts';
 import type { Transaction } from './edits.ts';
 import { refuse } from './refusal.ts';
 import type { CommandInfo } from './types.ts';
-
-const PRIMITIVE_KINDS = new Set([
-  'box',
-  'sphere',
-  'cylinder',
-  'cone',
-  'torus',
-  'plane',
-  'teapot',
-  'placeholder',
-]);
-const LIGHT_KINDS = new Set(['point', 'directional', 'spot', 'ambient']);
+import { LIGHT_KINDS, PRIMITIVE_KINDS } from './validate.ts';
 
 export function requireNode(tx: Transaction, id: string): SceneNode {
   const node = tx.store.node(id);

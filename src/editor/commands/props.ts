@@ -3,20 +3,19 @@
 // field with a new value object (never edits it in place), and carries a
 // merge key so dragging a number field or a colour picker is one undo step.
 
-import type {
-  Interpolation,
-  LightParams,
-  Material,
-  Primitive,
-  Scene,
-  SceneNode,
-} from '../../scene/index.ts';
+import type { Interpolation, LightParams, Material, Scene, SceneNode } from '../../scene/index.ts';
 import { SCENE_LIMITS } from '../../scene/index.ts';
 import type { Transaction } from './edits.ts';
 import { requireNode } from './nodes.ts';
 import { refuse } from './refusal.ts';
 import type { CommandInfo } from './types.ts';
-import { checkMaterial, checkPrimitive, isFiniteNumber, patchLightParams } from './validate.ts';
+import {
+  checkMaterial,
+  isFiniteNumber,
+  type PrimitivePatch,
+  patchLightParams,
+  patchPrimitive,
+} from './validate.ts';
 
 /** Highest frame rate accepted; beyond it frames are shorter than any display refresh. */
 
@@ -28,10 +27,11 @@ function sameJson(a: unknown, b: unknown): boolean {
   return JSON.stringify(a) === JSON.stringify(b);
 }
 
-export function setPrimitive(tx: Transaction, id: string, primitive: Primitive): CommandInfo {
+/** A kind change starts from that kind's defaults (patchPrimitive); same kind: the given fields change. */
+export function setPrimitive(tx: Transaction, id: string, patch: PrimitivePatch): CommandInfo {
   const node = requireNode(tx, id);
   if (node.type !== 'mesh') refuse(`${node.name} is not a mesh`);
-  checkPrimitive(primitive);
+  const primitive = patchPrimitive(node.primitive, patch);
   if (!sameJson(node.primitive, primitive)) tx.setNodeFields(node, { primitive });
   return { label: `Change ${node.name} shape`, mergeKey: `primitive:${id}` };
 }

@@ -4,16 +4,59 @@
 import {
   type Channel,
   defaultLightParams,
+  defaultPrimitive,
+  type LightKind,
   type LightParams,
   type Material,
   type NodeState,
   nodeChannels,
   type Primitive,
+  type PrimitiveKind,
   type SceneNode,
 } from '../../scene/index.ts';
 import { refuse } from './refusal.ts';
 
-const LIGHT_KINDS = new Set(['point', 'directional', 'spot', 'ambient']);
+/** The kinds commands accept (a string from a script may be anything). */
+export const LIGHT_KINDS: ReadonlySet<string> = new Set<LightKind>([
+  'point',
+  'directional',
+  'spot',
+  'ambient',
+]);
+export const PRIMITIVE_KINDS: ReadonlySet<string> = new Set<PrimitiveKind>([
+  'box',
+  'sphere',
+  'cylinder',
+  'cone',
+  'torus',
+  'plane',
+  'teapot',
+  'placeholder',
+]);
+
+/** What setPrimitive takes: any fields of one primitive kind (a whole Primitive is one too). */
+export type PrimitivePatch = Partial<Primitive>;
+
+/**
+ * The primitive after applying `patch` to `current`, checked. A change of kind
+ * starts from that kind's defaults (a box turned sphere gets the default
+ * radius), as patchLightParams does for lights; fields the kind does not have
+ * are dropped. Throws a Refusal for an unknown kind or a bad size.
+ */
+export function patchPrimitive(current: Primitive, patch: PrimitivePatch): Primitive {
+  const kind = patch?.kind ?? current.kind;
+  if (!PRIMITIVE_KINDS.has(kind)) refuse(`Unknown primitive ${JSON.stringify(patch)}`);
+  const base: Primitive = kind === current.kind ? current : defaultPrimitive(kind);
+  const next: Record<string, unknown> = { kind };
+  for (const field of Object.keys(base)) {
+    if (field === 'kind') continue;
+    const given = (patch as Record<string, unknown>)[field];
+    next[field] = given !== undefined ? given : (base as unknown as Record<string, unknown>)[field];
+  }
+  const primitive = next as unknown as Primitive;
+  checkPrimitive(primitive);
+  return primitive;
+}
 const CHANNELS: readonly Channel[] = ['translation', 'rotation', 'scale', 'color', 'intensity'];
 
 export function isFiniteNumber(value: unknown): value is number {
