@@ -34,6 +34,11 @@ import {
 } from './ui/index.ts';
 import { type CameraView, Viewport } from './view/index.ts';
 
+declare global {
+  /** The running editor (README "Scripting", src/editor/CONTRACT.md): script it from the console. */
+  var keyframeEditor: Editor;
+}
+
 /** The sample open at start-up (scenes/robot-arm.json). */
 const STARTUP_SAMPLE = 'robot-arm';
 
@@ -84,6 +89,8 @@ const { scene, fileName } = restored ?? (await startupScene(alerts));
 const editor = new Editor({ scene, fileName, unsaved: restored?.dirty, prefs: loadStoredPrefs() });
 savePrefsOnChange(editor);
 alerts.bind(editor);
+// The scripting API: the running Editor, for the browser console (README "Scripting").
+window.keyframeEditor = editor;
 
 const viewport = new Viewport(editor, layout.viewport);
 layout.viewport.append(new ViewportToolbar(editor).dom);
