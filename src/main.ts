@@ -2,6 +2,7 @@
 // and wires them together. Wiring only — behaviour lives in the modules.
 
 import { Editor } from './editor/index.ts';
+import { bindAutosave, openAutosaveSession } from './persist/index.ts';
 import {
   addNode,
   createLight,
@@ -17,14 +18,12 @@ import {
   AppCommands,
   AppLayout,
   appMenus,
-  bindAutosave,
   bindDocumentTitle,
   Inspector,
   installShortcuts,
   loadStoredPrefs,
   MenuBar,
   Outliner,
-  openAutosaveSession,
   RestoreBanner,
   SceneFiles,
   SceneTitle,
@@ -34,6 +33,11 @@ import {
   ViewportToolbar,
 } from './ui/index.ts';
 import { type CameraView, Viewport } from './view/index.ts';
+
+declare global {
+  /** The running editor (README "Scripting", src/editor/CONTRACT.md): script it from the console. */
+  var keyframeEditor: Editor;
+}
 
 /** The sample open at start-up (scenes/robot-arm.json). */
 const STARTUP_SAMPLE = 'robot-arm';
@@ -78,13 +82,15 @@ document.getElementById('app')!.append(layout.dom);
 const alerts = new Alerts();
 layout.overlays.append(alerts.dom);
 
-// Unsaved work of a closed or crashed tab comes back first (src/ui/autosave-session.ts).
+// Unsaved work of a closed or crashed tab comes back first (src/persist/autosave-session.ts).
 const session = await openAutosaveSession();
 const restored = session.start.restored;
 const { scene, fileName } = restored ?? (await startupScene(alerts));
 const editor = new Editor({ scene, fileName, unsaved: restored?.dirty, prefs: loadStoredPrefs() });
 savePrefsOnChange(editor);
 alerts.bind(editor);
+// The scripting API: the running Editor, for the browser console (README "Scripting").
+window.keyframeEditor = editor;
 
 const viewport = new Viewport(editor, layout.viewport);
 layout.viewport.append(new ViewportToolbar(editor).dom);
