@@ -1,12 +1,14 @@
 // Public face of src/anim: framework-agnostic interpolation math. Typed arrays
 // and numbers in, numbers out; no three.js, no DOM, no other src/ folder.
 // Angles are DEGREES in the Euler API and quaternions are [x, y, z, w].
+export { TrackBank } from './bank.ts';
 export { bracket, type KeyIndex } from './bracket.ts';
 export { catmullRom } from './catmull-rom.ts';
 export { eulerToQuat, quatToEuler } from './euler.ts';
+export { locateKey } from './interval.ts';
 export { alignQuatHemispheres, normalizeQuat, quatDot, quatMultiply } from './quat.ts';
 export {
-  locateKey,
+  resetTrackCaches,
   sampleCatmullRom,
   sampleLinear,
   sampleSlerp,

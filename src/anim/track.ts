@@ -1,5 +1,5 @@
 // A keyframe track: flat typed arrays with a stride, validated once on load,
-// plus what sampling keeps on it (a cursor, a slerp cache and, for tracks of
+// plus what sampling keeps on it (a cursor, an interval cache and, for tracks of
 // KEY_INDEX_MIN_KEYS = 64 keys or more, a bucket index over the times).
 
 import { buildKeyIndex, type KeyIndex } from './bracket.ts';
@@ -14,16 +14,16 @@ import { buildKeyIndex, type KeyIndex } from './bracket.ts';
  * The optional fields are caches for sampling, not data (`createTrack` sets
  * all three up front, so all tracks share one object shape; a hand-built
  * track may omit them):
- * - `cursor`: index of the key interval sampled last, tried first next time,
+ * - `cursor`: the region (interval.ts) sampled last, tried first next time,
  *   which makes playback O(1) per sample. Any value is safe; a stale or
- *   out-of-range cursor only costs a binary search.
- * - `slerpCache`: for 'slerp', per key interval (up to 1024 slots, shared
- *   round-robin by longer tracks) and quaternion group, the pair of key values
- *   last seen there with its angle and scale factors, so that the pair-only
- *   part of slerp is computed once per interval rather than once per sample.
- *   Allocated on the first slerp sample between two keys (`null` until then;
- *   ≤ 88 KiB per group). Entries are keyed by the key values themselves, so
- *   editing `values` in place never makes them stale.
+ *   out-of-range cursor only costs a look-up.
+ * - `intervalCache`: for modes with per-interval constants ('slerp'), those
+ *   constants per key interval (up to 1024 slots, shared by longer tracks),
+ *   keyed by interval index and mode, so that they are computed once per
+ *   interval rather than once per sample. Allocated on the first such sample
+ *   between two keys (`null` until then; ≤ 40 KiB per quaternion group).
+ *   Hence `times` and `values` are read-only once sampled: after editing them
+ *   in place call `resetTrackCaches(track)`.
  * - `index`: for tracks of 64 keys or more, a bucket index over `times`
  *   (bracket.ts) that makes random access O(1) expected instead of a binary
  *   search: a table of K + 1 int32 (4 bytes per key) for irregular keys, no
@@ -39,7 +39,7 @@ export type Track = {
   values: Float64Array;
   stride: number;
   cursor?: number;
-  slerpCache?: Float64Array | null;
+  intervalCache?: Float64Array | null;
   index?: KeyIndex | null;
 };
 
@@ -62,7 +62,7 @@ function isArrayLike(value: unknown): value is ArrayLike<unknown> {
 /**
  * Validating constructor. Copies `times` (frame numbers) and `values` (K·stride
  * numbers, key-major) from any array-like into fresh Float64Arrays and sets
- * up the sampling caches (`cursor` 0, `slerpCache` null, `index` built for
+ * up the sampling caches (`cursor` 0, `intervalCache` null, `index` built for
  * K ≥ 64 keys, in O(K)). Throws TypeError when an argument is not an array-like or an
  * entry is not a number, and RangeError (naming the offending index) for: no
  * keys, stride not an integer ≥ 1, values.length ≠ times.length·stride, a
@@ -122,7 +122,7 @@ export function createTrack(
     values: valuesCopy,
     stride,
     cursor: 0,
-    slerpCache: null,
+    intervalCache: null,
     index: buildKeyIndex(timesCopy),
   };
 }

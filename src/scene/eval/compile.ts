@@ -1,7 +1,7 @@
 // The per-frame sampler for playback: THE hot path.
 //
 // compileScene builds every channel's Track once (src/anim createTrack,
-// validated there) and hands them, in nodeIds order, to segment-cache banks
+// validated there) and hands them, in nodeIds order, to src/anim TrackBanks
 // that keep each track's current interval in one contiguous block: O(1) per
 // sample during playback, and when scrubbing too for tracks of 64 keys or
 // more (src/anim's key index; O(log K) below). sample() runs one tight
@@ -10,14 +10,12 @@
 //
 // The result is a SNAPSHOT of the document: it does not see later edits, so
 // recompile after any change to keys or to the tree. Values are those of
-// evaluateScene (same tracks; keys copied exactly, in between equal to
-// rounding, see segment-cache.ts); only the Euler angles, which
-// evaluateScene adds, are absent.
+// evaluateScene bit for bit (same tracks, same src/anim kernels); only the
+// Euler angles, which evaluateScene adds, are absent.
 
-import type { Track } from '../../anim/index.ts';
+import { type Track, TrackBank } from '../../anim/index.ts';
 import { walkNodes } from '../model/tree.ts';
 import type { Interpolation, Scene } from '../model/types.ts';
-import { RotationBank, VectorBank } from './segment-cache.ts';
 import { buildNodeTracks } from './tracks.ts';
 
 /** Numbers per node in sample()'s buffer: tx ty tz, qx qy qz qw, sx sy sz. */
@@ -63,11 +61,11 @@ class CompiledSceneImpl implements CompiledScene {
   readonly parentIndices: Int32Array;
   readonly lightIds: string[] = [];
   readonly lightNodeIndices: Int32Array;
-  readonly #translation: VectorBank;
-  readonly #rotation: RotationBank;
-  readonly #scale: VectorBank;
-  readonly #color: VectorBank;
-  readonly #intensity: VectorBank;
+  readonly #translation: TrackBank;
+  readonly #rotation: TrackBank;
+  readonly #scale: TrackBank;
+  readonly #color: TrackBank;
+  readonly #intensity: TrackBank;
   #poseBuffer: Float64Array | undefined;
   #lightBuffer: Float64Array | undefined;
 
@@ -95,11 +93,11 @@ class CompiledSceneImpl implements CompiledScene {
         intensity.push(tracks.intensity);
       }
     });
-    this.#translation = new VectorBank(translation, 3);
-    this.#rotation = new RotationBank(rotation);
-    this.#scale = new VectorBank(scale, 3);
-    this.#color = new VectorBank(color, 3);
-    this.#intensity = new VectorBank(intensity, 1);
+    this.#translation = new TrackBank(translation, 3);
+    this.#rotation = new TrackBank(rotation, 4);
+    this.#scale = new TrackBank(scale, 3);
+    this.#color = new TrackBank(color, 3);
+    this.#intensity = new TrackBank(intensity, 1);
     // Pre-order: a parent is indexed before its children are visited here.
     for (const node of nodes) {
       const parent = indexById.get(node.id)!;
@@ -116,7 +114,7 @@ class CompiledSceneImpl implements CompiledScene {
     checkBuffer(buf, count * POSE_STRIDE, 'Pose');
     // Channel by channel: each bank streams through its own contiguous cache.
     this.#translation.sampleAll(frame, interpolation, buf, 0, POSE_STRIDE);
-    this.#rotation.sampleAll(frame, buf, 3, POSE_STRIDE);
+    this.#rotation.sampleAll(frame, 'slerp', buf, 3, POSE_STRIDE);
     this.#scale.sampleAll(frame, interpolation, buf, 7, POSE_STRIDE);
     return buf;
   }

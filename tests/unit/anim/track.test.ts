@@ -12,7 +12,7 @@ describe('createTrack', () => {
     expect(Array.from(track.values)).toEqual(values);
     expect(track.stride).toBe(2);
     expect(track.cursor).toBe(0);
-    expect(track.slerpCache).toBeNull();
+    expect(track.intervalCache).toBeNull();
     // A copy: later edits of the inputs do not reach the track.
     times[1] = 99;
     values[0] = 99;

@@ -76,9 +76,9 @@ function buildScene(specs: NodeSpec[]): Scene {
   return scene;
 }
 
-/** Equal to rounding: the compiled sampler and evaluateScene may round differently between keys. */
-function expectClose(actual: number, expected: number): void {
-  expect(Math.abs(actual - expected)).toBeLessThanOrEqual(1e-12 * Math.max(1, Math.abs(expected)));
+/** Bit for bit: the compiled sampler and evaluateScene run the same src/anim kernels on the same tracks. */
+function expectSame(actual: number, expected: number): void {
+  expect(actual).toBe(expected);
 }
 
 function expectMatchesEvaluation(
@@ -94,7 +94,7 @@ function expectMatchesEvaluation(
     const pose = poses.get(id)!;
     const expected = [...pose.translation, ...pose.quaternion, ...pose.scale];
     for (let c = 0; c < POSE_STRIDE; c++) {
-      expectClose(out[i * POSE_STRIDE + c], expected[c]);
+      expectSame(out[i * POSE_STRIDE + c], expected[c]);
     }
   });
   const lights = compiled.sampleLights(frame, mode);
@@ -102,7 +102,7 @@ function expectMatchesEvaluation(
     const pose = poses.get(id)!;
     const expected = [...pose.color!, pose.intensity!];
     for (let c = 0; c < LIGHT_STRIDE; c++) {
-      expectClose(lights[j * LIGHT_STRIDE + c], expected[c]);
+      expectSame(lights[j * LIGHT_STRIDE + c], expected[c]);
     }
   });
 }
@@ -138,9 +138,9 @@ describe('compileScene', () => {
             const poses = evaluateScene(scene, frame, 'catmull-rom');
             compiled.nodeIds.forEach((id, i) => {
               const pose = poses.get(id)!;
-              expectClose(out[i * POSE_STRIDE], pose.translation[0]);
-              expectClose(out[i * POSE_STRIDE + 6], pose.quaternion[3]);
-              expectClose(out[i * POSE_STRIDE + 9], pose.scale[2]);
+              expectSame(out[i * POSE_STRIDE], pose.translation[0]);
+              expectSame(out[i * POSE_STRIDE + 6], pose.quaternion[3]);
+              expectSame(out[i * POSE_STRIDE + 9], pose.scale[2]);
             });
           }
         },
@@ -193,10 +193,10 @@ describe('compileScene', () => {
         compiled.nodeIds.forEach((id, i) => {
           const pose = poses.get(id)!;
           const expected = [...pose.translation, ...pose.quaternion, ...pose.scale];
-          for (let c = 0; c < POSE_STRIDE; c++) expectClose(out[i * POSE_STRIDE + c], expected[c]);
+          for (let c = 0; c < POSE_STRIDE; c++) expectSame(out[i * POSE_STRIDE + c], expected[c]);
         });
         const lamp = poses.get(irregular.id)!;
-        expectClose(lights[3], lamp.intensity!);
+        expectSame(lights[3], lamp.intensity!);
       }
     }
   });

@@ -1,0 +1,123 @@
+// The interpolation kernels of src/anim and their ONE dispatch, after three.js's
+// Interpolant / CubicInterpolant (src/math/Interpolant.js): a sampler finds
+// the interval (interval.ts), calls `prepareSegment` when the interval changed
+// (three.js's intervalChanged_: whatever depends only on the two keys and
+// their neighbours) and `interpolateSegment` for every sample (three.js's
+// interpolate_: only what depends on t). Both switch on the mode, once.
+//
+// A segment is described by offsets into one Float64Array `src` of key
+// values: o1 and o2 are the keys at t = 0 and t = 1, o0 and o3 their outer
+// neighbours (duplicated end keys: o0 = o1 on the first interval, o3 = o2 on
+// the last), `stride` numbers each. sampleTrack passes the track's own
+// `values`; TrackBank passes copies it keeps next to each other. The
+// prepared constants live at `prepared[at …]`, `preparedLength(mode, stride)`
+// numbers.
+//
+// Per mode (t ∈ (0, 1) is the segment's progress; the samplers copy the key
+// itself at t = 0):
+//   linear:      v1 + (v2 − v1)·t per component (constant stretches stay exact)
+//   catmull-rom: uniform Catmull-Rom per component (catmull-rom.ts)
+//   slerp:       slerpPrepare / slerpApply (slerp.ts) on each group of 4
+//                (x, y, z, w) of the stride: shorter arc, unit result
+// A new mode (constant, Bezier, an eased progress, a smooth rotation spline)
+// is one more kernel and one more case in each switch below.
+
+import { catmullRomSegment } from './catmull-rom.ts';
+import { SLERP_PREPARED_LENGTH, slerpApply, slerpPrepare } from './slerp.ts';
+import type { InterpolationMode, NumberBuffer } from './types.ts';
+
+/**
+ * Throws TypeError for a mode that is not an InterpolationMode and RangeError
+ * for 'slerp' on a stride that is not a positive multiple of 4. `who` names
+ * the caller in the message. Run once per call, before any sampling.
+ */
+export function checkMode(mode: InterpolationMode, stride: number, who: string): void {
+  if (mode === 'slerp') {
+    if ((stride & 3) !== 0 || stride === 0) {
+      throw new RangeError(`${who}: 'slerp' needs a stride that is a multiple of 4, got ${stride}`);
+    }
+  } else if (mode !== 'linear' && mode !== 'catmull-rom') {
+    throw new TypeError(
+      `${who}: unknown interpolation mode '${String(mode)}' (expected 'linear', 'catmull-rom' or 'slerp')`,
+    );
+  }
+}
+
+/** Numbers `prepareSegment` writes for a segment of `stride` numbers in `mode`. */
+export function preparedLength(mode: InterpolationMode, stride: number): number {
+  return mode === 'slerp' ? (stride >> 2) * SLERP_PREPARED_LENGTH : 0;
+}
+
+/**
+ * intervalChanged_: writes the segment's t-independent constants to
+ * prepared[at …] (nothing for the per-component modes).
+ */
+export function prepareSegment(
+  mode: InterpolationMode,
+  src: Float64Array,
+  o1: number,
+  o2: number,
+  stride: number,
+  prepared: Float64Array,
+  at: number,
+): void {
+  switch (mode) {
+    case 'slerp':
+      for (let k = 0, p = at; k < stride; k += 4, p += SLERP_PREPARED_LENGTH) {
+        slerpPrepare(prepared, p, src, o1 + k, src, o2 + k);
+      }
+      return;
+    case 'linear':
+    case 'catmull-rom':
+      return;
+  }
+}
+
+/**
+ * interpolate_: the value at progress t of the segment, written to
+ * out[o … o + stride − 1], with the constants `prepareSegment` wrote for it.
+ */
+export function interpolateSegment(
+  mode: InterpolationMode,
+  t: number,
+  src: Float64Array,
+  o0: number,
+  o1: number,
+  o2: number,
+  o3: number,
+  stride: number,
+  prepared: Float64Array,
+  at: number,
+  out: NumberBuffer,
+  o: number,
+): void {
+  switch (mode) {
+    case 'linear':
+      lerpSegment(out, o, src, o1, o2, stride, t);
+      return;
+    case 'catmull-rom':
+      catmullRomSegment(out, o, src, o0, o1, o2, o3, stride, t);
+      return;
+    case 'slerp':
+      for (let k = 0, p = at; k < stride; k += 4, p += SLERP_PREPARED_LENGTH) {
+        slerpApply(out, o + k, prepared, p, src, o1 + k, src, o2 + k, t);
+      }
+      return;
+  }
+}
+
+/** out[o + k] = lerp of src[o1 + k] → src[o2 + k] at t, for k < n. */
+function lerpSegment(
+  out: NumberBuffer,
+  o: number,
+  src: Float64Array,
+  o1: number,
+  o2: number,
+  n: number,
+  t: number,
+): void {
+  for (let k = 0; k < n; k++) {
+    const v1 = src[o1 + k];
+    out[o + k] = v1 + (src[o2 + k] - v1) * t;
+  }
+}
