@@ -88,7 +88,7 @@ export class StateEditing {
     this.cancelDrag();
     const frame = this.#host.frame();
     const done = this.#host.run((tx) =>
-      keyEveryNode(tx, frame, (node) => this.#displayedState(node)),
+      keyEveryNode(tx, frame, (node) => this.displayedState(node)),
     );
     if (done !== null) this.#dropPending(() => this.#host.overlay.clearPending().length > 0);
   }
@@ -125,7 +125,7 @@ export class StateEditing {
     // the node's other channels keep interpolating; auto-key snapshots them all.
     const keyed = onKeyframe
       ? { ...overlay.pendingOf(node.id), ...state }
-      : { ...this.#displayedState(node), ...state };
+      : { ...this.displayedState(node), ...state };
     const done = this.#host.run((tx) => {
       keyNodeState(tx, node, frame, keyed);
       return { label, mergeKey };
@@ -138,7 +138,7 @@ export class StateEditing {
   }
 
   /** Evaluated state at the current frame with the pending edit and drag preview on top. */
-  #displayedState(node: SceneNode): NodeState {
+  displayedState(node: SceneNode): NodeState {
     const { store, overlay } = this.#host;
     return {
       ...stateAt(node, this.#host.frame(), store.scene.interpolation),

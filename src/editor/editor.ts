@@ -11,6 +11,7 @@
 // ephemeral state (frame, playback, selection, pending edits, drag).
 
 import {
+  type Channel,
   type CompiledScene,
   createScene,
   evaluateNode,
@@ -26,6 +27,7 @@ import {
 import { BatchRecorder, type ChangeOptions } from './batch.ts';
 import { systemClock } from './clock.ts';
 import { applyEdits, type Edit, mergeEdits, revertEdits, Transaction } from './commands/edits.ts';
+import { setFpsKeepTiming } from './commands/key-commands.ts';
 import { moveKeyframeTo, removeKeyframeAt } from './commands/keys.ts';
 import * as nodes from './commands/nodes.ts';
 import * as props from './commands/props.ts';
@@ -37,6 +39,8 @@ import { StateEditing } from './editing.ts';
 import { Emitter } from './events.ts';
 import { type LoadedFile, loadSceneFile, sceneFileName, warningSummary } from './files.ts';
 import { History } from './history.ts';
+import { type KeyDrag, KeyEditing } from './key-editing.ts';
+import type { KeyQuery, KeyRef } from './key-refs.ts';
 import { Playback } from './playback.ts';
 import { DisplaySampler, overlayPose, PoseOverlay } from './pose.ts';
 import { patchPrefs } from './prefs.ts';
@@ -78,6 +82,7 @@ export class Editor {
   readonly #sampler: DisplaySampler;
   readonly #playback: Playback;
   readonly #editing: StateEditing;
+  readonly #keys: KeyEditing;
   #prefs: Readonly<EditorPrefs>;
   #frame = 0;
   #sourceName: string;
@@ -111,6 +116,18 @@ export class Editor {
       stopPlayback: () => this.stop(),
       run: (build) => this.#run(build),
       report: (error) => this.#report(error),
+    });
+    this.#keys = new KeyEditing({
+      store: this.#store,
+      overlay: this.#overlay,
+      emitter: this.#emitter,
+      editing: this.#editing,
+      frame: () => this.displayFrame,
+      stopPlayback: () => this.stop(),
+      run: (build) => this.#run(build),
+      report: (error) => this.#report(error),
+      warn: (message) => this.#notice('warning', message),
+      holding: () => this.#batch !== null,
     });
   }
 
@@ -236,6 +253,92 @@ export class Editor {
     this.#run((tx) => moveKeyframeTo(tx, from, to));
   }
 
+  // ------------------------------------------------------------ single keys (key-editing.ts)
+
+  /** The selected keys (ephemeral; follows moved keys; refs to vanished keys are dropped). */
+  get keySelection(): readonly KeyRef[] {
+    return this.#keys.selection;
+  }
+
+  isKeySelected(nodeId: string, channel: Channel, frame: number): boolean {
+    return this.#keys.isSelected(nodeId, channel, frame);
+  }
+
+  /** Every key matching the query (all keys without one), in document, channel, frame order. */
+  keyRefs(query?: KeyQuery): KeyRef[] {
+    return this.#keys.keyRefs(query);
+  }
+
+  selectKeys(refs: readonly KeyRef[], mode: SelectMode = 'replace'): void {
+    this.#keys.select(refs, mode);
+  }
+
+  moveKeys(refs: readonly KeyRef[], deltaFrames: number): void {
+    this.#keys.moveKeys(refs, deltaFrames);
+  }
+
+  scaleKeys(refs: readonly KeyRef[], factor: number, pivotFrame: number): void {
+    this.#keys.scaleKeys(refs, factor, pivotFrame);
+  }
+
+  reverseKeys(refs: readonly KeyRef[]): void {
+    this.#keys.reverseKeys(refs);
+  }
+
+  deleteKeys(refs: readonly KeyRef[]): void {
+    this.#keys.deleteKeys(refs);
+  }
+
+  /** Copies the keys' values (not undoable); returns how many were copied. */
+  copyKeys(refs: readonly KeyRef[]): number {
+    return this.#keys.copyKeys(refs);
+  }
+
+  /** Keys in the key clipboard. */
+  get keyClipboardSize(): number {
+    return this.#keys.clipboardSize;
+  }
+
+  /** Pastes the copied keys with their relative timing, the earliest at `frame`; returns (and selects) them. */
+  pasteKeys(frame: number, targetNodeIds?: readonly string[]): readonly KeyRef[] {
+    return this.#keys.pasteKeys(frame, targetNodeIds);
+  }
+
+  /** "Key selected": keys the nodes' channels (all by default) at the current frame with their displayed state. */
+  keyNodes(ids: readonly string[], channels?: readonly Channel[]): void {
+    this.cancelDrag();
+    this.#keys.keyNodes(ids, channels);
+  }
+
+  unkeyChannel(id: string, channel: Channel, frame: number): void {
+    this.#keys.unkeyChannel(id, channel, frame);
+  }
+
+  /** "Scale time…": every key's frame and the end frame times `factor` (> 0), about frame 0. */
+  scaleTime(factor: number): void {
+    this.#keys.scaleTime(factor);
+  }
+
+  get keyDrag(): KeyDrag | null {
+    return this.#keys.drag;
+  }
+
+  beginKeyDrag(refs: readonly KeyRef[], options?: { duplicate?: boolean }): void {
+    this.#keys.beginDrag(refs, options);
+  }
+
+  previewKeyDrag(deltaFrames: number): number {
+    return this.#keys.previewDrag(deltaFrames);
+  }
+
+  commitKeyDrag(): void {
+    this.#keys.commitDrag();
+  }
+
+  cancelKeyDrag(): void {
+    this.#keys.cancelDrag();
+  }
+
   // ------------------------------------------------------------ node commands
 
   addNode(kind: NewNodeKind, parentId?: string): string {
@@ -288,8 +391,19 @@ export class Editor {
     this.#run((tx) => props.setInterpolation(tx, mode));
   }
 
-  setFps(fps: number): void {
-    this.#run((tx) => props.setFps(tx, fps));
+  /** `keepTiming`: key frames and the end frame scale by new / old (the animation keeps its duration). */
+  setFps(fps: number, options: { keepTiming?: boolean } = {}): void {
+    if (options?.keepTiming !== true) {
+      this.#run((tx) => props.setFps(tx, fps));
+      return;
+    }
+    const ratio = fps / this.scene.fps;
+    const before = this.undoDepth;
+    const done = this.#run((tx) => setFpsKeepTiming(tx, fps));
+    // The playhead stays at the same time too.
+    if (done !== null && this.undoDepth !== before && !this.playing && !this.batching) {
+      this.#setFrame(Math.min(Math.round(this.#frame * ratio), this.scene.endFrame));
+    }
   }
 
   setEndFrame(frame: number): void {
@@ -354,6 +468,8 @@ export class Editor {
     // Nothing to record; a reverted exception may still have left selection on vanished ids.
     const pruned = batch.reverted && this.#selection.prune((id) => this.#store.has(id));
     if (pruned || batch.selectionChanged) this.#emitSelection();
+    if (batch.reverted) this.#keys.documentChanged();
+    else this.#keys.announce();
   }
 
   // ------------------------------------------------------------ history
@@ -517,6 +633,7 @@ export class Editor {
       this.#report(error);
       return null;
     }
+    if (info.keys !== undefined || info.keyMoves !== undefined) this.#keys.commandDone(info);
     if (this.#batch !== null) {
       this.#batch.record(tx.edits, options);
     } else if (tx.edits.length > 0) {
@@ -547,6 +664,7 @@ export class Editor {
 
     this.#emitter.emit('document', { reason });
     if (selectionChanged) this.#emitSelection();
+    this.#keys.documentChanged();
     if (this.pendingIds.length !== pendingBefore) {
       this.#emitter.emit('pending', { ids: this.pendingIds });
     }

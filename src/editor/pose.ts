@@ -9,6 +9,7 @@
 
 import { eulerToQuat } from '../anim/index.ts';
 import {
+  type Channel,
   type Interpolation,
   LIGHT_STRIDE,
   type NodePose,
@@ -58,6 +59,19 @@ export class PoseOverlay {
       this.#pendingChanged();
     }
     return state;
+  }
+
+  /** Drops some channels of one node's pending edit (all of them when `channels` is undefined); returns whether any went. */
+  dropPending(id: string, channels?: readonly Channel[]): boolean {
+    const state = this.#pending.get(id);
+    if (state === undefined) return false;
+    const rest: Partial<NodeState> = { ...state };
+    for (const channel of channels ?? (Object.keys(state) as Channel[])) delete rest[channel];
+    if (Object.keys(rest).length === Object.keys(state).length) return false;
+    if (Object.keys(rest).length === 0) this.#pending.delete(id);
+    else this.#pending.set(id, rest);
+    this.#pendingChanged();
+    return true;
   }
 
   /** Drops every pending edit; returns the ids that had one. */

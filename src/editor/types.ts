@@ -1,6 +1,8 @@
 // The editor core's public types: the event map, preferences and the injected clock.
 
 import type { LightKind, PrimitiveKind } from '../scene/index.ts';
+import type { KeyDrag } from './key-editing.ts';
+import type { KeyRef } from './key-refs.ts';
 
 /** Preferences: saved by the UI (e.g. in localStorage) but never part of undo. */
 export interface EditorPrefs {
@@ -40,6 +42,10 @@ export interface EditorEvents {
   file: { name: string; dirty: boolean };
   /** Preferences changed (autoKey, loop, gizmo). */
   prefs: { prefs: EditorPrefs };
+  /** The key selection changed (ephemeral; also when a command or undo dropped or moved selected keys). */
+  keySelection: { refs: readonly KeyRef[] };
+  /** A key drag began, moved to another whole-frame offset, or ended (`drag` null: committed or cancelled). */
+  keyDrag: { drag: KeyDrag | null };
   /** A non-fatal message for the user (e.g. "Frame 0 cannot be removed", import warnings). */
   notice: { level: NoticeLevel; message: string };
 }

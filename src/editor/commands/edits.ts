@@ -153,6 +153,18 @@ export class Transaction {
     return true;
   }
 
+  /**
+   * Installs a key list built elsewhere (sorted, valid, never mutated
+   * afterwards); for edits of many nodes where editKeys' deep copy and
+   * comparison would cost more than the edit. Returns whether it changed.
+   */
+  replaceKeys(node: SceneNode, keys: Key[]): boolean {
+    const before = node.keys;
+    if (keys.length === before.length && keys.every((key, i) => key === before[i])) return false;
+    this.#do({ kind: 'keys', id: node.id, before, after: keys });
+    return true;
+  }
+
   /** Replaces the given fields with (copies of) new values. */
   setNodeFields(node: SceneNode, fields: Partial<NodeFields>): void {
     const before: Partial<NodeFields> = {};

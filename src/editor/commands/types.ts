@@ -1,5 +1,7 @@
 // What a command builder returns once it has made its edits through a Transaction.
 
+import type { KeyRef } from '../key-refs.ts';
+
 export interface CommandInfo {
   /** The undo label, e.g. 'Move UpperArm'. */
   label: string;
@@ -9,4 +11,8 @@ export interface CommandInfo {
   ids?: string[];
   /** Shown to the user (level warning) after the command went through. */
   warning?: string;
+  /** Key commands: selected keys that moved, by their old keyRefId, and where they are now. */
+  keyMoves?: ReadonlyMap<string, KeyRef>;
+  /** Key commands: the keys that should be selected afterwards (pasted or duplicated ones). */
+  keys?: readonly KeyRef[];
 }

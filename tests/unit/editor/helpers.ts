@@ -77,6 +77,8 @@ export class Recorder {
       'file',
       'prefs',
       'notice',
+      'keySelection',
+      'keyDrag',
     ];
     for (const type of types) {
       editor.on(type, (event) => this.log.push({ type, event } as Logged));
