@@ -11,6 +11,12 @@ import { type Channel, type Key, nodeChannels, type SceneNode } from '../../scen
 
 export type ChannelValue = NonNullable<Key[Channel]>;
 
+function sameValue(a: ChannelValue | undefined, b: ChannelValue | undefined): boolean {
+  if (a === b) return true;
+  if (!Array.isArray(a) || !Array.isArray(b)) return false;
+  return a[0] === b[0] && a[1] === b[1] && a[2] === b[2];
+}
+
 export class NodeKeyTable {
   readonly node: SceneNode;
   readonly channels: readonly Channel[];
@@ -69,10 +75,10 @@ export class NodeKeyTable {
     return keys;
   }
 
-  /** Whether `key` carries exactly the table's values at its frame (the very same value objects). */
+  /** Whether `key` carries exactly the table's values at its frame (so re-keying equal values changes nothing). */
   #sameAs(key: Key): boolean {
-    return this.channels.every(
-      (channel) => this.#values.get(channel)!.get(key.frame) === key[channel],
+    return this.channels.every((channel) =>
+      sameValue(this.#values.get(channel)!.get(key.frame), key[channel]),
     );
   }
 }
