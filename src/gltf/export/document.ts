@@ -1,0 +1,207 @@
+// The scene document → a gltf-transform Document → .glb bytes.
+//
+// Nodes: one glTF node per document node, same hierarchy, names and order;
+// the node's id is kept in `extras.id`. Its TRS is the frame-0 key (every
+// channel is keyed there): the rest pose. One animation (named after the
+// scene) holds every channel with two or more keys, each over the keys that
+// carry that channel (the document's rule), through `samplerFor`.
+//
+// Lights (KHR_lights_punctual; directional and spot along the node's −Z, as
+// in the viewport): glTF intensity = ours × π (the viewport's three.js light
+// is ours × π; three's GLTFLoader maps glTF intensity 1 : 1). glTF colours
+// stop at 1: a light whose colour keys go above 1 has them divided by their
+// largest component s and its intensities multiplied by s (the product, which
+// is what lights the scene, is unchanged and still interpolates exactly).
+// Colour and intensity animate through KHR_animation_pointer. glTF lights fall
+// off with distance² (the viewport's do not) and have no ambient kind: an
+// ambient light is exported as an empty node (listed in `notes`).
+
+import { type Animation, type Buffer, Document, type Node, WebIO } from '@gltf-transform/core';
+import { KHRLightsPunctual, type Light } from '@gltf-transform/extensions';
+import type { Track } from '../../anim/index.ts';
+import {
+  buildNodeTracks,
+  type Interpolation,
+  type LightNode,
+  type Scene,
+  type SceneNode,
+} from '../../scene/index.ts';
+import { KHRAnimationPointer } from './animation-pointer.ts';
+import { type ChannelKeys, type SamplerData, type SegmentMode, samplerFor } from './curves.ts';
+import { MeshTable } from './meshes.ts';
+
+export interface GltfExportOptions {
+  /** Overrides the scene's interpolation (translation, scale, colour, intensity). */
+  interpolation?: Interpolation;
+}
+
+export interface GltfExport {
+  readonly bytes: Uint8Array;
+  /** What could not be carried over exactly, one sentence each. */
+  readonly notes: string[];
+}
+
+interface Context {
+  readonly document: Document;
+  readonly buffer: Buffer;
+  readonly meshes: MeshTable;
+  readonly lights: KHRLightsPunctual;
+  readonly pointers: KHRAnimationPointer;
+  readonly animation: Animation;
+  readonly fps: number;
+  readonly vectorMode: SegmentMode;
+  readonly notes: string[];
+  lightCount: number;
+}
+
+function trackKeys(track: Track): ChannelKeys {
+  return { frames: track.times, values: track.values, stride: track.stride };
+}
+
+/** Adds a sampler for `keys` to the animation; null for a channel with a single key (rest pose only). */
+function addSampler(context: Context, keys: ChannelKeys, mode: SegmentMode, stride: number) {
+  if (keys.frames.length < 2) return null;
+  const data: SamplerData = samplerFor(keys, () => mode, context.fps);
+  const { document, buffer } = context;
+  const input = document.createAccessor().setType('SCALAR').setArray(data.input).setBuffer(buffer);
+  const output = document
+    .createAccessor()
+    .setType(stride === 1 ? 'SCALAR' : stride === 3 ? 'VEC3' : 'VEC4')
+    .setArray(data.output)
+    .setBuffer(buffer);
+  const sampler = document
+    .createAnimationSampler()
+    .setInput(input)
+    .setOutput(output)
+    .setInterpolation(data.interpolation);
+  context.animation.addSampler(sampler);
+  return sampler;
+}
+
+function exportNode(context: Context, node: SceneNode): Node {
+  const tracks = buildNodeTracks(node);
+  const rest = (track: Track) => Array.from(track.values.subarray(0, track.stride));
+  const gltfNode = context.document
+    .createNode(node.name)
+    .setTranslation(rest(tracks.translation) as [number, number, number])
+    .setRotation(rest(tracks.rotation) as [number, number, number, number])
+    .setScale(rest(tracks.scale) as [number, number, number])
+    .setExtras({ id: node.id });
+  const transforms = [
+    ['translation', tracks.translation, context.vectorMode],
+    ['rotation', tracks.rotation, 'slerp'],
+    ['scale', tracks.scale, context.vectorMode],
+  ] as const;
+  for (const [path, track, mode] of transforms) {
+    const sampler = addSampler(context, trackKeys(track), mode, track.stride);
+    if (sampler === null) continue;
+    context.animation.addChannel(
+      context.document
+        .createAnimationChannel()
+        .setTargetNode(gltfNode)
+        .setTargetPath(path)
+        .setSampler(sampler),
+    );
+  }
+  if (node.type === 'mesh') gltfNode.setMesh(context.meshes.meshFor(node));
+  if (node.type === 'light') exportLight(context, node, gltfNode, tracks.color, tracks.intensity);
+  for (const child of node.children) gltfNode.addChild(exportNode(context, child));
+  return gltfNode;
+}
+
+function exportLight(
+  context: Context,
+  node: LightNode,
+  gltfNode: Node,
+  color: Track | undefined,
+  intensity: Track | undefined,
+): void {
+  if (node.light.kind === 'ambient') {
+    context.notes.push(
+      `Ambient light '${node.name}' has no glTF equivalent: exported as an empty node.`,
+    );
+    return;
+  }
+  if (color === undefined || intensity === undefined) return;
+  // Colours above 1 move into the intensity (see the header).
+  let colorScale = 1;
+  for (const c of color.values) colorScale = Math.max(colorScale, c);
+  const colorKeys: ChannelKeys = {
+    frames: color.times,
+    values: color.values.map((c) => Math.max(0, c) / colorScale),
+    stride: 3,
+  };
+  const intensityKeys: ChannelKeys = {
+    frames: intensity.times,
+    values: intensity.values.map((i) => Math.max(0, i) * Math.PI * colorScale),
+    stride: 1,
+  };
+  const light: Light = context.lights
+    .createLight(node.name)
+    .setType(node.light.kind)
+    .setColor([colorKeys.values[0], colorKeys.values[1], colorKeys.values[2]])
+    .setIntensity(intensityKeys.values[0]);
+  const distance = node.light.distance ?? 0;
+  if (node.light.kind !== 'directional' && distance > 0) light.setRange(distance);
+  if (node.light.kind === 'spot') {
+    const outer = (Math.min(89.9, Math.max(0.1, node.light.angleDeg ?? 30)) * Math.PI) / 180;
+    // three's GLTFLoader: penumbra = 1 − inner / outer.
+    light.setOuterConeAngle(outer).setInnerConeAngle(outer * (1 - (node.light.penumbra ?? 0)));
+  }
+  gltfNode.setExtension('KHR_lights_punctual', light);
+  // KHR_lights_punctual writes its lights in creation order: this one's index.
+  const index = context.lightCount++;
+  for (const [property, keys] of [
+    ['color', colorKeys],
+    ['intensity', intensityKeys],
+  ] as const) {
+    const sampler = addSampler(context, keys, context.vectorMode, keys.stride);
+    if (sampler === null) continue;
+    context.pointers.addChannel(
+      context.animation,
+      sampler,
+      `/extensions/KHR_lights_punctual/lights/${index}/${property}`,
+    );
+  }
+}
+
+/** Builds the glTF document of `scene` (see the header for what maps to what). */
+export function buildGltfDocument(
+  scene: Scene,
+  options: GltfExportOptions = {},
+): { document: Document; notes: string[] } {
+  const document = new Document();
+  const buffer = document.createBuffer();
+  const interpolation = options.interpolation ?? scene.interpolation;
+  const context: Context = {
+    document,
+    buffer,
+    meshes: new MeshTable(document, buffer, scene),
+    lights: document.createExtension(KHRLightsPunctual),
+    pointers: document.createExtension(KHRAnimationPointer),
+    animation: document.createAnimation(scene.name),
+    fps: scene.fps,
+    vectorMode: interpolation === 'catmull-rom' ? 'catmull-rom' : 'linear',
+    notes: [],
+    lightCount: 0,
+  };
+  const gltfScene = document.createScene(scene.name).addChild(exportNode(context, scene.root));
+  document.getRoot().setDefaultScene(gltfScene);
+  // Only what is used: no empty animation, no unused extension declared.
+  if (context.animation.listSamplers().length === 0) context.animation.dispose();
+  if (context.lightCount === 0) context.lights.dispose();
+  if (context.pointers.channelCount === 0) context.pointers.dispose();
+  document.getRoot().getAsset().generator = 'Keyframe Editor glTF exporter';
+  return { document, notes: context.notes };
+}
+
+/** `scene` as one binary glTF (.glb). */
+export async function exportGlb(
+  scene: Scene,
+  options: GltfExportOptions = {},
+): Promise<GltfExport> {
+  const { document, notes } = buildGltfDocument(scene, options);
+  const io = new WebIO().registerExtensions([KHRLightsPunctual, KHRAnimationPointer]);
+  const bytes = await io.writeBinary(document);
+  return { bytes, notes };
+}

@@ -1,0 +1,85 @@
+// Every export passes the Khronos glTF-Validator with 0 errors and 0 warnings
+// (infos allowed: the validator says its KHR_animation_pointer support is
+// incomplete), and carries what the header of export/document.ts promises.
+
+import validator from 'gltf-validator';
+import { describe, expect, test } from 'vitest';
+import { exportGlb, KHR_ANIMATION_POINTER } from '../../../src/gltf/index.ts';
+import { walkNodes } from '../../../src/scene/index.ts';
+import { courseScenes, legacyFixtureScenes, sampleScenes } from './helpers.ts';
+
+const scenes = [...sampleScenes(), ...legacyFixtureScenes(), ...courseScenes()];
+
+/** The JSON chunk of a .glb (header 12 bytes, then chunk length, type 'JSON', data). */
+function glbJson(bytes: Uint8Array) {
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const length = view.getUint32(12, true);
+  return JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + length)));
+}
+
+describe('gltf-validator', () => {
+  for (const { label, scene } of scenes) {
+    for (const interpolation of ['linear', 'catmull-rom'] as const) {
+      test(`${label}, ${interpolation}: 0 errors, 0 warnings`, async () => {
+        const { bytes } = await exportGlb(scene, { interpolation });
+        const report = await validator.validateBytes(bytes);
+        const serious = report.issues.messages.filter((m) => m.severity <= 1);
+        expect(serious).toEqual([]);
+        expect(report.issues.numErrors).toBe(0);
+        expect(report.issues.numWarnings).toBe(0);
+      });
+    }
+  }
+});
+
+describe('what the file holds', () => {
+  test('every node, by name and id; lights animated through KHR_animation_pointer', async () => {
+    const { scene } = sampleScenes().find((s) => s.label.endsWith('light-show.json'))!;
+    const { bytes } = await exportGlb(scene);
+    expect(new TextDecoder().decode(bytes.subarray(0, 4))).toBe('glTF');
+    const json = glbJson(bytes);
+    const nodes = [...walkNodes(scene)];
+    expect(json.nodes.map((n: { extras: { id: string } }) => n.extras.id).sort()).toEqual(
+      nodes.map((n) => n.id).sort(),
+    );
+    const lights = json.extensions.KHR_lights_punctual.lights;
+    expect(lights.length).toBe(
+      nodes.filter((n) => n.type === 'light' && n.light.kind !== 'ambient').length,
+    );
+    const pointers: string[] = json.animations[0].channels
+      .filter((c: { target: { path: string } }) => c.target.path === 'pointer')
+      .map(
+        (c: { target: { extensions: Record<string, { pointer: string }> } }) =>
+          c.target.extensions[KHR_ANIMATION_POINTER].pointer,
+      );
+    expect(pointers.length).toBeGreaterThan(0);
+    for (const pointer of pointers) {
+      const match = /^\/extensions\/KHR_lights_punctual\/lights\/(\d+)\/(color|intensity)$/.exec(
+        pointer,
+      );
+      expect(match, pointer).not.toBeNull();
+      expect(Number(match![1])).toBeLessThan(lights.length);
+    }
+    // Each light sits on the node of its own name (the index the pointers use).
+    for (const node of json.nodes) {
+      const index = node.extensions?.KHR_lights_punctual?.light;
+      if (index !== undefined) expect(lights[index].name).toBe(node.name);
+    }
+    expect(json.extensionsUsed).toContain(KHR_ANIMATION_POINTER);
+  });
+
+  test('cubic mode writes CUBICSPLINE, linear mode LINEAR (rotations always LINEAR)', async () => {
+    const { scene } = sampleScenes().find((s) => s.label.endsWith('robot-arm.json'))!;
+    for (const [interpolation, vector] of [
+      ['linear', 'LINEAR'],
+      ['catmull-rom', 'CUBICSPLINE'],
+    ] as const) {
+      const json = glbJson((await exportGlb(scene, { interpolation })).bytes);
+      const animation = json.animations[0];
+      for (const channel of animation.channels) {
+        const expected = channel.target.path === 'rotation' ? 'LINEAR' : vector;
+        expect(animation.samplers[channel.sampler].interpolation).toBe(expected);
+      }
+    }
+  });
+});
