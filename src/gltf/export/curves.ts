@@ -101,14 +101,18 @@ function cubicOutput(
 function segmentTangents(keys: ChannelKeys, k: number, mode: SegmentMode, out: Float64Array): void {
   const { values, stride } = keys;
   const last = keys.frames.length - 1;
+  // Value offsets of keys k − 1, k, k + 1, k + 2, the ends duplicated.
+  const o0 = Math.max(0, k - 1) * stride;
+  const o1 = k * stride;
+  const o2 = (k + 1) * stride;
+  const o3 = Math.min(last, k + 2) * stride;
   for (let c = 0; c < stride; c++) {
-    const v = (i: number) => values[i * stride + c];
     if (mode === 'catmull-rom') {
-      // m_i = (p_{i+1} − p_{i−1}) / 2 with the end keys duplicated.
-      out[c] = (v(k + 1) - v(Math.max(0, k - 1))) / 2;
-      out[stride + c] = (v(Math.min(last, k + 2)) - v(k)) / 2;
+      // m_i = (p_{i+1} − p_{i−1}) / 2
+      out[c] = (values[o2 + c] - values[o0 + c]) / 2;
+      out[stride + c] = (values[o3 + c] - values[o1 + c]) / 2;
     } else {
-      const slope = v(k + 1) - v(k);
+      const slope = values[o2 + c] - values[o1 + c];
       out[c] = slope;
       out[stride + c] = slope;
     }

@@ -16,7 +16,14 @@
 // off with distance² (the viewport's do not) and have no ambient kind: an
 // ambient light is exported as an empty node (listed in `notes`).
 
-import { type Animation, type Buffer, Document, type Node, WebIO } from '@gltf-transform/core';
+import {
+  type Accessor,
+  type Animation,
+  type Buffer,
+  Document,
+  type Node,
+  WebIO,
+} from '@gltf-transform/core';
 import { KHRLightsPunctual, type Light } from '@gltf-transform/extensions';
 import type { Track } from '../../anim/index.ts';
 import {
@@ -51,6 +58,8 @@ interface Context {
   readonly fps: number;
   readonly vectorMode: SegmentMode;
   readonly notes: string[];
+  /** Sampler input accessors by their key frames: channels keyed together share one. */
+  readonly inputs: Map<string, Accessor>;
   lightCount: number;
 }
 
@@ -63,7 +72,12 @@ function addSampler(context: Context, keys: ChannelKeys, mode: SegmentMode, stri
   if (keys.frames.length < 2) return null;
   const data: SamplerData = samplerFor(keys, () => mode, context.fps);
   const { document, buffer } = context;
-  const input = document.createAccessor().setType('SCALAR').setArray(data.input).setBuffer(buffer);
+  const inputKey = Array.prototype.join.call(keys.frames, ',');
+  let input = context.inputs.get(inputKey);
+  if (input === undefined) {
+    input = document.createAccessor().setType('SCALAR').setArray(data.input).setBuffer(buffer);
+    context.inputs.set(inputKey, input);
+  }
   const output = document
     .createAccessor()
     .setType(stride === 1 ? 'SCALAR' : stride === 3 ? 'VEC3' : 'VEC4')
@@ -183,6 +197,7 @@ export function buildGltfDocument(
     fps: scene.fps,
     vectorMode: interpolation === 'catmull-rom' ? 'catmull-rom' : 'linear',
     notes: [],
+    inputs: new Map(),
     lightCount: 0,
   };
   const gltfScene = document.createScene(scene.name).addChild(exportNode(context, scene.root));

@@ -1,0 +1,85 @@
+// glTF interchange in Node: exportGlb of the 1000-node × 100-key bench scene
+// (goal ≤ 1 s), next to serializeScene of the same document as the peer (our
+// own save: the same data written as JSON). CPU time (process.cpuUsage), as
+// the other long iterations; the two sides alternate, so a burst of load
+// from another process hits both. exportGlb is async (gltf-transform's
+// writer), hence this small loop instead of harness.ts's synchronous
+// tinybench rounds.
+
+import { exportGlb } from '../src/gltf/index.ts';
+import { type Scene, serializeScene } from '../src/scene/index.ts';
+import { fmt, formatTable } from './harness.ts';
+
+function cpuMs(): number {
+  const usage = process.cpuUsage();
+  return (usage.user + usage.system) / 1000;
+}
+
+function median(values: number[]): number {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 === 1 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
+}
+
+export interface GltfBenchRow {
+  label: string;
+  oursMs: number;
+  peerMs: number;
+  /** Bytes of the .glb written. */
+  bytes: number;
+}
+
+/** Median CPU ms of `exportGlb(scene)` and `serializeScene(scene)` over `rounds` alternating rounds. */
+export async function measureExport(scene: Scene, rounds: number): Promise<GltfBenchRow[]> {
+  const rows: GltfBenchRow[] = [];
+  for (const interpolation of ['linear', 'catmull-rom'] as const) {
+    const ours: number[] = [];
+    const peer: number[] = [];
+    let bytes = 0;
+    await exportGlb(scene, { interpolation }); // warm-up
+    for (let round = 0; round < rounds; round++) {
+      const exportOnce = async () => {
+        const t0 = cpuMs();
+        bytes = (await exportGlb(scene, { interpolation })).bytes.length;
+        ours.push(cpuMs() - t0);
+      };
+      const serializeOnce = () => {
+        const t0 = cpuMs();
+        if (serializeScene(scene).length === 0) throw new Error('empty document');
+        peer.push(cpuMs() - t0);
+      };
+      if (round % 2 === 0) {
+        await exportOnce();
+        serializeOnce();
+      } else {
+        serializeOnce();
+        await exportOnce();
+      }
+    }
+    rows.push({
+      label: `export ${interpolation}`,
+      oursMs: median(ours),
+      peerMs: median(peer),
+      bytes,
+    });
+  }
+  return rows;
+}
+
+/** The section's table; `target` records a goal and returns its two cells (as in run.ts). */
+export function exportTable(
+  rows: GltfBenchRow[],
+  target: (label: string, measured: number, limit: number) => string[],
+): string {
+  return formatTable(
+    ['case', 'exportGlb ms', 'serializeScene ms', 'ratio', '.glb MB', 'target', 'met?'],
+    rows.map((row) => [
+      row.label,
+      fmt(row.oursMs),
+      fmt(row.peerMs),
+      fmt(row.oursMs / row.peerMs),
+      fmt(row.bytes / 1e6),
+      ...target(`glTF ${row.label}: ms`, row.oursMs, 1000),
+    ]),
+  );
+}
