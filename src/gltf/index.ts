@@ -22,3 +22,13 @@ export {
   type GltfExportOptions,
 } from './export/document.ts';
 export { roughnessFromShininess } from './export/meshes.ts';
+export { checkGltfFile, GltfImportError, MAX_MODEL_BYTES } from './import/check.ts';
+export {
+  type GltfModel,
+  type GltfReadOptions,
+  type ImportedNodes,
+  type ModelNode,
+  modelToSceneNodes,
+  readGltfModel,
+} from './import/model.ts';
+export { evaluateSampler, type GltfSampler } from './import/sampler.ts';

@@ -1,0 +1,225 @@
+// Import: export → import gives the same poses at every frame; what is
+// resampled says so; bad input is refused with a clear message.
+
+import { Document, WebIO } from '@gltf-transform/core';
+import { describe, expect, test } from 'vitest';
+import {
+  exportGlb,
+  GltfImportError,
+  MAX_MODEL_BYTES,
+  modelToSceneNodes,
+  readGltfModel,
+} from '../../../src/gltf/index.ts';
+import {
+  addNode,
+  createScene,
+  type Interpolation,
+  ROOT_ID,
+  type Scene,
+  walkNodes,
+} from '../../../src/scene/index.ts';
+import {
+  angleBetweenRad,
+  evaluatedWorldPoses,
+  legacyFixtureScenes,
+  sampleScenes,
+  WorstError,
+} from './helpers.ts';
+
+const TOLERANCE = 1e-5;
+
+/** `source` exported and imported into a fresh scene with the same fps and interpolation. */
+async function roundTrip(source: Scene, interpolation: Interpolation) {
+  const { bytes } = await exportGlb(source, { interpolation });
+  const model = await readGltfModel(bytes, `${source.name}.glb`, {
+    fps: source.fps,
+    interpolation,
+  });
+  const target = createScene({ fps: source.fps, interpolation, endFrame: source.endFrame });
+  const { group, gltfNodes } = modelToSceneNodes(model, target);
+  addNode(target, ROOT_ID, group);
+  return { model, target, gltfNodes };
+}
+
+const worst = {
+  position: new WorstError(),
+  rotationRad: new WorstError(),
+  scale: new WorstError(),
+};
+
+describe('export → import round trip', () => {
+  const scenes = [...sampleScenes(), ...legacyFixtureScenes()];
+  for (const { label, scene } of scenes) {
+    for (const interpolation of ['linear', 'catmull-rom'] as const) {
+      test(`${label}, ${interpolation}: same world poses at every frame`, async () => {
+        const { model, target, gltfNodes } = await roundTrip(scene, interpolation);
+        const original = [...walkNodes(scene)];
+        expect(gltfNodes.size).toBe(original.length);
+        // Cubic curves come back resampled per frame (no Bezier keys yet), and say so.
+        const cubicChannels = original.some(
+          (n) =>
+            n.keys.filter((k) => k.translation).length > 1 ||
+            n.keys.filter((k) => k.scale).length > 1,
+        );
+        if (interpolation === 'catmull-rom' && cubicChannels) {
+          expect(model.warnings.join(' ')).toMatch(/resampled at every whole frame/);
+        }
+        for (let frame = 0; frame <= scene.endFrame; frame++) {
+          const expected = evaluatedWorldPoses(scene, frame, interpolation);
+          const actual = evaluatedWorldPoses(target, frame, interpolation);
+          for (const [id, index] of gltfNodes) {
+            const a = actual.get(id)!;
+            const e = expected.get(original[index].id)!;
+            const where = () => `${label} ${interpolation} frame ${frame} ${original[index].id}`;
+            const position = a.position.distanceTo(e.position) / Math.max(1, e.position.length());
+            const rotation = angleBetweenRad(a.quaternion, e.quaternion);
+            const scale = a.scale.distanceTo(e.scale) / Math.max(1, e.scale.length());
+            worst.position.note(position, where);
+            worst.rotationRad.note(rotation, where);
+            worst.scale.note(scale, where);
+            if (position > TOLERANCE || rotation > TOLERANCE || scale > TOLERANCE) {
+              expect.fail(`${where()}: position ${position}, rotation ${rotation}, scale ${scale}`);
+            }
+          }
+        }
+      });
+    }
+  }
+
+  test('worst round-trip errors (printed)', () => {
+    console.log(
+      `glTF round trip, worst: position ${worst.position}, rotation ${worst.rotationRad} rad, scale ${worst.scale}`,
+    );
+    expect(worst.rotationRad.value).toBeLessThanOrEqual(TOLERANCE);
+  });
+
+  test('the model keeps names, hierarchy and glTF node indices', async () => {
+    const { scene } = sampleScenes().find((s) => s.label.endsWith('robot-arm.json'))!;
+    const { target, gltfNodes } = await roundTrip(scene, 'linear');
+    const group = target.root.children[0];
+    expect(group.name).toBe(scene.name);
+    expect(group.children[0].name).toBe(scene.root.name);
+    const original = [...walkNodes(scene)];
+    for (const node of walkNodes(target)) {
+      const index = gltfNodes.get(node.id);
+      if (index !== undefined) expect(node.name).toBe(original[index].name);
+    }
+  });
+});
+
+/** A .glb with one node animated by the given sampler. */
+async function glbWithSampler(
+  times: number[],
+  values: number[],
+  interpolation: 'STEP' | 'LINEAR' | 'CUBICSPLINE',
+) {
+  const document = new Document();
+  const buffer = document.createBuffer();
+  const node = document.createNode('Mover');
+  document.createScene().addChild(node);
+  const input = document
+    .createAccessor()
+    .setType('SCALAR')
+    .setArray(new Float32Array(times))
+    .setBuffer(buffer);
+  const output = document
+    .createAccessor()
+    .setType('VEC3')
+    .setArray(new Float32Array(values))
+    .setBuffer(buffer);
+  const sampler = document
+    .createAnimationSampler()
+    .setInput(input)
+    .setOutput(output)
+    .setInterpolation(interpolation);
+  document
+    .createAnimation('move')
+    .addSampler(sampler)
+    .addChannel(
+      document
+        .createAnimationChannel()
+        .setTargetNode(node)
+        .setTargetPath('translation')
+        .setSampler(sampler),
+    );
+  return new WebIO().writeBinary(document);
+}
+
+describe('what is resampled', () => {
+  test('LINEAR keys on whole frames are taken as they are, without a warning', async () => {
+    const bytes = await glbWithSampler([0, 1], [0, 0, 0, 3, 0, 0], 'LINEAR');
+    const model = await readGltfModel(bytes, 'move.glb', { fps: 30, interpolation: 'linear' });
+    expect(model.warnings).toEqual([]);
+    expect(model.roots[0].keys.map((k) => k.frame)).toEqual([0, 30]);
+    expect(model.lastFrame).toBe(30);
+  });
+
+  test('key times between frames are resampled, with how many and the worst deviation', async () => {
+    // 0.51 s at 10 fps is frame 5.1; the curve bends there, so frames 5 and 6 cut the corner.
+    const bytes = await glbWithSampler([0, 0.51, 1], [0, 0, 0, 5.1, 0, 0, 0, 0, 0], 'LINEAR');
+    const model = await readGltfModel(bytes, 'move.glb', { fps: 10, interpolation: 'linear' });
+    expect(model.warnings).toHaveLength(1);
+    expect(model.warnings[0]).toMatch(
+      /1 key time\(s\) of 'move.glb' were not whole frames at 10 fps/,
+    );
+    const deviation = Number(/between frames ([\d.e-]+) scene units/.exec(model.warnings[0])![1]);
+    // Our frame-5 and frame-6 keys are 5 and 4; the peak 5.1 is missed by 0.1 + 0.1·0.1/0.49·… ≈ 0.18.
+    expect(deviation).toBeGreaterThan(0.1);
+    expect(deviation).toBeLessThan(0.2);
+    expect(model.roots[0].keys.map((k) => k.frame)).toEqual([0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]);
+  });
+
+  test('STEP becomes a held value: exact at every frame, thinned to the ends of each hold', async () => {
+    const bytes = await glbWithSampler([0, 1], [1, 0, 0, 2, 0, 0], 'STEP');
+    const model = await readGltfModel(bytes, 'step.glb', { fps: 10, interpolation: 'linear' });
+    const keys = model.roots[0].keys;
+    expect(keys.map((k) => [k.frame, k.translation?.[0]])).toEqual([
+      [0, 1],
+      [9, 1],
+      [10, 2],
+    ]);
+  });
+});
+
+describe('bad input is refused with a clear message', () => {
+  const read = (bytes: Uint8Array, name: string) =>
+    readGltfModel(bytes, name, { fps: 30, interpolation: 'linear' });
+  const text = (value: unknown) => new TextEncoder().encode(JSON.stringify(value));
+
+  test('a file that is not glTF', async () => {
+    await expect(read(new TextEncoder().encode('hello'), 'notes.glb')).rejects.toThrow(
+      "'notes.glb' is not a glTF file",
+    );
+  });
+
+  test('a .gltf whose buffer is an external .bin', async () => {
+    const json = { asset: { version: '2.0' }, buffers: [{ uri: 'lamp.bin', byteLength: 4 }] };
+    await expect(read(text(json), 'lamp.gltf')).rejects.toThrow(/needs 'lamp.bin'/);
+  });
+
+  test('a required extension we cannot decode (Draco)', async () => {
+    const json = {
+      asset: { version: '2.0' },
+      extensionsUsed: ['KHR_draco_mesh_compression'],
+      extensionsRequired: ['KHR_draco_mesh_compression'],
+    };
+    await expect(read(text(json), 'draco.gltf')).rejects.toThrow(
+      /requires KHR_draco_mesh_compression, which this editor cannot decode/,
+    );
+  });
+
+  test('glTF 1.0', async () => {
+    await expect(read(text({ asset: { version: '1.0' } }), 'old.gltf')).rejects.toThrow(
+      /only glTF 2.0/,
+    );
+  });
+
+  test('a model over 100 MB', async () => {
+    const big = new Uint8Array(MAX_MODEL_BYTES + 1);
+    await expect(read(big, 'huge.glb')).rejects.toThrow(/models over 100.0 MB are not imported/);
+  });
+
+  test('every refusal is a GltfImportError', async () => {
+    await expect(read(new Uint8Array(3), 'x.glb')).rejects.toBeInstanceOf(GltfImportError);
+  });
+});
