@@ -14,6 +14,7 @@ import {
   type CompiledScene,
   createScene,
   evaluateNode,
+  exportLegacyScene,
   type Interpolation,
   type LightParams,
   type Material,
@@ -369,6 +370,24 @@ export class Editor {
     this.#history.markSaved();
     this.#emitFile();
     return { fileName: this.fileName, text };
+  }
+
+  /**
+   * The document in the CS 4621 modeler's format (`<scene name>.txt`), for the
+   * course's Java program. Not a save (dirty stays). One notice: what the
+   * format could not express, or that nothing was lost.
+   */
+  exportLegacy(): { fileName: string; text: string; dropped: readonly string[] } {
+    const { text, dropped } = exportLegacyScene(this.scene);
+    const fileName = this.fileName.replace(/\.json$/, '.txt');
+    if (dropped.length === 0) this.#notice('info', `Exported ${fileName} for the CS 4621 modeler`);
+    else {
+      this.#notice(
+        'warning',
+        `Exported ${fileName} for the CS 4621 modeler; its format could not hold everything: ${dropped.join('; ')}`,
+      );
+    }
+    return { fileName, text, dropped };
   }
 
   get fileName(): string {

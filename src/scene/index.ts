@@ -23,6 +23,7 @@ export {
   unkeyNode,
 } from './keys.ts';
 export { importLegacyScene, type LegacyImportOptions } from './legacy.ts';
+export { exportLegacyScene, type LegacyExport } from './legacy-export.ts';
 export {
   completeFrameZeroKey,
   createGroup,
