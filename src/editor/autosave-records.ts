@@ -23,6 +23,7 @@
 import {
   type Interpolation,
   type Key,
+  type Lighting,
   type LightParams,
   type Material,
   type Primitive,
@@ -51,7 +52,13 @@ export interface AutosaveManifest {
   sourceName: string;
   /** The document had changes since its last Save / Open / New. */
   dirty: boolean;
-  scene: { name: string; fps: number; endFrame: number; interpolation: Interpolation };
+  scene: {
+    name: string;
+    fps: number;
+    endFrame: number;
+    interpolation: Interpolation;
+    lighting?: Lighting;
+  };
   /** Nodes in pre-order (the root first); parents[i] indexes ids (-1 for the root). */
   ids: string[];
   parents: number[];
@@ -249,14 +256,20 @@ export class SnapshotWriter {
       for (const child of node.children) visit(child, index);
     };
     visit(scene.root, -1);
-    const { name, fps, endFrame, interpolation } = scene;
+    const { name, fps, endFrame, interpolation, lighting } = scene;
     const manifest: AutosaveManifest = {
       format: AUTOSAVE_FORMAT,
       version: AUTOSAVE_VERSION,
       slot: this.slot,
       rev,
       ...meta,
-      scene: { name, fps, endFrame, interpolation },
+      scene: {
+        name,
+        fps,
+        endFrame,
+        interpolation,
+        ...(lighting === undefined ? {} : { lighting }),
+      },
       ids,
       parents,
       records: keys,

@@ -16,6 +16,7 @@ import {
   evaluateNode,
   exportLegacyScene,
   type Interpolation,
+  type Lighting,
   type LightParams,
   type Material,
   type NodePose,
@@ -292,6 +293,10 @@ export class Editor {
 
   setInterpolation(mode: Interpolation): void {
     this.#run((tx) => props.setInterpolation(tx, mode));
+  }
+
+  setLighting(mode: Lighting): void {
+    this.#run((tx) => props.setLighting(tx, mode));
   }
 
   setFps(fps: number): void {

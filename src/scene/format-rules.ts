@@ -85,6 +85,7 @@ const KNOWN_TOP = new Set([
   'fps',
   'endFrame',
   'interpolation',
+  'lighting',
   'root',
 ]);
 const KNOWN_NODE: Record<SceneNode['type'], Set<string>> = {

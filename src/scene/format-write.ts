@@ -137,6 +137,7 @@ export function serializeScene(scene: Scene): string {
       `{\n  "format": ${text(SCENE_FORMAT)},\n  "version": ${SCENE_FORMAT_VERSION},` +
       `\n  "name": ${text(scene.name)},\n  "fps": ${num(scene.fps)},` +
       `\n  "endFrame": ${num(scene.endFrame)},\n  "interpolation": ${text(scene.interpolation)},` +
+      (scene.lighting === undefined ? '' : `\n  "lighting": ${text(scene.lighting)},`) +
       `\n  "root": ${node(scene.root, '  ', 1)}\n}\n`
     );
   } catch (error) {

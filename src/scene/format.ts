@@ -244,6 +244,7 @@ function validateDocument(raw: unknown, warn: WarningHandler): Scene {
     fps: file.fps,
     endFrame: file.endFrame,
     interpolation: file.interpolation,
+    ...(file.lighting === undefined ? {} : { lighting: file.lighting }),
     root,
   };
 }

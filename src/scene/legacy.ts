@@ -244,6 +244,8 @@ function importDocument(text: unknown, options: LegacyImportOptions, warn: Warni
     fps: LEGACY_FPS,
     endFrame: Math.max(LEGACY_END_FRAME, lastFrame),
     interpolation: 'linear',
+    // The look of the program the file came from (scenes/README.md, "Lighting").
+    lighting: 'classic',
     root,
   };
   // The result goes through the JSON loader's validation: whatever the

@@ -11,6 +11,7 @@ import {
   type Interpolation,
   type Key,
   LIGHT_CHANNELS,
+  type Lighting,
   type LightKind,
   type LightNode,
   type LightParams,
@@ -33,6 +34,8 @@ export interface SceneInit {
   /** Last frame of the timeline (inclusive), integer >= 0. */
   endFrame?: number;
   interpolation?: Interpolation;
+  /** Omitted: 'physical' (no field in the document). */
+  lighting?: Lighting;
 }
 
 /** A new document: a 'Root' group (id 'root') keyed at frame 0 with the identity transform. */
@@ -57,6 +60,7 @@ export function createScene(init: SceneInit = {}): Scene {
     fps,
     endFrame,
     interpolation: init.interpolation ?? 'linear',
+    ...(init.lighting === undefined ? {} : { lighting: init.lighting }),
     root,
   };
 }

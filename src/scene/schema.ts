@@ -255,6 +255,10 @@ export const SceneFileSchema = doc(
       z.enum(['linear', 'catmull-rom']),
       'How keys are interpolated between frames.',
     ),
+    lighting: doc(
+      z.enum(['classic', 'physical']).optional(),
+      "How the viewport lights the scene: 'physical' (the default when absent) or 'classic' (the 2013 modeler's Blinn-Phong, no tone mapping, black background).",
+    ),
     root: SceneNodeSchema,
   }),
   'A keyframe-editor scene. Lengths in scene units, angles in degrees, colours linear RGB, frames integers.',

@@ -16,6 +16,13 @@ export type Quat = [number, number, number, number];
 
 export type Interpolation = 'linear' | 'catmull-rom';
 
+/**
+ * How the viewport lights the scene. 'physical': three.js physically based
+ * shading (sRGB output, tone mapping). 'classic': the CS 4621 (2013) modeler's
+ * per-pixel Blinn-Phong on a black background, colours used as display values.
+ */
+export type Lighting = 'classic' | 'physical';
+
 /** The channels a key may carry. color and intensity exist on lights only. */
 export type Channel = 'translation' | 'rotation' | 'scale' | 'color' | 'intensity';
 export const TRANSFORM_CHANNELS: readonly Channel[] = ['translation', 'rotation', 'scale'];
@@ -131,6 +138,8 @@ export interface Scene {
   /** Last frame of the timeline (inclusive). Default 300, as in the original. */
   endFrame: number;
   interpolation: Interpolation;
+  /** Absent means 'physical' (files from before the field, new scenes); legacy imports are 'classic'. */
+  lighting?: Lighting;
   root: SceneNode;
 }
 

@@ -32,7 +32,7 @@ export interface NodeFields {
 }
 
 /** Scene-wide settings. */
-export type SceneFields = Pick<Scene, 'name' | 'fps' | 'endFrame' | 'interpolation'>;
+export type SceneFields = Pick<Scene, 'name' | 'fps' | 'endFrame' | 'interpolation' | 'lighting'>;
 
 export interface Place {
   parentId: string;

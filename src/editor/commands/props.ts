@@ -1,10 +1,11 @@
 // Field commands: a mesh's primitive and material, a light's parameters, and
-// the scene settings (name, fps, end frame, interpolation). Each replaces the
+// the scene settings (name, fps, end frame, interpolation, lighting). Each replaces the
 // field with a new value object (never edits it in place), and carries a
 // merge key so dragging a number field or a colour picker is one undo step.
 
 import type {
   Interpolation,
+  Lighting,
   LightParams,
   Material,
   Primitive,
@@ -61,6 +62,14 @@ export function setInterpolation(tx: Transaction, mode: Interpolation): CommandI
   if (mode !== 'linear' && mode !== 'catmull-rom') refuse(`Unknown interpolation '${mode}'`);
   if (mode !== tx.scene.interpolation) tx.setSceneFields({ interpolation: mode });
   return { label: 'Set interpolation' };
+}
+
+export function setLighting(tx: Transaction, mode: Lighting): CommandInfo {
+  if (mode !== 'classic' && mode !== 'physical') {
+    refuse(`Unknown lighting '${String(mode)}': expected 'classic' or 'physical'`);
+  }
+  if (mode !== (tx.scene.lighting ?? 'physical')) tx.setSceneFields({ lighting: mode });
+  return { label: `Set lighting to ${mode === 'classic' ? 'Classic' : 'Physical'}` };
 }
 
 export function setFps(tx: Transaction, fps: number): CommandInfo {

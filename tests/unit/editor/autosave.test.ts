@@ -360,6 +360,7 @@ describe('what is written', () => {
       (e) => e.setFps(24),
       (e) => e.setEndFrame(90),
       (e) => e.setInterpolation('catmull-rom'),
+      (e) => e.setLighting('classic'),
       (e) => e.undo(),
       (e) => e.undo(),
       (e) => e.undo(),
