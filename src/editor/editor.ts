@@ -15,7 +15,9 @@ import {
   type CompiledScene,
   createScene,
   evaluateNode,
+  exportLegacyScene,
   type Interpolation,
+  type Lighting,
   type LightParams,
   type Material,
   type NodePose,
@@ -391,6 +393,10 @@ export class Editor {
     this.#run((tx) => props.setInterpolation(tx, mode));
   }
 
+  setLighting(mode: Lighting): void {
+    this.#run((tx) => props.setLighting(tx, mode));
+  }
+
   /** `keepTiming`: key frames and the end frame scale by new / old (the animation keeps its duration). */
   setFps(fps: number, options: { keepTiming?: boolean } = {}): void {
     if (options?.keepTiming !== true) {
@@ -538,6 +544,24 @@ export class Editor {
     this.#history.markSaved();
     this.#emitFile();
     return { fileName: this.fileName, text };
+  }
+
+  /**
+   * The document in the CS 4621 modeler's format (`<scene name>.txt`), for the
+   * course's Java program. Not a save (dirty stays). One notice: what the
+   * format could not express, or that nothing was lost.
+   */
+  exportLegacy(): { fileName: string; text: string; dropped: readonly string[] } {
+    const { text, dropped } = exportLegacyScene(this.scene);
+    const fileName = this.fileName.replace(/\.json$/, '.txt');
+    if (dropped.length === 0) this.#notice('info', `Exported ${fileName} for the CS 4621 modeler`);
+    else {
+      this.#notice(
+        'warning',
+        `Exported ${fileName} for the CS 4621 modeler; its format could not hold everything: ${dropped.join('; ')}`,
+      );
+    }
+    return { fileName, text, dropped };
   }
 
   get fileName(): string {

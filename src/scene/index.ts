@@ -13,6 +13,7 @@ export {
   serializeScene,
 } from './io/format.ts';
 export { importLegacyScene, type LegacyImportOptions } from './io/legacy.ts';
+export { exportLegacyScene, type LegacyExport } from './io/legacy-export.ts';
 export {
   SCENE_FORMAT,
   SCENE_FORMAT_VERSION,
