@@ -82,6 +82,7 @@ export class Editor {
   readonly #store: DocumentStore;
   readonly #history: History<Edit[]>;
   readonly #selection = new Selection();
+  readonly #holds: { reason: string }[] = [];
   readonly #overlay = new PoseOverlay();
   readonly #sampler: DisplaySampler;
   readonly #playback: Playback;
@@ -209,10 +210,12 @@ export class Editor {
   // ------------------------------------------------------------ editing node state (editing.ts)
 
   editState(id: string, state: Partial<NodeState>, label?: string): void {
+    if (this.#refusedWhileHeld()) return;
     this.#editing.editState(id, state, label);
   }
 
   beginDrag(id: string, label: string): void {
+    if (this.#refusedWhileHeld()) return;
     this.#editing.beginDrag(id, label);
   }
 
@@ -308,6 +311,7 @@ export class Editor {
   // ------------------------------------------------------------ history
 
   undo(): void {
+    if (this.#refusedWhileHeld()) return;
     this.cancelDrag();
     const entry = this.#history.undo();
     if (entry === undefined) return;
@@ -316,6 +320,7 @@ export class Editor {
   }
 
   redo(): void {
+    if (this.#refusedWhileHeld()) return;
     this.cancelDrag();
     const entry = this.#history.redo();
     if (entry === undefined) return;
@@ -442,6 +447,35 @@ export class Editor {
     this.#emitter.emit('prefs', { prefs });
   }
 
+  // ------------------------------------------------------------ holding edits (e.g. during an export)
+
+  /**
+   * Until the returned release is called, every change to the document
+   * (commands, state edits, drags, undo, redo, New, Open) is refused with a
+   * warning notice naming `reason` ("Exporting video"); viewing, selecting,
+   * scrubbing and playback go on. Holds nest; releasing twice is harmless.
+   */
+  holdEdits(reason: string): () => void {
+    const hold = { reason };
+    this.#holds.push(hold);
+    return () => {
+      const index = this.#holds.indexOf(hold);
+      if (index >= 0) this.#holds.splice(index, 1);
+    };
+  }
+
+  /** The reason of the latest hold on edits, or null when edits go through. */
+  get editsHeld(): string | null {
+    return this.#holds.at(-1)?.reason ?? null;
+  }
+
+  #refusedWhileHeld(): boolean {
+    const reason = this.editsHeld;
+    if (reason === null) return false;
+    this.#notice('warning', `${reason}: document edits wait until it ends (or cancel it)`);
+    return true;
+  }
+
   dispose(): void {
     this.#playback.stop();
     this.#emitter.clear();
@@ -455,6 +489,7 @@ export class Editor {
    * leaves no undo step. Returns the builder's info, or null if it failed.
    */
   #run(build: (tx: Transaction) => CommandInfo, options: ChangeOptions = {}): CommandInfo | null {
+    if (this.#refusedWhileHeld()) return null;
     const tx = new Transaction(this.#store);
     let info: CommandInfo;
     try {

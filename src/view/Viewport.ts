@@ -28,11 +28,12 @@ import { buildGrid, disposeGrid } from './grid.ts';
 import { NODE_ID } from './lights.ts';
 import { AxisNavigator } from './navigator.ts';
 import { APPLY_MEASURE, MeasureTiming, RENDER_MEASURE } from './perf.ts';
+import type { RenderCamera } from './render-out.ts';
 import { SelectionOutline } from './selection.ts';
 import './viewport.css';
 
-/** The viewport's clear colour: a shade below the shell's --panel. */
-const CLEAR_COLOR = 0x1b1e25;
+/** The viewport's clear colour (and exports' background): a shade below the shell's --panel. */
+export const CLEAR_COLOR = 0x1b1e25;
 /** A press that moves less than this (CSS px) before release is a click, not an orbit. */
 const CLICK_SLOP_PX = 4;
 
@@ -195,6 +196,13 @@ export class Viewport {
   /** The current standard view, or 'perspective' once the user has orbited away from one. */
   get cameraView(): CameraView {
     return this.#view;
+  }
+
+  /** The current view as plain numbers, for rendering it offscreen at another size (render-out.ts). */
+  get renderCamera(): RenderCamera {
+    const p = this.#camera.position;
+    const t = this.#orbit.target;
+    return { position: [p.x, p.y, p.z], target: [t.x, t.y, t.z], fovDeg: this.#camera.fov };
   }
 
   /** Shows or hides the floor grid; returns whether it is now shown. */

@@ -35,5 +35,14 @@
 // document has no light at all. Material ambient × the lights' ambient terms
 // is added as emissive (see materials.ts).
 export type { CameraView } from './camera.ts';
+export {
+  type ExportOutcome,
+  type ExportProgress,
+  type OfferedFormat,
+  QUALITY_PRESETS,
+  RenderOut,
+  VIDEO_FORMATS,
+} from './export/index.ts';
 export { APPLY_MEASURE, MAX_MEASURES, RENDER_MEASURE } from './perf.ts';
+export { FrameRenderer, maxRenderSize, type RenderCamera } from './render-out.ts';
 export { Viewport } from './Viewport.ts';
