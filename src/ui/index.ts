@@ -7,6 +7,7 @@ export { AnimationPanel } from './animation-panel.ts';
 export { type AutosaveSession, bindAutosave, openAutosaveSession } from './autosave-session.ts';
 export { AppCommands, type ViewControls } from './commands.ts';
 export { confirmDialog, promptDialog } from './dialog.ts';
+export { downloadBlob, type ExportKind, openExportDialog } from './export/index.ts';
 export {
   type SampleScene,
   SCENE_FILE_ACCEPT,

@@ -38,7 +38,8 @@ export function installShortcuts(app: AppCommands, scopes: ShortcutScopes): () =
 
   const onKeyDown = (e: KeyboardEvent): void => {
     if (e.defaultPrevented || e.isComposing) return;
-    if (document.querySelector('dialog[open]') !== null) return;
+    // Modal dialogs own the keyboard; a non-modal one (an export's progress panel) does not.
+    if (document.querySelector('dialog:modal') !== null) return;
     const target = e.target;
     const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
     const mod = e.ctrlKey || e.metaKey;

@@ -111,7 +111,6 @@ export class ExportForm {
       this.dom.append(this.#labelled(this.#format, 'format'), this.#labelled(this.#quality));
       this.#format.dataset.wanted = values.format;
       this.#quality.addEventListener('change', () => this.#refreshFormats());
-      this.#refreshFormats();
     }
 
     this.#camera = this.#select('Camera', [
@@ -124,6 +123,7 @@ export class ExportForm {
     this.#transparent = this.#checkbox('Transparent background', values.transparent);
     this.dom.append(this.#grid.parentElement!);
     if (kind !== 'video') this.dom.append(this.#transparent.parentElement!);
+    this.#refreshFormats();
   }
 
   /** The values as shown (commit any half-typed number first by blurring it). */

@@ -3,8 +3,22 @@
 // PNG writer), with progress, cancellation within one frame, and a yield to
 // the event loop after each frame so the page stays responsive (the dialog's
 // progress bar moves, Cancel can be clicked) even when nothing else waits.
+//
+// For the browser benchmark every frame also leaves User Timing measures
+// (EXPORT_MEASURES: render incl. waiting for the GPU, read-back, handing on
+// to the encoder), cleared when the next export starts, and each export one
+// for the whole of it.
 
 import type { FrameRenderer } from '../render-out.ts';
+
+/** User Timing measure names, one entry per frame each (performance.getEntriesByName). */
+export const EXPORT_MEASURES = {
+  render: 'render-out-render',
+  readback: 'render-out-readback',
+  consume: 'render-out-consume',
+  /** The whole export: set-up, every frame, flushing, muxing / zipping (one entry per export). */
+  total: 'render-out-export',
+} as const;
 
 export interface ExportProgress {
   /** Frames rendered and handed on so far, and how many there are. */
@@ -68,11 +82,12 @@ export async function renderFrames(
   consume: (pixels: Uint8Array, index: number, frame: number) => void | Promise<void>,
   hooks: ExportHooks,
   timing: ExportTiming,
-  now: () => number = () => performance.now(),
 ): Promise<void> {
+  const now = () => performance.now();
   const total = endFrame - startFrame + 1;
   const pixels = new Uint8Array(renderer.width * renderer.height * 4);
   const began = now();
+  for (const name of Object.values(EXPORT_MEASURES)) performance.clearMeasures(name);
   hooks.onProgress?.({ done: 0, total, elapsedMs: 0, remainingMs: null });
   for (let index = 0; index < total; index++) {
     throwIfCancelled(hooks.signal);
@@ -88,6 +103,9 @@ export async function renderFrames(
     timing.renderMs += t1 - t0;
     timing.readbackMs += t2 - t1;
     timing.consumeMs += t3 - t2;
+    performance.measure(EXPORT_MEASURES.render, { start: t0, end: t1 });
+    performance.measure(EXPORT_MEASURES.readback, { start: t1, end: t2 });
+    performance.measure(EXPORT_MEASURES.consume, { start: t2, end: t3 });
     const done = index + 1;
     const elapsedMs = t3 - began;
     hooks.onProgress?.({

@@ -12,7 +12,12 @@
 // (Editor.holdEdits): they are refused with a notice until it ends.
 
 export { QUALITY_PRESETS, type QualityId, VIDEO_FORMATS, type VideoFormatId } from './formats.ts';
-export type { ExportHooks, ExportProgress, ExportTiming } from './frame-loop.ts';
+export {
+  EXPORT_MEASURES,
+  type ExportHooks,
+  type ExportProgress,
+  type ExportTiming,
+} from './frame-loop.ts';
 export {
   type ExportCamera,
   type ExportOutcome,

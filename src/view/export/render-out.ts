@@ -15,7 +15,7 @@ import {
   type VideoFormatId,
   videoFormat,
 } from './formats.ts';
-import type { ExportHooks, ExportTiming } from './frame-loop.ts';
+import { EXPORT_MEASURES, type ExportHooks, type ExportTiming } from './frame-loop.ts';
 import { encodePngSequence, renderStill } from './png.ts';
 import {
   checkFps,
@@ -213,9 +213,12 @@ export class RenderOut {
     let renderer: FrameRenderer | null = null;
     try {
       // A snapshot: the export shows the document as it was when Export was pressed.
+      const began = performance.now();
       renderer = this.#renderer(cloneScene(this.#editor.scene), settings, transparent);
       const result = await encode(renderer);
       if (result === null) return { status: 'cancelled' };
+      performance.clearMeasures(EXPORT_MEASURES.total);
+      performance.measure(EXPORT_MEASURES.total, { start: began });
       return { status: 'done', blob: result.blob, fileName, timing: result.timing };
     } catch (error) {
       return { status: 'failed', message: error instanceof Error ? error.message : String(error) };
