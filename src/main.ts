@@ -2,6 +2,7 @@
 // and wires them together. Wiring only — behaviour lives in the modules.
 
 import { Editor } from './editor/index.ts';
+import { bindAutosave, openAutosaveSession } from './persist/index.ts';
 import {
   addNode,
   createLight,
@@ -17,14 +18,15 @@ import {
   AppCommands,
   AppLayout,
   appMenus,
-  bindAutosave,
   bindDocumentTitle,
+  downloadBlob,
+  type ExportKind,
   Inspector,
   installShortcuts,
   loadStoredPrefs,
   MenuBar,
   Outliner,
-  openAutosaveSession,
+  openExportDialog,
   RestoreBanner,
   SceneFiles,
   SceneTitle,
@@ -33,7 +35,12 @@ import {
   type ViewControls,
   ViewportToolbar,
 } from './ui/index.ts';
-import { type CameraView, Viewport } from './view/index.ts';
+import { type CameraView, RenderOut, Viewport } from './view/index.ts';
+
+declare global {
+  /** The running editor (README "Scripting", src/editor/CONTRACT.md): script it from the console. */
+  var keyframeEditor: Editor;
+}
 
 /** The sample open at start-up (scenes/robot-arm.json). */
 const STARTUP_SAMPLE = 'robot-arm';
@@ -78,13 +85,15 @@ document.getElementById('app')!.append(layout.dom);
 const alerts = new Alerts();
 layout.overlays.append(alerts.dom);
 
-// Unsaved work of a closed or crashed tab comes back first (src/ui/autosave-session.ts).
+// Unsaved work of a closed or crashed tab comes back first (src/persist/autosave-session.ts).
 const session = await openAutosaveSession();
 const restored = session.start.restored;
 const { scene, fileName } = restored ?? (await startupScene(alerts));
 const editor = new Editor({ scene, fileName, unsaved: restored?.dirty, prefs: loadStoredPrefs() });
 savePrefsOnChange(editor);
 alerts.bind(editor);
+// The scripting API: the running Editor, for the browser console (README "Scripting").
+window.keyframeEditor = editor;
 
 const viewport = new Viewport(editor, layout.viewport);
 layout.viewport.append(new ViewportToolbar(editor).dom);
@@ -110,7 +119,20 @@ const view: ViewControls = {
     setVisible: (visible) => void viewport.toggleGrid(visible),
   },
 };
-const app = new AppCommands(editor, files, outliner, view);
+// File ▸ Export video… / PNG sequence… / frame as PNG (src/ui/export over src/view/export).
+const renderOut = new RenderOut(editor, () => viewport.renderCamera);
+const openExport = (kind: ExportKind) =>
+  void openExportDialog(
+    {
+      editor,
+      service: renderOut,
+      viewportAspect: () => layout.viewport.clientWidth / Math.max(1, layout.viewport.clientHeight),
+      download: downloadBlob,
+      reportError: (title, message) => alerts.error(title, message),
+    },
+    kind,
+  );
+const app = new AppCommands(editor, files, outliner, view, openExport);
 layout.menubar.append(new MenuBar(appMenus(app)).dom);
 layout.title.append(new SceneTitle(editor).dom);
 bindDocumentTitle(editor);

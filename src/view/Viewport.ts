@@ -29,7 +29,7 @@ import { NODE_ID } from './lights.ts';
 import { AxisNavigator } from './navigator.ts';
 import { APPLY_MEASURE, MeasureTiming, RENDER_MEASURE } from './perf.ts';
 import type { RenderCamera } from './render-out.ts';
-import { SelectionOutline } from './selection.ts';
+import { SelectionOutline } from './selection-outline.ts';
 import './viewport.css';
 
 /** The viewport's clear colour (and exports' background): a shade below the shell's --panel. */
@@ -81,7 +81,7 @@ export class Viewport {
     this.dom = document.createElement('div');
     this.dom.className = 'kf-viewport';
 
-    // The stencil buffer is for the selection outline (selection.ts).
+    // The stencil buffer is for the selection outline (selection-outline.ts).
     this.#renderer = new THREE.WebGLRenderer({
       antialias: true,
       stencil: true,

@@ -1,6 +1,6 @@
 // Hands a finished file to the browser as a download.
 
-import { h } from '../dom.ts';
+import { h } from '../kit/index.ts';
 
 /** Starts the download of `blob` as `fileName` (one click on a temporary link). */
 export function downloadBlob(blob: Blob, fileName: string): void {

@@ -6,10 +6,9 @@
 // dialog says so. Cancel stops within one frame; only a finished file is
 // handed to the browser as a download.
 
-import '../overlays.css';
 import './export.css';
 import type { Editor } from '../../editor/index.ts';
-import { h } from '../dom.ts';
+import { buildDialog, h } from '../kit/index.ts';
 import { ExportForm, type FormValues } from './export-form.ts';
 import { progressText } from './progress-text.ts';
 import type { ExportKind, ExportResultInfo, ExportService } from './service.ts';
@@ -49,8 +48,6 @@ export interface ExportDialogHost {
   reportError(title: string, message: string): void;
 }
 
-let dialogIds = 0;
-
 /** Opens the export dialog of `kind`; resolves when it is closed (exported, cancelled or dismissed). */
 export function openExportDialog(host: ExportDialogHost, kind: ExportKind): Promise<void> {
   if (host.service.busy) {
@@ -82,14 +79,14 @@ class ExportDialog {
     this.closed = new Promise((resolve) => {
       this.#resolve = resolve;
     });
-    const id = `ke-export-${++dialogIds}`;
-    this.#dialog = h('dialog', 'ke-dialog ke-export-dialog', { 'aria-labelledby': `${id}-title` });
-    this.#title = h('h2', 'ke-dialog-title', { id: `${id}-title` });
-    this.#body = h('div', 'ke-dialog-body');
+    const parts = buildDialog(TITLES[kind], undefined);
+    this.#dialog = parts.dialog;
+    this.#dialog.classList.add('ke-export-dialog');
+    this.#title = this.#dialog.querySelector<HTMLElement>('.ke-dialog-title')!;
+    this.#body = parts.body;
     this.#cancelButton = h('button', '', { type: 'button' }, ['Cancel']);
     this.#exportButton = h('button', 'primary', { type: 'button' }, ['Export']);
-    const actions = h('div', 'ke-dialog-actions', {}, [this.#cancelButton, this.#exportButton]);
-    this.#dialog.append(this.#title, this.#body, actions);
+    parts.actions.append(this.#cancelButton, this.#exportButton);
 
     this.#cancelButton.addEventListener('click', () => this.#cancel());
     this.#exportButton.addEventListener('click', () => void this.#export());

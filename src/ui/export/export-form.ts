@@ -4,8 +4,7 @@
 // aria-describedby, for the settings checks' refusals.
 
 import type { Editor } from '../../editor/index.ts';
-import { h } from '../dom.ts';
-import { NumberField } from '../number-field.ts';
+import { h, NumberField } from '../kit/index.ts';
 import type {
   ExportCameraChoice,
   ExportField,
