@@ -88,6 +88,10 @@ for (const format of FORMATS) {
     expect(video.packets).toHaveLength(30);
     expect(Math.abs(video.durationSec - 30 / FPS)).toBeLessThanOrEqual(0.001);
     const psnr = await psnrAgainstPngs(page, video, FPS, { 0: still0, 15: still15 });
+    test.info().annotations.push({
+      type: 'PSNR',
+      description: `${format.label}: frame 0 ${psnr[0].toFixed(1)} dB, frame 15 ${psnr[15].toFixed(1)} dB, ${file.bytes.byteLength} bytes`,
+    });
     expect(psnr[0]).toBeGreaterThanOrEqual(30);
     expect(psnr[15]).toBeGreaterThanOrEqual(30);
     // Frame-exact: frame 15 is not frame 0 (the arm moves), so matching both means the right frames.
