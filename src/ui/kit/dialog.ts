@@ -8,13 +8,14 @@ import { h } from './dom.ts';
 
 let dialogIds = 0;
 
-interface DialogParts {
+export interface DialogParts {
   dialog: HTMLDialogElement;
   body: HTMLElement;
   actions: HTMLElement;
 }
 
-function buildDialog(title: string, message: string | undefined): DialogParts {
+/** The parts of a dialog (title, body, action row), not yet shown: for dialogs with their own life cycle. */
+export function buildDialog(title: string, message: string | undefined): DialogParts {
   const id = `ke-dialog-${++dialogIds}`;
   const dialog = h('dialog', 'ke-dialog', {
     'aria-labelledby': `${id}-title`,

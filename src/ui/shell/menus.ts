@@ -24,6 +24,17 @@ const ADD_LIGHTS: readonly { label: string; kind: NewNodeKind }[] = [
   { label: 'Ambient light', kind: { type: 'light', light: 'ambient' } },
 ];
 
+/** File ▸ Export video… / Export PNG sequence… / Export frame as PNG, when the app can export. */
+function exportItems(exportFile: AppCommands['exportFile']): MenuEntry[] {
+  if (exportFile === undefined) return [];
+  return [
+    SEPARATOR,
+    { kind: 'item', label: 'Export video…', run: () => exportFile('video') },
+    { kind: 'item', label: 'Export PNG sequence…', run: () => exportFile('png-sequence') },
+    { kind: 'item', label: 'Export frame as PNG', run: () => exportFile('still') },
+  ];
+}
+
 export function appMenus(app: AppCommands): MenuSpec[] {
   const { editor, files, view } = app;
   return [
@@ -58,6 +69,7 @@ export function appMenus(app: AppCommands): MenuSpec[] {
           keys: 'Control+Shift+S',
           run: () => void files.saveAs(),
         },
+        ...exportItems(app.exportFile),
       ],
     },
     {
