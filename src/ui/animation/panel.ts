@@ -46,37 +46,37 @@ export class AnimationPanel {
   readonly dom: HTMLElement;
   readonly timeline: Timeline;
   readonly keyframeList: KeyframeList;
-  private readonly editor: Editor;
-  private readonly unsubscribes: Unsubscribe[] = [];
-  private readonly frameField: NumberField;
-  private readonly fpsField: NumberField;
-  private readonly endField: NumberField;
-  private readonly playButton: HTMLButtonElement;
-  private readonly playLabel: HTMLElement;
-  private readonly prevButton: HTMLButtonElement;
-  private readonly nextButton: HTMLButtonElement;
-  private readonly endLabel: HTMLElement;
-  private readonly timeLabel: HTMLElement;
-  private readonly pending: HTMLElement;
-  private readonly cubic: ReturnType<typeof toggleChip>;
-  private readonly loop: ReturnType<typeof toggleChip>;
-  private readonly autoKey: ReturnType<typeof toggleChip>;
-  private shownPlaying: boolean | null = null;
+  readonly #editor: Editor;
+  readonly #unsubscribes: Unsubscribe[] = [];
+  readonly #frameField: NumberField;
+  readonly #fpsField: NumberField;
+  readonly #endField: NumberField;
+  readonly #playButton: HTMLButtonElement;
+  readonly #playLabel: HTMLElement;
+  readonly #prevButton: HTMLButtonElement;
+  readonly #nextButton: HTMLButtonElement;
+  readonly #endLabel: HTMLElement;
+  readonly #timeLabel: HTMLElement;
+  readonly #pending: HTMLElement;
+  readonly #cubic: ReturnType<typeof toggleChip>;
+  readonly #loop: ReturnType<typeof toggleChip>;
+  readonly #autoKey: ReturnType<typeof toggleChip>;
+  #shownPlaying: boolean | null = null;
 
   constructor(editor: Editor) {
-    this.editor = editor;
+    this.#editor = editor;
 
     // --- transport ---
-    this.playLabel = h('span', 'ap-play-label');
-    this.playButton = h('button', 'ap-play', { type: 'button', title: 'Play / Stop (Space)' }, [
-      this.playLabel,
+    this.#playLabel = h('span', 'ap-play-label');
+    this.#playButton = h('button', 'ap-play', { type: 'button', title: 'Play / Stop (Space)' }, [
+      this.#playLabel,
     ]);
-    this.playButton.addEventListener('click', () => editor.togglePlay());
-    this.prevButton = iconButton('Previous keyframe', 'prevKey', 'Previous keyframe (↓)', () =>
-      this.stepKey(-1),
+    this.#playButton.addEventListener('click', () => editor.togglePlay());
+    this.#prevButton = iconButton('Previous keyframe', 'prevKey', 'Previous keyframe (↓)', () =>
+      this.#stepKey(-1),
     );
-    this.nextButton = iconButton('Next keyframe', 'nextKey', 'Next keyframe (↑)', () =>
-      this.stepKey(1),
+    this.#nextButton = iconButton('Next keyframe', 'nextKey', 'Next keyframe (↑)', () =>
+      this.#stepKey(1),
     );
     const transport = h(
       'div',
@@ -84,9 +84,9 @@ export class AnimationPanel {
       { role: 'group', 'aria-label': 'Playback' },
       [
         iconButton('Go to start', 'toStart', 'Go to start', () => editor.goToFrame(0)),
-        this.prevButton,
-        this.playButton,
-        this.nextButton,
+        this.#prevButton,
+        this.#playButton,
+        this.#nextButton,
         iconButton('Go to end', 'toEnd', 'Go to end', () =>
           editor.goToFrame(editor.scene.endFrame),
         ),
@@ -94,7 +94,7 @@ export class AnimationPanel {
     );
 
     // --- frame box ---
-    this.frameField = new NumberField({
+    this.#frameField = new NumberField({
       label: 'Current frame',
       decimals: 0,
       step: 0.25,
@@ -111,14 +111,14 @@ export class AnimationPanel {
       },
     });
     const frameLabel = h('span', 'ap-field-label', {}, ['Frame']);
-    this.frameField.addScrubHandle(frameLabel);
-    this.endLabel = h('span', 'ap-dim ap-end-label');
-    this.timeLabel = h('span', 'ap-dim ap-time', { title: 'Time at the current frame' });
+    this.#frameField.addScrubHandle(frameLabel);
+    this.#endLabel = h('span', 'ap-dim ap-end-label');
+    this.#timeLabel = h('span', 'ap-dim ap-time', { title: 'Time at the current frame' });
     const frameBox = h('div', 'ap-group ap-frame', {}, [
       frameLabel,
-      this.frameField.dom,
-      this.endLabel,
-      this.timeLabel,
+      this.#frameField.dom,
+      this.#endLabel,
+      this.#timeLabel,
     ]);
 
     // --- keying ---
@@ -129,33 +129,33 @@ export class AnimationPanel {
       [transportIcon('key', 12), 'Keyframe it'],
     );
     keyButton.addEventListener('click', () => editor.keyframeIt());
-    this.pending = h(
+    this.#pending = h(
       'span',
       'ap-not-keyed',
       { role: 'status', title: 'Moving to another frame discards unkeyed edits' },
       ['Not keyed', h('span', 'ap-not-keyed-hint', {}, ['— press Keyframe it (I)'])],
     );
-    this.pending.hidden = true;
-    const keying = h('div', 'ap-group ap-keying', {}, [keyButton, this.pending]);
+    this.#pending.hidden = true;
+    const keying = h('div', 'ap-group ap-keying', {}, [keyButton, this.#pending]);
 
     // --- options and settings ---
-    this.cubic = toggleChip(
+    this.#cubic = toggleChip(
       'Cubic spline interpolation',
       'Cubic spline',
       'Cubic spline (Catmull-Rom) interpolation between keys; off = linear. Saved with the scene.',
       (on) => editor.setInterpolation(on ? 'catmull-rom' : 'linear'),
     );
-    this.loop = toggleChip('Loop', 'Loop', 'Playback wraps from the end frame to 0', (on) =>
+    this.#loop = toggleChip('Loop', 'Loop', 'Playback wraps from the end frame to 0', (on) =>
       editor.setPrefs({ loop: on }),
     );
-    this.autoKey = toggleChip(
+    this.#autoKey = toggleChip(
       'Auto-key',
       'Auto-key',
       'Edits off a keyframe key the node at once',
       (on) => editor.setPrefs({ autoKey: on }),
     );
-    this.autoKey.el.classList.add('ap-chip-record');
-    this.fpsField = new NumberField({
+    this.#autoKey.el.classList.add('ap-chip-record');
+    this.#fpsField = new NumberField({
       label: 'Frames per second',
       decimals: 3,
       step: 0.1,
@@ -167,7 +167,7 @@ export class AnimationPanel {
         this.update();
       },
     });
-    this.endField = new NumberField({
+    this.#endField = new NumberField({
       label: 'End frame',
       decimals: 0,
       step: 0.5,
@@ -179,22 +179,22 @@ export class AnimationPanel {
     });
     const fpsLabel = h('span', 'ap-field-label', {}, ['FPS']);
     const endLabel = h('span', 'ap-field-label', {}, ['End']);
-    this.fpsField.addScrubHandle(fpsLabel);
-    this.endField.addScrubHandle(endLabel);
+    this.#fpsField.addScrubHandle(fpsLabel);
+    this.#endField.addScrubHandle(endLabel);
     const options = h('div', 'ap-group ap-options', {}, [
-      this.cubic.el,
-      this.loop.el,
-      this.autoKey.el,
+      this.#cubic.el,
+      this.#loop.el,
+      this.#autoKey.el,
     ]);
     const settings = h('div', 'ap-group ap-settings', {}, [
       fpsLabel,
-      this.fpsField.dom,
+      this.#fpsField.dom,
       endLabel,
-      this.endField.dom,
+      this.#endField.dom,
     ]);
-    this.fpsField.dom.classList.add('ap-fps');
-    this.endField.dom.classList.add('ap-endframe');
-    this.frameField.dom.classList.add('ap-current');
+    this.#fpsField.dom.classList.add('ap-fps');
+    this.#endField.dom.classList.add('ap-endframe');
+    this.#frameField.dom.classList.add('ap-current');
 
     const toolbar = h('div', 'ap-toolbar', {}, [
       transport,
@@ -214,58 +214,58 @@ export class AnimationPanel {
 
     const update = (): void => this.update();
     for (const type of ['frame', 'document', 'playback', 'pending', 'prefs'] as const) {
-      this.unsubscribes.push(editor.on(type, update));
+      this.#unsubscribes.push(editor.on(type, update));
     }
     this.update();
   }
 
   /** Re-reads the editor; writes only what changed. */
   update(): void {
-    const { editor } = this;
+    const editor = this.#editor;
     const { scene } = editor;
     const frame = editor.displayFrame;
-    this.frameField.setMax(scene.endFrame);
-    this.frameField.setValue(frame);
-    this.fpsField.setValue(scene.fps);
-    this.endField.setValue(scene.endFrame);
-    setText(this.endLabel, `/ ${scene.endFrame}`);
-    setText(this.timeLabel, `${formatFixed(editor.frame / scene.fps, 2)} s`);
+    this.#frameField.setMax(scene.endFrame);
+    this.#frameField.setValue(frame);
+    this.#fpsField.setValue(scene.fps);
+    this.#endField.setValue(scene.endFrame);
+    setText(this.#endLabel, `/ ${scene.endFrame}`);
+    setText(this.#timeLabel, `${formatFixed(editor.frame / scene.fps, 2)} s`);
 
     const playing = editor.playing;
-    if (playing !== this.shownPlaying) {
-      this.shownPlaying = playing;
-      this.playLabel.replaceChildren(
+    if (playing !== this.#shownPlaying) {
+      this.#shownPlaying = playing;
+      this.#playLabel.replaceChildren(
         transportIcon(playing ? 'stop' : 'play'),
         playing ? 'Stop' : 'Play',
       );
-      this.playButton.classList.toggle('ap-playing', playing);
+      this.#playButton.classList.toggle('ap-playing', playing);
     }
 
     const frames = editor.keyframes();
     const i = lowerBound(frames, frame);
-    this.prevButton.disabled = i === 0;
-    this.nextButton.disabled = (frames[i] === frame ? i + 1 : i) >= frames.length;
+    this.#prevButton.disabled = i === 0;
+    this.#nextButton.disabled = (frames[i] === frame ? i + 1 : i) >= frames.length;
 
-    this.pending.hidden = editor.pendingIds.length === 0;
-    this.cubic.set(scene.interpolation === 'catmull-rom');
-    this.loop.set(editor.prefs.loop);
-    this.autoKey.set(editor.prefs.autoKey);
+    this.#pending.hidden = editor.pendingIds.length === 0;
+    this.#cubic.set(scene.interpolation === 'catmull-rom');
+    this.#loop.set(editor.prefs.loop);
+    this.#autoKey.set(editor.prefs.autoKey);
   }
 
   dispose(): void {
-    for (const off of this.unsubscribes) off();
-    this.unsubscribes.length = 0;
+    for (const off of this.#unsubscribes) off();
+    this.#unsubscribes.length = 0;
     this.timeline.dispose();
     this.keyframeList.dispose();
-    this.frameField.dispose();
-    this.fpsField.dispose();
-    this.endField.dispose();
+    this.#frameField.dispose();
+    this.#fpsField.dispose();
+    this.#endField.dispose();
     this.dom.remove();
   }
 
   /** Goes to the previous (-1) or next (+1) keyframe, if there is one. */
-  private stepKey(direction: -1 | 1): void {
-    const { editor } = this;
+  #stepKey(direction: -1 | 1): void {
+    const editor = this.#editor;
     const frames = editor.keyframes();
     const frame = editor.displayFrame;
     const i = lowerBound(frames, frame);

@@ -20,7 +20,13 @@
 // scrub step's main-thread time on a software-rendered machine.
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
-import { h, ROW_HEIGHT_PX } from '../kit/index.ts';
+import {
+  beginPointerDrag,
+  h,
+  type PointerDrag,
+  type PointerDragHandlers,
+  ROW_HEIGHT_PX,
+} from '../kit/index.ts';
 import { openKeyframeMenu } from './keyframe-menu.ts';
 import {
   drawCurrentKeys,
@@ -47,36 +53,37 @@ const MAX_NODE_ROWS = 6;
 
 export class Timeline {
   readonly dom: HTMLElement;
-  private readonly editor: Editor;
-  private readonly canvas: HTMLCanvasElement;
-  private readonly playhead: HTMLElement;
-  private readonly playheadLabel: HTMLElement;
-  private readonly hover: HTMLElement;
-  private readonly unsubscribes: Unsubscribe[] = [];
-  private readonly resizeObserver: ResizeObserver;
-  private width = 0;
-  private height = 0;
+  readonly #editor: Editor;
+  readonly #canvas: HTMLCanvasElement;
+  readonly #playhead: HTMLElement;
+  readonly #playheadLabel: HTMLElement;
+  readonly #hover: HTMLElement;
+  readonly #unsubscribes: Unsubscribe[] = [];
+  readonly #resizeObserver: ResizeObserver;
+  #width = 0;
+  #height = 0;
   /** Visible frame range; null = the whole timeline. */
-  private view: { start: number; end: number } | null = null;
-  private colors: TrackColors | null = null;
-  private paintHandle = 0;
+  #view: { start: number; end: number } | null = null;
+  #colors: TrackColors | null = null;
+  #paintHandle = 0;
   /** The track without the current frame's rims, in device pixels (see the header). */
-  private readonly layer = document.createElement('canvas');
-  private layerStale = true;
+  readonly #layer = document.createElement('canvas');
+  #layerStale = true;
   /** The rows the layer was drawn with: the rims go on the same rows. */
-  private layerRows: TrackRow[] = [];
-  private painted = { frame: -1, endFrame: -1 };
+  #layerRows: TrackRow[] = [];
+  #painted = { frame: -1, endFrame: -1 };
   /** A keyframe being dragged: its original frame and where it would land. */
-  private keyDrag: { from: number; to: number } | null = null;
-  private endCleanup: (() => void) | null = null;
+  #keyDrag: { from: number; to: number } | null = null;
+  /** The press on the track being followed (a scrub or a key drag). */
+  #drag: PointerDrag | null = null;
 
   constructor(editor: Editor) {
-    this.editor = editor;
-    this.canvas = h('canvas', 'tl-canvas', { 'aria-hidden': 'true' });
-    this.playheadLabel = h('span', 'tl-playhead-label');
-    this.playhead = h('div', 'tl-playhead', { 'aria-hidden': 'true' }, [this.playheadLabel]);
-    this.hover = h('div', 'tl-hover', { 'aria-hidden': 'true' });
-    this.hover.hidden = true;
+    this.#editor = editor;
+    this.#canvas = h('canvas', 'tl-canvas', { 'aria-hidden': 'true' });
+    this.#playheadLabel = h('span', 'tl-playhead-label');
+    this.#playhead = h('div', 'tl-playhead', { 'aria-hidden': 'true' }, [this.#playheadLabel]);
+    this.#hover = h('div', 'tl-hover', { 'aria-hidden': 'true' });
+    this.#hover.hidden = true;
     this.dom = h(
       'div',
       'tl',
@@ -87,24 +94,24 @@ export class Timeline {
         'aria-valuemin': '0',
         'aria-orientation': 'horizontal',
       },
-      [this.canvas, this.hover, this.playhead],
+      [this.#canvas, this.#hover, this.#playhead],
     );
 
-    this.dom.addEventListener('pointerdown', this.onPointerDown);
-    this.dom.addEventListener('pointermove', this.onHoverMove);
+    this.dom.addEventListener('pointerdown', this.#onPointerDown);
+    this.dom.addEventListener('pointermove', this.#onHoverMove);
     this.dom.addEventListener('pointerleave', () => {
-      this.hover.hidden = true;
+      this.#hover.hidden = true;
     });
-    this.dom.addEventListener('keydown', this.onKeyDown);
-    this.dom.addEventListener('wheel', this.onWheel, { passive: false });
-    this.dom.addEventListener('dblclick', this.onDoubleClick);
-    this.dom.addEventListener('contextmenu', this.onContextMenu);
+    this.dom.addEventListener('keydown', this.#onKeyDown);
+    this.dom.addEventListener('wheel', this.#onWheel, { passive: false });
+    this.dom.addEventListener('dblclick', this.#onDoubleClick);
+    this.dom.addEventListener('contextmenu', this.#onContextMenu);
 
-    this.resizeObserver = new ResizeObserver(() => this.measure());
-    this.resizeObserver.observe(this.dom);
+    this.#resizeObserver = new ResizeObserver(() => this.#measure());
+    this.#resizeObserver.observe(this.dom);
 
-    const repaint = (): void => this.requestPaint();
-    this.unsubscribes.push(
+    const repaint = (): void => this.#requestPaint();
+    this.#unsubscribes.push(
       editor.on('frame', () => this.update()),
       editor.on('document', () => this.update(true)),
       editor.on('selection', repaint),
@@ -114,95 +121,95 @@ export class Timeline {
 
   /** Re-reads the frame and range; `force` repaints the canvas even if the frame did not change. */
   update(force = false): void {
-    const { editor } = this;
+    const editor = this.#editor;
     const endFrame = editor.scene.endFrame;
     const frame = editor.displayFrame;
-    this.setAttr('aria-valuemax', String(endFrame));
-    this.setAttr('aria-valuenow', String(frame));
-    this.setAttr('aria-valuetext', `Frame ${frame}`);
-    if (endFrame !== this.painted.endFrame) this.view = null;
-    this.followPlayhead(editor.frame);
-    this.placePlayhead();
-    if (force || endFrame !== this.painted.endFrame) this.requestPaint();
-    else if (frame !== this.painted.frame) this.requestPaint(false);
+    this.#setAttr('aria-valuemax', String(endFrame));
+    this.#setAttr('aria-valuenow', String(frame));
+    this.#setAttr('aria-valuetext', `Frame ${frame}`);
+    if (endFrame !== this.#painted.endFrame) this.#view = null;
+    this.#followPlayhead(editor.frame);
+    this.#placePlayhead();
+    if (force || endFrame !== this.#painted.endFrame) this.#requestPaint();
+    else if (frame !== this.#painted.frame) this.#requestPaint(false);
   }
 
   dispose(): void {
-    this.endCleanup?.();
-    for (const off of this.unsubscribes) off();
-    this.unsubscribes.length = 0;
-    this.resizeObserver.disconnect();
-    cancelAnimationFrame(this.paintHandle);
-    this.layer.width = 0;
-    this.layer.height = 0;
+    this.#drag?.cancel();
+    for (const off of this.#unsubscribes) off();
+    this.#unsubscribes.length = 0;
+    this.#resizeObserver.disconnect();
+    cancelAnimationFrame(this.#paintHandle);
+    this.#layer.width = 0;
+    this.#layer.height = 0;
     this.dom.remove();
   }
 
-  private setAttr(name: string, value: string): void {
+  #setAttr(name: string, value: string): void {
     if (this.dom.getAttribute(name) !== value) this.dom.setAttribute(name, value);
   }
 
-  private scale(): FrameScale {
-    const endFrame = this.editor.scene.endFrame;
-    const start = this.view?.start ?? 0;
-    const end = this.view?.end ?? Math.max(endFrame, 1);
-    return { start, end, x0: HEADER_WIDTH + PAD_LEFT, x1: Math.max(0, this.width - PAD_RIGHT) };
+  #scale(): FrameScale {
+    const endFrame = this.#editor.scene.endFrame;
+    const start = this.#view?.start ?? 0;
+    const end = this.#view?.end ?? Math.max(endFrame, 1);
+    return { start, end, x0: HEADER_WIDTH + PAD_LEFT, x1: Math.max(0, this.#width - PAD_RIGHT) };
   }
 
-  private frameAtClientX(clientX: number): number {
+  #frameAtClientX(clientX: number): number {
     const rect = this.dom.getBoundingClientRect();
-    const frame = Math.round(xToFrame(this.scale(), clientX - rect.left));
-    return Math.min(this.editor.scene.endFrame, Math.max(0, frame));
+    const frame = Math.round(xToFrame(this.#scale(), clientX - rect.left));
+    return Math.min(this.#editor.scene.endFrame, Math.max(0, frame));
   }
 
   /** Keeps the (fractional) frame in a zoomed view, paging like a DAW when it runs off the edge. */
-  private followPlayhead(frame: number): void {
-    if (this.view === null) return;
-    const span = this.view.end - this.view.start;
-    if (frame >= this.view.start && frame <= this.view.end) return;
-    const endFrame = this.editor.scene.endFrame;
+  #followPlayhead(frame: number): void {
+    if (this.#view === null) return;
+    const span = this.#view.end - this.#view.start;
+    if (frame >= this.#view.start && frame <= this.#view.end) return;
+    const endFrame = this.#editor.scene.endFrame;
     const start = Math.min(Math.max(0, frame - span * 0.1), Math.max(0, endFrame - span));
-    this.view = { start, end: start + span };
-    this.requestPaint();
+    this.#view = { start, end: start + span };
+    this.#requestPaint();
   }
 
-  private placePlayhead(): void {
-    const x = frameToX(this.scale(), this.keyDrag?.to ?? this.editor.frame);
-    const visible = x >= HEADER_WIDTH && x <= this.width;
-    this.playhead.hidden = !visible;
-    this.playhead.style.transform = `translateX(${Math.round(x)}px)`;
-    const label = String(this.editor.displayFrame);
-    if (this.playheadLabel.textContent !== label) this.playheadLabel.textContent = label;
+  #placePlayhead(): void {
+    const x = frameToX(this.#scale(), this.#keyDrag?.to ?? this.#editor.frame);
+    const visible = x >= HEADER_WIDTH && x <= this.#width;
+    this.#playhead.hidden = !visible;
+    this.#playhead.style.transform = `translateX(${Math.round(x)}px)`;
+    const label = String(this.#editor.displayFrame);
+    if (this.#playheadLabel.textContent !== label) this.#playheadLabel.textContent = label;
   }
 
-  private measure(): void {
+  #measure(): void {
     const rect = this.dom.getBoundingClientRect();
     const width = Math.floor(rect.width);
     const height = Math.floor(rect.height);
-    if (width === this.width && height === this.height) return;
-    this.width = width;
-    this.height = height;
+    if (width === this.#width && height === this.#height) return;
+    this.#width = width;
+    this.#height = height;
     const dpr = window.devicePixelRatio || 1;
-    this.canvas.width = Math.max(1, Math.round(width * dpr));
-    this.canvas.height = Math.max(1, Math.round(height * dpr));
-    this.canvas.style.width = `${width}px`;
-    this.canvas.style.height = `${height}px`;
-    this.placePlayhead();
-    this.layerStale = true;
-    this.paint();
+    this.#canvas.width = Math.max(1, Math.round(width * dpr));
+    this.#canvas.height = Math.max(1, Math.round(height * dpr));
+    this.#canvas.style.width = `${width}px`;
+    this.#canvas.style.height = `${height}px`;
+    this.#placePlayhead();
+    this.#layerStale = true;
+    this.#paint();
   }
 
   /** Paints in the next animation frame; `all` = false when only the current frame changed. */
-  private requestPaint(all = true): void {
-    if (all) this.layerStale = true;
-    if (this.paintHandle !== 0) return;
-    this.paintHandle = requestAnimationFrame(() => {
-      this.paintHandle = 0;
-      this.paint();
+  #requestPaint(all = true): void {
+    if (all) this.#layerStale = true;
+    if (this.#paintHandle !== 0) return;
+    this.#paintHandle = requestAnimationFrame(() => {
+      this.#paintHandle = 0;
+      this.#paint();
     });
   }
 
-  private readColors(): TrackColors {
+  #readColors(): TrackColors {
     const css = getComputedStyle(this.dom);
     const v = (name: string, fallback: string): string =>
       css.getPropertyValue(name).trim() || fallback;
@@ -221,17 +228,17 @@ export class Timeline {
     };
   }
 
-  private rows(): TrackRow[] {
-    const { editor } = this;
+  #rows(): TrackRow[] {
+    const editor = this.#editor;
     const frames = editor.keyframes();
     const summary: TrackRow = {
       label: 'Summary',
-      frames: this.keyDrag ? movedFrames(frames, this.keyDrag) : frames,
+      frames: this.#keyDrag ? movedFrames(frames, this.#keyDrag) : frames,
       size: 5,
       summary: true,
     };
     const rows = [summary];
-    const room = Math.floor((this.height - RULER_HEIGHT) / ROW_HEIGHT_PX) - 1;
+    const room = Math.floor((this.#height - RULER_HEIGHT) / ROW_HEIGHT_PX) - 1;
     const ids = editor.selection.slice(-Math.min(MAX_NODE_ROWS, Math.max(0, room)));
     for (const id of ids.reverse()) {
       const node = editor.node(id);
@@ -246,48 +253,48 @@ export class Timeline {
     return rows;
   }
 
-  private paint(): void {
-    if (this.width === 0 || this.height === 0) return;
-    const ctx = this.canvas.getContext('2d');
+  #paint(): void {
+    if (this.#width === 0 || this.#height === 0) return;
+    const ctx = this.#canvas.getContext('2d');
     if (ctx === null) return;
-    this.colors ??= this.readColors();
+    this.#colors ??= this.#readColors();
     const dpr = window.devicePixelRatio || 1;
     const layout: TrackLayout = {
-      width: this.width,
-      height: this.height,
+      width: this.#width,
+      height: this.#height,
       rulerHeight: RULER_HEIGHT,
       rowHeight: ROW_HEIGHT_PX,
       headerWidth: HEADER_WIDTH,
     };
-    const scale = this.scale();
-    const layer = this.layer;
-    if (this.layerStale) {
-      if (layer.width !== this.canvas.width) layer.width = this.canvas.width;
-      if (layer.height !== this.canvas.height) layer.height = this.canvas.height;
+    const scale = this.#scale();
+    const layer = this.#layer;
+    if (this.#layerStale) {
+      if (layer.width !== this.#canvas.width) layer.width = this.#canvas.width;
+      if (layer.height !== this.#canvas.height) layer.height = this.#canvas.height;
       const layerCtx = layer.getContext('2d');
       if (layerCtx === null) return;
       layerCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      this.layerRows = this.rows();
-      drawTrack(layerCtx, layout, scale, this.layerRows, this.colors);
-      this.layerStale = false;
+      this.#layerRows = this.#rows();
+      drawTrack(layerCtx, layout, scale, this.#layerRows, this.#colors);
+      this.#layerStale = false;
     }
     // A 1:1 copy in device pixels: the same pixels as painting the track here.
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    ctx.clearRect(0, 0, this.#canvas.width, this.#canvas.height);
     ctx.drawImage(layer, 0, 0);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    const current = this.keyDrag?.to ?? this.editor.displayFrame;
-    drawCurrentKeys(ctx, layout, scale, this.layerRows, current, this.colors);
-    this.painted = { frame: this.editor.displayFrame, endFrame: this.editor.scene.endFrame };
+    const current = this.#keyDrag?.to ?? this.#editor.displayFrame;
+    drawCurrentKeys(ctx, layout, scale, this.#layerRows, current, this.#colors);
+    this.#painted = { frame: this.#editor.displayFrame, endFrame: this.#editor.scene.endFrame };
   }
 
   /** The keyframe whose summary diamond is under the point, if any. */
-  private keyAt(clientX: number, clientY: number): number | undefined {
+  #keyAt(clientX: number, clientY: number): number | undefined {
     const rect = this.dom.getBoundingClientRect();
     const y = clientY - rect.top;
     if (y < RULER_HEIGHT || y > RULER_HEIGHT + ROW_HEIGHT_PX) return undefined;
-    const scale = this.scale();
-    const frames = this.editor.keyframes();
+    const scale = this.#scale();
+    const frames = this.#editor.keyframes();
     const frame = xToFrame(scale, clientX - rect.left);
     const i = lowerBound(frames, frame);
     let best: number | undefined;
@@ -303,129 +310,107 @@ export class Timeline {
     return bestDx <= HIT_RADIUS ? best : undefined;
   }
 
-  private readonly onPointerDown = (e: PointerEvent): void => {
-    if (e.button !== 0 || this.endCleanup !== null) return;
+  readonly #onPointerDown = (e: PointerEvent): void => {
+    if (e.button !== 0 || this.#drag !== null) return;
     const rect = this.dom.getBoundingClientRect();
     if (e.clientX - rect.left < HEADER_WIDTH) return;
     e.preventDefault();
     this.dom.focus({ preventScroll: true });
-    const key = this.keyAt(e.clientX, e.clientY);
-    if (key !== undefined && key !== 0) this.beginKeyDrag(e, key);
-    else this.beginScrub(e);
+    const key = this.#keyAt(e.clientX, e.clientY);
+    if (key !== undefined && key !== 0) this.#beginKeyDrag(e, key);
+    else this.#beginScrub(e);
   };
 
-  private capture(
-    e: PointerEvent,
-    onMove: (ev: PointerEvent) => void,
-    onEnd: (ok: boolean) => void,
-  ) {
-    const el = this.dom;
-    const pointerId = e.pointerId;
-    el.setPointerCapture(pointerId);
-    const move = (ev: PointerEvent): void => {
-      if (ev.pointerId === pointerId) onMove(ev);
-    };
-    const up = (ev: PointerEvent): void => {
-      if (ev.pointerId === pointerId) finish(true);
-    };
-    const cancel = (ev: PointerEvent): void => {
-      if (ev.pointerId === pointerId) finish(false);
-    };
-    const key = (ev: KeyboardEvent): void => {
-      if (ev.key !== 'Escape') return;
-      ev.preventDefault();
-      ev.stopPropagation();
-      finish(false);
-    };
-    const finish = (ok: boolean): void => {
-      el.removeEventListener('pointermove', move);
-      el.removeEventListener('pointerup', up);
-      el.removeEventListener('pointercancel', cancel);
-      document.removeEventListener('keydown', key, true);
-      if (el.hasPointerCapture(pointerId)) el.releasePointerCapture(pointerId);
-      this.endCleanup = null;
-      this.dom.classList.remove('tl-dragging');
-      onEnd(ok);
-    };
-    el.addEventListener('pointermove', move);
-    el.addEventListener('pointerup', up);
-    el.addEventListener('pointercancel', cancel);
-    document.addEventListener('keydown', key, true);
+  /** Follows a press on the track: class tl-dragging while it lasts. */
+  #follow(e: PointerEvent, handlers: PointerDragHandlers, threshold: 'none' | 'x'): void {
     this.dom.classList.add('tl-dragging');
-    this.endCleanup = () => finish(false);
-  }
-
-  private beginScrub(e: PointerEvent): void {
-    this.editor.goToFrame(this.frameAtClientX(e.clientX));
-    this.capture(
+    const onEnd = handlers.onEnd;
+    this.#drag = beginPointerDrag(
       e,
-      (ev) => {
-        const frame = this.frameAtClientX(ev.clientX);
-        if (frame !== this.editor.displayFrame || this.editor.frame !== frame) {
-          this.editor.goToFrame(frame);
-        }
+      {
+        ...handlers,
+        onEnd: (commit, dragged) => {
+          this.#drag = null;
+          this.dom.classList.remove('tl-dragging');
+          onEnd?.(commit, dragged);
+        },
       },
-      () => {},
+      { threshold, capture: this.dom },
     );
   }
 
-  private beginKeyDrag(e: PointerEvent, from: number): void {
-    const startX = e.clientX;
-    let moved = false;
-    this.capture(
+  #beginScrub(e: PointerEvent): void {
+    this.#editor.goToFrame(this.#frameAtClientX(e.clientX));
+    this.#follow(
       e,
-      (ev) => {
-        if (!moved && Math.abs(ev.clientX - startX) < 3) return;
-        moved = true;
-        // Frame 0 is the base key: nothing may land there.
-        const to = Math.max(1, this.frameAtClientX(ev.clientX));
-        if (this.keyDrag?.to === to) return;
-        this.keyDrag = { from, to };
-        this.dom.classList.add('tl-moving-key');
-        this.placePlayhead();
-        this.requestPaint();
+      {
+        onMove: (ev) => {
+          const frame = this.#frameAtClientX(ev.clientX);
+          if (frame !== this.#editor.displayFrame || this.#editor.frame !== frame) {
+            this.#editor.goToFrame(frame);
+          }
+        },
       },
-      (ok) => {
-        const drag = this.keyDrag;
-        this.keyDrag = null;
-        this.dom.classList.remove('tl-moving-key');
-        if (!moved) {
-          // A click on a diamond goes to its frame.
-          if (ok) this.editor.goToFrame(from);
-        } else if (ok && drag !== null && drag.to !== drag.from) {
-          this.editor.moveKeyframe(drag.from, drag.to);
-          this.editor.goToFrame(drag.to);
-        }
-        this.placePlayhead();
-        this.requestPaint();
-      },
+      'none',
     );
   }
 
-  private readonly onHoverMove = (e: PointerEvent): void => {
+  #beginKeyDrag(e: PointerEvent, from: number): void {
+    this.#follow(
+      e,
+      {
+        onMove: (ev) => {
+          // Frame 0 is the base key: nothing may land there.
+          const to = Math.max(1, this.#frameAtClientX(ev.clientX));
+          if (this.#keyDrag?.to === to) return;
+          this.#keyDrag = { from, to };
+          this.dom.classList.add('tl-moving-key');
+          this.#placePlayhead();
+          this.#requestPaint();
+        },
+        onEnd: (commit, moved) => {
+          const drag = this.#keyDrag;
+          this.#keyDrag = null;
+          this.dom.classList.remove('tl-moving-key');
+          if (!moved) {
+            // A click on a diamond goes to its frame.
+            if (commit) this.#editor.goToFrame(from);
+          } else if (commit && drag !== null && drag.to !== drag.from) {
+            this.#editor.moveKeyframe(drag.from, drag.to);
+            this.#editor.goToFrame(drag.to);
+          }
+          this.#placePlayhead();
+          this.#requestPaint();
+        },
+      },
+      'x',
+    );
+  }
+
+  readonly #onHoverMove = (e: PointerEvent): void => {
     const rect = this.dom.getBoundingClientRect();
     const x = e.clientX - rect.left;
-    if (x < HEADER_WIDTH || this.endCleanup !== null) {
-      this.hover.hidden = true;
+    if (x < HEADER_WIDTH || this.#drag !== null) {
+      this.#hover.hidden = true;
       return;
     }
-    const frame = this.frameAtClientX(e.clientX);
-    this.hover.hidden = false;
-    this.hover.style.transform = `translateX(${Math.round(frameToX(this.scale(), frame))}px)`;
-    this.hover.dataset.frame = String(frame);
-    this.dom.classList.toggle('tl-over-key', this.keyAt(e.clientX, e.clientY) !== undefined);
+    const frame = this.#frameAtClientX(e.clientX);
+    this.#hover.hidden = false;
+    this.#hover.style.transform = `translateX(${Math.round(frameToX(this.#scale(), frame))}px)`;
+    this.#hover.dataset.frame = String(frame);
+    this.dom.classList.toggle('tl-over-key', this.#keyAt(e.clientX, e.clientY) !== undefined);
   };
 
-  private readonly onContextMenu = (e: MouseEvent): void => {
-    const key = this.keyAt(e.clientX, e.clientY);
+  readonly #onContextMenu = (e: MouseEvent): void => {
+    const key = this.#keyAt(e.clientX, e.clientY);
     if (key === undefined) return;
     e.preventDefault();
-    openKeyframeMenu(this.editor, key, e.clientX, e.clientY, this.dom);
+    openKeyframeMenu(this.#editor, key, e.clientX, e.clientY, this.dom);
   };
 
-  private readonly onKeyDown = (e: KeyboardEvent): void => {
+  readonly #onKeyDown = (e: KeyboardEvent): void => {
     if (e.altKey || e.ctrlKey || e.metaKey) return;
-    const { editor } = this;
+    const editor = this.#editor;
     const frame = editor.displayFrame;
     const endFrame = editor.scene.endFrame;
     let target: number;
@@ -458,11 +443,11 @@ export class Timeline {
     editor.goToFrame(Math.min(endFrame, Math.max(0, target)));
   };
 
-  private readonly onWheel = (e: WheelEvent): void => {
-    const endFrame = this.editor.scene.endFrame;
+  readonly #onWheel = (e: WheelEvent): void => {
+    const endFrame = this.#editor.scene.endFrame;
     if (endFrame <= MIN_VISIBLE_FRAMES) return;
     e.preventDefault();
-    const s = this.scale();
+    const s = this.#scale();
     const span = s.end - s.start;
     const rect = this.dom.getBoundingClientRect();
     const horizontal = e.shiftKey || Math.abs(e.deltaX) > Math.abs(e.deltaY);
@@ -480,17 +465,17 @@ export class Timeline {
       start = Math.min(Math.max(0, pivot - t * newSpan), endFrame - newSpan);
       end = start + newSpan;
     }
-    this.view = start <= 0 && end >= endFrame ? null : { start, end };
-    this.placePlayhead();
-    this.requestPaint();
+    this.#view = start <= 0 && end >= endFrame ? null : { start, end };
+    this.#placePlayhead();
+    this.#requestPaint();
   };
 
-  private readonly onDoubleClick = (e: MouseEvent): void => {
+  readonly #onDoubleClick = (e: MouseEvent): void => {
     const rect = this.dom.getBoundingClientRect();
-    if (e.clientY - rect.top > RULER_HEIGHT || this.view === null) return;
-    this.view = null;
-    this.placePlayhead();
-    this.requestPaint();
+    if (e.clientY - rect.top > RULER_HEIGHT || this.#view === null) return;
+    this.#view = null;
+    this.#placePlayhead();
+    this.#requestPaint();
   };
 }
 

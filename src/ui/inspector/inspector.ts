@@ -38,86 +38,86 @@ function structureKey(node: SceneNode): string {
 
 export class Inspector {
   readonly dom: HTMLElement;
-  private readonly editor: Editor;
-  private readonly body: HTMLElement;
-  private readonly unsubscribes: Unsubscribe[] = [];
+  readonly #editor: Editor;
+  readonly #body: HTMLElement;
+  readonly #unsubscribes: Unsubscribe[] = [];
   /** structureKey of the node shown ('' = none); null until the first build. */
-  private structure: string | null = null;
-  private parts: InspectorPart[] = [];
+  #structure: string | null = null;
+  #parts: InspectorPart[] = [];
   // Header pieces (live while a node is shown).
-  private nameInput: HTMLInputElement | null = null;
-  private caption: HTMLElement | null = null;
-  private badge: HTMLElement | null = null;
-  private multi: HTMLElement | null = null;
-  private nameShown = '';
+  #nameInput: HTMLInputElement | null = null;
+  #caption: HTMLElement | null = null;
+  #badge: HTMLElement | null = null;
+  #multi: HTMLElement | null = null;
+  #nameShown = '';
 
   constructor(editor: Editor) {
-    this.editor = editor;
-    this.body = h('div', 'ins-body');
+    this.#editor = editor;
+    this.#body = h('div', 'ins-body');
     this.dom = h('aside', 'ins', { 'aria-label': 'Inspector' }, [
       h('div', 'ke-panel-header', {}, ['Inspector']),
-      this.body,
+      this.#body,
     ]);
     const update = (): void => this.update();
     // 'notice': a refused edit changes nothing else, and the field must show the model value again.
     for (const type of ['document', 'selection', 'frame', 'pose', 'pending', 'notice'] as const) {
-      this.unsubscribes.push(editor.on(type, update));
+      this.#unsubscribes.push(editor.on(type, update));
     }
     this.update();
   }
 
   /** Re-reads the editor: rebuilds when the shown node's shape changed, else refreshes values. */
   update(): void {
-    const { editor } = this;
+    const editor = this.#editor;
     const selection = editor.selection;
     const id = selection.length > 0 ? selection[selection.length - 1] : undefined;
     const node = id === undefined ? undefined : editor.node(id);
     const key = node === undefined ? '' : structureKey(node);
-    if (key !== this.structure) {
-      this.structure = key;
-      this.build(node);
+    if (key !== this.#structure) {
+      this.#structure = key;
+      this.#build(node);
     }
     if (node === undefined) return;
 
-    if (this.multi) {
+    if (this.#multi) {
       const more = selection.length - 1;
-      this.multi.hidden = more <= 0;
-      this.multi.textContent = more > 0 ? `+${more} more selected` : '';
+      this.#multi.hidden = more <= 0;
+      this.#multi.textContent = more > 0 ? `+${more} more selected` : '';
     }
-    if (this.nameInput && document.activeElement !== this.nameInput) {
-      if (this.nameShown !== node.name) {
-        this.nameShown = node.name;
-        this.nameInput.value = node.name;
+    if (this.#nameInput && document.activeElement !== this.#nameInput) {
+      if (this.#nameShown !== node.name) {
+        this.#nameShown = node.name;
+        this.#nameInput.value = node.name;
       }
     }
-    if (this.caption) {
+    if (this.#caption) {
       const caption = typeCaption(node);
-      if (this.caption.textContent !== caption) this.caption.textContent = caption;
+      if (this.#caption.textContent !== caption) this.#caption.textContent = caption;
     }
-    if (this.badge) this.badge.hidden = !editor.pendingIds.includes(node.id);
+    if (this.#badge) this.#badge.hidden = !editor.pendingIds.includes(node.id);
     const pose = editor.poseOf(node.id);
-    for (const part of this.parts) part.refresh(pose);
+    for (const part of this.#parts) part.refresh(pose);
   }
 
   dispose(): void {
-    for (const off of this.unsubscribes) off();
-    this.unsubscribes.length = 0;
-    this.clear();
+    for (const off of this.#unsubscribes) off();
+    this.#unsubscribes.length = 0;
+    this.#clear();
     this.dom.remove();
   }
 
-  private clear(): void {
-    for (const part of this.parts) part.dispose();
-    this.parts = [];
-    this.body.replaceChildren();
-    this.nameInput = this.caption = this.badge = this.multi = null;
-    this.nameShown = '';
+  #clear(): void {
+    for (const part of this.#parts) part.dispose();
+    this.#parts = [];
+    this.#body.replaceChildren();
+    this.#nameInput = this.#caption = this.#badge = this.#multi = null;
+    this.#nameShown = '';
   }
 
-  private build(node: SceneNode | undefined): void {
-    this.clear();
+  #build(node: SceneNode | undefined): void {
+    this.#clear();
     if (node === undefined) {
-      this.body.append(
+      this.#body.append(
         h('div', 'ins-empty', {}, [
           h('div', 'ins-empty-title', {}, ['Select a node']),
           h('p', 'ins-empty-hint', {}, [
@@ -127,27 +127,27 @@ export class Inspector {
       );
       return;
     }
-    const { editor } = this;
+    const editor = this.#editor;
     const id = node.id;
-    this.body.append(this.buildHeader(node));
+    this.#body.append(this.#buildHeader(node));
     const transform = [
       vectorRow(editor, id, 'translation'),
       vectorRow(editor, id, 'rotation'),
       vectorRow(editor, id, 'scale'),
     ];
-    this.parts.push(...transform);
-    this.body.append(
+    this.#parts.push(...transform);
+    this.#body.append(
       section(
         'Transform',
         transform.map((p) => p.el),
       ),
     );
-    if (node.type === 'mesh') this.parts.push(meshSections(editor, id));
-    if (node.type === 'light') this.parts.push(lightSection(editor, id));
-    for (const part of this.parts.slice(transform.length)) this.body.append(part.el);
+    if (node.type === 'mesh') this.#parts.push(meshSections(editor, id));
+    if (node.type === 'light') this.#parts.push(lightSection(editor, id));
+    for (const part of this.#parts.slice(transform.length)) this.#body.append(part.el);
   }
 
-  private buildHeader(node: SceneNode): HTMLElement {
+  #buildHeader(node: SceneNode): HTMLElement {
     const iconBox = h('span', 'ins-node-icon', {}, [icon(nodeIcon(node))]);
     const name = h('input', 'ins-name', {
       type: 'text',
@@ -159,12 +159,12 @@ export class Inspector {
     // must still rename the node the text was typed for.
     const id = node.id;
     const commit = (): void => {
-      const current = this.editor.node(id);
+      const current = this.#editor.node(id);
       if (current === undefined) return;
-      if (name.value !== current.name) this.editor.renameNode(current.id, name.value);
+      if (name.value !== current.name) this.#editor.renameNode(current.id, name.value);
       // The core refuses an empty name with a notice: show the real name again.
-      const now = this.editor.node(current.id)?.name ?? '';
-      this.nameShown = now;
+      const now = this.#editor.node(current.id)?.name ?? '';
+      this.#nameShown = now;
       name.value = now;
     };
     name.addEventListener('keydown', (e) => {
@@ -172,10 +172,10 @@ export class Inspector {
         e.preventDefault();
         commit();
         name.select();
-      } else if (e.key === 'Escape' && name.value !== this.nameShown) {
+      } else if (e.key === 'Escape' && name.value !== this.#nameShown) {
         e.preventDefault();
         e.stopPropagation();
-        name.value = this.nameShown;
+        name.value = this.#nameShown;
         name.select();
       }
     });
@@ -192,10 +192,10 @@ export class Inspector {
     badge.hidden = true;
     const multi = h('span', 'ins-multi');
     multi.hidden = true;
-    this.nameInput = name;
-    this.caption = caption;
-    this.badge = badge;
-    this.multi = multi;
+    this.#nameInput = name;
+    this.#caption = caption;
+    this.#badge = badge;
+    this.#multi = multi;
     return h('div', 'ins-header', {}, [
       iconBox,
       h('div', 'ins-header-main', {}, [

@@ -7,3 +7,16 @@ export { type IconName, icon, nodeIcon, svgIcon } from './icons.ts';
 export { ROW_HEIGHT_PX } from './metrics.ts';
 export { NumberField, type NumberFieldOptions, type ScrubHandlers } from './number-field.ts';
 export { formatFixed, formatTrimmed, parseNumberExpression } from './parse-number.ts';
+export {
+  beginPointerDrag,
+  DRAG_THRESHOLD_PX,
+  type PointerDrag,
+  type PointerDragHandlers,
+  type PointerDragOptions,
+} from './pointer-drag.ts';
+export {
+  type RenderRequest,
+  VirtualRows,
+  type VirtualRowsOptions,
+  type VirtualRowsSource,
+} from './virtual-rows.ts';

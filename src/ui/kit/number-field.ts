@@ -11,6 +11,7 @@
 
 import './number-field.css';
 import { formatFixed, parseNumberExpression } from './parse-number.ts';
+import { beginPointerDrag, type PointerDrag } from './pointer-drag.ts';
 
 export interface ScrubHandlers {
   /** The scrub starts (first real movement after pointerdown). */
@@ -46,30 +47,29 @@ export interface NumberFieldOptions {
   title?: string;
 }
 
-/** Pixels of movement before a press on the label becomes a scrub rather than a click. */
-const SCRUB_THRESHOLD_PX = 3;
 const FINE = 0.1;
 const COARSE = 10;
 
 export class NumberField {
   readonly dom: HTMLElement;
   readonly input: HTMLInputElement;
-  private readonly options: NumberFieldOptions;
-  private readonly decimals: number;
-  private readonly step: number;
+  readonly #options: NumberFieldOptions;
+  readonly #decimals: number;
+  readonly #step: number;
   /** The last value pushed by the owner (or committed). */
-  private modelValue = 0;
+  #modelValue = 0;
   /** The text that shows modelValue; anything else in the input is the user's edit. */
-  private shownText = '';
-  private dirty = false;
-  private disabled = false;
-  private scrubCleanup: (() => void) | null = null;
-  private flashTimer = 0;
+  #shownText = '';
+  #dirty = false;
+  #disabled = false;
+  /** The scrub in progress (from the press on a handle to its release). */
+  #scrub: PointerDrag | null = null;
+  #flashTimer = 0;
 
   constructor(options: NumberFieldOptions) {
-    this.options = options;
-    this.decimals = options.decimals ?? 3;
-    this.step = options.step ?? 0.01;
+    this.#options = options;
+    this.#decimals = options.decimals ?? 3;
+    this.#step = options.step ?? 0.01;
 
     this.dom = document.createElement('div');
     this.dom.className = 'nf';
@@ -105,35 +105,35 @@ export class NumberField {
       this.dom.append(suffix);
     }
 
-    this.input.addEventListener('input', this.onInput);
-    this.input.addEventListener('keydown', this.onKeyDown);
-    this.input.addEventListener('blur', this.onBlur);
-    this.input.addEventListener('focus', this.onFocus);
+    this.input.addEventListener('input', this.#onInput);
+    this.input.addEventListener('keydown', this.#onKeyDown);
+    this.input.addEventListener('blur', this.#onBlur);
+    this.input.addEventListener('focus', this.#onFocus);
     this.setValue(0);
   }
 
   /** The value the field shows (the model's, not half-typed text). */
   get value(): number {
-    return this.modelValue;
+    return this.#modelValue;
   }
 
   /** Shows `value` unless the user is typing into the field; writes the DOM only when the text changes. */
   setValue(value: number): void {
-    this.modelValue = value;
-    if (this.dirty || this.scrubCleanup !== null) return;
-    this.show(value);
+    this.#modelValue = value;
+    if (this.#dirty || this.#scrub !== null) return;
+    this.#show(value);
   }
 
   /** Changes the upper bound (clamping typed and scrubbed values; aria-valuemax). */
   setMax(max: number): void {
-    if (this.options.max === max) return;
-    this.options.max = max;
+    if (this.#options.max === max) return;
+    this.#options.max = max;
     this.input.setAttribute('aria-valuemax', String(max));
   }
 
   setDisabled(disabled: boolean): void {
-    if (disabled === this.disabled) return;
-    this.disabled = disabled;
+    if (disabled === this.#disabled) return;
+    this.#disabled = disabled;
     this.input.disabled = disabled;
     this.dom.classList.toggle('nf-disabled', disabled);
   }
@@ -141,22 +141,22 @@ export class NumberField {
   /** Makes `el` (e.g. a row label) a scrub handle for this field: drag sideways to change the value. */
   addScrubHandle(el: HTMLElement): void {
     el.classList.add('nf-scrub');
-    el.addEventListener('pointerdown', (e) => this.onHandleDown(e, el));
+    el.addEventListener('pointerdown', (e) => this.#onHandleDown(e, el));
   }
 
   dispose(): void {
-    this.scrubCleanup?.();
-    window.clearTimeout(this.flashTimer);
+    this.#scrub?.cancel();
+    window.clearTimeout(this.#flashTimer);
     this.dom.remove();
   }
 
-  private format(value: number): string {
-    return this.options.format ? this.options.format(value) : formatFixed(value, this.decimals);
+  #format(value: number): string {
+    return this.#options.format ? this.#options.format(value) : formatFixed(value, this.#decimals);
   }
 
-  private show(value: number): void {
-    const text = this.format(value);
-    this.shownText = text;
+  #show(value: number): void {
+    const text = this.#format(value);
+    this.#shownText = text;
     if (this.input.value !== text) this.input.value = text;
     const now = String(value);
     if (this.input.getAttribute('aria-valuenow') !== now) {
@@ -164,44 +164,44 @@ export class NumberField {
     }
   }
 
-  private clamp(value: number): number {
-    const { min, max } = this.options;
+  #clamp(value: number): number {
+    const { min, max } = this.#options;
     if (min !== undefined && value < min) return min;
     if (max !== undefined && value > max) return max;
     return value;
   }
 
-  private round(value: number): number {
-    const f = 10 ** this.decimals;
+  #round(value: number): number {
+    const f = 10 ** this.#decimals;
     return Math.round(value * f) / f;
   }
 
-  private readonly onFocus = (): void => {
+  readonly #onFocus = (): void => {
     // Select everything so typing replaces the value, as in every DCC tool.
     this.input.select();
   };
 
-  private readonly onInput = (): void => {
-    this.dirty = this.input.value !== this.shownText;
+  readonly #onInput = (): void => {
+    this.#dirty = this.input.value !== this.#shownText;
     this.dom.classList.remove('nf-invalid');
   };
 
-  private readonly onBlur = (): void => {
-    if (this.dirty) this.commitText();
+  readonly #onBlur = (): void => {
+    if (this.#dirty) this.#commitText();
   };
 
-  private readonly onKeyDown = (e: KeyboardEvent): void => {
+  readonly #onKeyDown = (e: KeyboardEvent): void => {
     switch (e.key) {
       case 'Enter':
         e.preventDefault();
-        if (this.dirty) this.commitText();
+        if (this.#dirty) this.#commitText();
         this.input.select();
         break;
       case 'Escape':
-        if (!this.dirty) return; // let the app use Escape (e.g. to blur or deselect)
+        if (!this.#dirty) return; // let the app use Escape (e.g. to blur or deselect)
         e.preventDefault();
         e.stopPropagation();
-        this.revert();
+        this.#revert();
         this.input.select();
         break;
       case 'ArrowUp':
@@ -210,15 +210,15 @@ export class NumberField {
         // app's Up/Down (previous / next keyframe) shortcut.
         e.preventDefault();
         e.stopPropagation();
-        const base = this.dirty ? parseNumberExpression(this.input.value) : this.modelValue;
+        const base = this.#dirty ? parseNumberExpression(this.input.value) : this.#modelValue;
         if (!Number.isFinite(base)) {
-          this.reject();
+          this.#reject();
           return;
         }
         const factor = e.shiftKey ? FINE : e.ctrlKey || e.metaKey ? COARSE : 1;
         const sign = e.key === 'ArrowUp' ? 1 : -1;
-        this.dirty = false;
-        this.commitValue(this.clamp(this.round(base + sign * this.step * factor)));
+        this.#dirty = false;
+        this.#commitValue(this.#clamp(this.#round(base + sign * this.#step * factor)));
         this.input.select();
         break;
       }
@@ -228,128 +228,98 @@ export class NumberField {
   };
 
   /** Parses the typed text; commits a changed value, or flashes and reverts on invalid input. */
-  private commitText(): void {
+  #commitText(): void {
     const text = this.input.value;
-    this.dirty = false;
-    if (text === this.shownText) return;
+    this.#dirty = false;
+    if (text === this.#shownText) return;
     const parsed = parseNumberExpression(text);
     if (!Number.isFinite(parsed)) {
-      this.reject();
+      this.#reject();
       return;
     }
-    this.commitValue(this.clamp(parsed));
+    this.#commitValue(this.#clamp(parsed));
   }
 
-  private commitValue(value: number): void {
-    if (value === this.modelValue) {
-      this.show(this.modelValue);
+  #commitValue(value: number): void {
+    if (value === this.#modelValue) {
+      this.#show(this.#modelValue);
       return;
     }
     // Show the new value at once; the owner's next setValue() corrects it if
     // the model refused or adjusted it (clamping, rounding, a notice).
-    this.modelValue = value;
-    this.show(value);
-    this.options.onCommit(value);
+    this.#modelValue = value;
+    this.#show(value);
+    this.#options.onCommit(value);
   }
 
-  private revert(): void {
-    this.dirty = false;
-    this.show(this.modelValue);
+  #revert(): void {
+    this.#dirty = false;
+    this.#show(this.#modelValue);
   }
 
   /** Invalid input: back to the model value, with a short red flash. */
-  private reject(): void {
-    this.revert();
+  #reject(): void {
+    this.#revert();
     this.dom.classList.remove('nf-invalid');
     // Restart the animation even when rejecting twice in a row.
     void this.dom.offsetWidth;
     this.dom.classList.add('nf-invalid');
-    window.clearTimeout(this.flashTimer);
-    this.flashTimer = window.setTimeout(() => this.dom.classList.remove('nf-invalid'), 700);
+    window.clearTimeout(this.#flashTimer);
+    this.#flashTimer = window.setTimeout(() => this.dom.classList.remove('nf-invalid'), 700);
   }
 
-  private onHandleDown(e: PointerEvent, handle: HTMLElement): void {
-    if (e.button !== 0 || this.disabled || this.scrubCleanup !== null) return;
+  #onHandleDown(e: PointerEvent, handle: HTMLElement): void {
+    if (e.button !== 0 || this.#disabled || this.#scrub !== null) return;
     e.preventDefault();
-    if (this.dirty) this.commitText();
+    if (this.#dirty) this.#commitText();
     // A scrub is not typing: a text field still focused (this one or another,
     // e.g. after Enter in the frame box) lets go, so Ctrl+Z etc. reach the app.
     const active = document.activeElement;
     if (active instanceof HTMLInputElement || active instanceof HTMLTextAreaElement) active.blur();
-    const startX = e.clientX;
-    const startValue = this.modelValue;
-    const pointerId = e.pointerId;
-    let scrubbing = false;
+    const startValue = this.#modelValue;
     let value = startValue;
     // Integrate movement so that switching Shift/Ctrl mid-drag does not jump.
     let accumulated = 0;
-    let lastX = startX;
-    handle.setPointerCapture(pointerId);
+    let lastX = e.clientX;
     this.dom.classList.add('nf-scrubbing');
 
-    const finish = (commit: boolean): void => {
-      cleanup();
-      if (!scrubbing) {
-        if (commit) {
-          // A click on the label edits the field.
-          this.input.focus();
-        }
-        return;
-      }
-      const scrub = this.options.scrub;
-      if (scrub) {
-        scrub.end(commit);
-        if (!commit) this.show(this.modelValue);
-      } else if (commit && value !== startValue) {
-        this.modelValue = startValue;
-        this.commitValue(value);
-      } else {
-        this.show(this.modelValue);
-      }
-    };
-    const onMove = (ev: PointerEvent): void => {
-      if (ev.pointerId !== pointerId) return;
-      const dx = ev.clientX - lastX;
-      lastX = ev.clientX;
-      const factor = ev.shiftKey ? FINE : ev.ctrlKey || ev.metaKey ? COARSE : 1;
-      accumulated += dx * this.step * factor;
-      if (!scrubbing) {
-        if (Math.abs(ev.clientX - startX) < SCRUB_THRESHOLD_PX) return;
-        scrubbing = true;
-        this.options.scrub?.begin();
-      }
-      const next = this.clamp(this.round(startValue + accumulated));
-      if (next === value) return;
-      value = next;
-      // Show the scrubbed value directly (setValue is held off while scrubbing).
-      this.show(value);
-      this.options.scrub?.preview(value);
-    };
-    const onUp = (ev: PointerEvent): void => {
-      if (ev.pointerId === pointerId) finish(true);
-    };
-    const onCancel = (ev: PointerEvent): void => {
-      if (ev.pointerId === pointerId) finish(false);
-    };
-    const onKey = (ev: KeyboardEvent): void => {
-      if (ev.key !== 'Escape') return;
-      ev.preventDefault();
-      ev.stopPropagation();
-      finish(false);
-    };
-    const cleanup = (): void => {
-      handle.removeEventListener('pointermove', onMove);
-      handle.removeEventListener('pointerup', onUp);
-      handle.removeEventListener('pointercancel', onCancel);
-      document.removeEventListener('keydown', onKey, true);
-      if (handle.hasPointerCapture(pointerId)) handle.releasePointerCapture(pointerId);
-      this.dom.classList.remove('nf-scrubbing');
-      this.scrubCleanup = null;
-    };
-    handle.addEventListener('pointermove', onMove);
-    handle.addEventListener('pointerup', onUp);
-    handle.addEventListener('pointercancel', onCancel);
-    document.addEventListener('keydown', onKey, true);
-    this.scrubCleanup = () => finish(false);
+    this.#scrub = beginPointerDrag(
+      e,
+      {
+        onStart: () => this.#options.scrub?.begin(),
+        onMove: (ev) => {
+          const dx = ev.clientX - lastX;
+          lastX = ev.clientX;
+          const factor = ev.shiftKey ? FINE : ev.ctrlKey || ev.metaKey ? COARSE : 1;
+          accumulated += dx * this.#step * factor;
+          const next = this.#clamp(this.#round(startValue + accumulated));
+          if (next === value) return;
+          value = next;
+          // Show the scrubbed value directly (setValue is held off while scrubbing).
+          this.#show(value);
+          this.#options.scrub?.preview(value);
+        },
+        onEnd: (commit, scrubbed) => {
+          this.dom.classList.remove('nf-scrubbing');
+          this.#scrub = null;
+          if (!scrubbed) {
+            // A click on the label edits the field.
+            if (commit) this.input.focus();
+            return;
+          }
+          const scrub = this.#options.scrub;
+          if (scrub) {
+            scrub.end(commit);
+            if (!commit) this.#show(this.#modelValue);
+          } else if (commit && value !== startValue) {
+            this.#modelValue = startValue;
+            this.#commitValue(value);
+          } else {
+            this.#show(this.#modelValue);
+          }
+        },
+      },
+      { threshold: 'x', capture: handle },
+    );
   }
 }

@@ -30,74 +30,78 @@ export function formatTrimmed(value: number, decimals: number): string {
 const NUMBER = /^(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?/;
 
 class ExpressionParser {
-  private pos = 0;
+  #pos = 0;
 
-  constructor(private readonly text: string) {}
+  readonly #text: string;
 
-  parse(): number {
-    if (this.text.trim() === '') return Number.NaN;
-    const value = this.expr();
-    this.skipSpace();
-    return this.pos === this.text.length ? value : Number.NaN;
+  constructor(text: string) {
+    this.#text = text;
   }
 
-  private expr(): number {
-    let value = this.term();
+  parse(): number {
+    if (this.#text.trim() === '') return Number.NaN;
+    const value = this.#expr();
+    this.#skipSpace();
+    return this.#pos === this.#text.length ? value : Number.NaN;
+  }
+
+  #expr(): number {
+    let value = this.#term();
     for (;;) {
-      const op = this.peek();
+      const op = this.#peek();
       if (op !== '+' && op !== '-') return value;
-      this.pos++;
-      const rhs = this.term();
+      this.#pos++;
+      const rhs = this.#term();
       value = op === '+' ? value + rhs : value - rhs;
     }
   }
 
-  private term(): number {
-    let value = this.unary();
+  #term(): number {
+    let value = this.#unary();
     for (;;) {
-      const op = this.peek();
+      const op = this.#peek();
       if (op !== '*' && op !== '/') return value;
-      this.pos++;
-      const rhs = this.unary();
+      this.#pos++;
+      const rhs = this.#unary();
       value = op === '*' ? value * rhs : value / rhs;
     }
   }
 
-  private unary(): number {
-    const op = this.peek();
+  #unary(): number {
+    const op = this.#peek();
     if (op === '-' || op === '+') {
-      this.pos++;
-      const value = this.unary();
+      this.#pos++;
+      const value = this.#unary();
       return op === '-' ? -value : value;
     }
-    return this.atom();
+    return this.#atom();
   }
 
-  private atom(): number {
-    if (this.peek() === '(') {
-      this.pos++;
-      const value = this.expr();
-      if (this.peek() !== ')') return Number.NaN;
-      this.pos++;
+  #atom(): number {
+    if (this.#peek() === '(') {
+      this.#pos++;
+      const value = this.#expr();
+      if (this.#peek() !== ')') return Number.NaN;
+      this.#pos++;
       return value;
     }
-    const match = NUMBER.exec(this.text.slice(this.pos));
+    const match = NUMBER.exec(this.#text.slice(this.#pos));
     if (match === null) {
       // Make parse() fail: nothing sensible can follow.
-      this.pos = this.text.length + 1;
+      this.#pos = this.#text.length + 1;
       return Number.NaN;
     }
-    this.pos += match[0].length;
+    this.#pos += match[0].length;
     return Number(match[0]);
   }
 
   /** The next non-space character (consumes the spaces). */
-  private peek(): string | undefined {
-    this.skipSpace();
-    return this.text[this.pos];
+  #peek(): string | undefined {
+    this.#skipSpace();
+    return this.#text[this.#pos];
   }
 
-  private skipSpace(): void {
-    while (this.text[this.pos] === ' ' || this.text[this.pos] === '\t') this.pos++;
+  #skipSpace(): void {
+    while (this.#text[this.#pos] === ' ' || this.#text[this.#pos] === '\t') this.#pos++;
   }
 }

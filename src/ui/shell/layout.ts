@@ -7,7 +7,7 @@
 // main.ts fills with widgets.
 
 import './layout.css';
-import { h, icon } from '../kit/index.ts';
+import { beginPointerDrag, h, icon } from '../kit/index.ts';
 
 export const LAYOUT_STORAGE_KEY = 'keyframe-editor.layout';
 
@@ -157,22 +157,22 @@ export class AppLayout {
       let last = vertical ? e.clientX : e.clientY;
       sep.classList.add('is-active');
       document.body.classList.add(vertical ? 'ke-resizing-x' : 'ke-resizing-y');
-      const move = (m: PointerEvent) => {
-        const now = vertical ? m.clientX : m.clientY;
-        resizeBy(now - last);
-        last = now;
-      };
-      const up = () => {
-        document.removeEventListener('pointermove', move);
-        document.removeEventListener('pointerup', up);
-        document.removeEventListener('pointercancel', up);
-        sep.classList.remove('is-active');
-        document.body.classList.remove('ke-resizing-x', 'ke-resizing-y');
-        this.#save();
-      };
-      document.addEventListener('pointermove', move);
-      document.addEventListener('pointerup', up);
-      document.addEventListener('pointercancel', up);
+      beginPointerDrag(
+        e,
+        {
+          onMove: (m) => {
+            const now = vertical ? m.clientX : m.clientY;
+            resizeBy(now - last);
+            last = now;
+          },
+          onEnd: () => {
+            sep.classList.remove('is-active');
+            document.body.classList.remove('ke-resizing-x', 'ke-resizing-y');
+            this.#save();
+          },
+        },
+        { threshold: 'none', escapeCancels: false },
+      );
     });
     sep.addEventListener('dblclick', () => {
       this.#sizes[panel] = DEFAULT_SIZES[panel];

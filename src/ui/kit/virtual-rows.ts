@@ -1,0 +1,183 @@
+// One virtualised list for the panels' long lists (the outliner's tree rows,
+// the keyframe list's options): rows of ROW_HEIGHT_PX each sit absolutely in
+// a spacer as tall as the whole list, and only the rows in the scroll
+// viewport (plus OVERSCAN above and below, plus pinned rows such as the
+// focused or selected one) are in the DOM. So 1000 rows cost a few dozen
+// elements, and scrolling only moves rows. The DOM order of the rendered rows
+// follows the list order, which is what screen readers read.
+//
+//   const rows = new VirtualRows(scroller, spacer, {
+//     count: () => items.length,
+//     key: (i) => items[i].id,          // a row element is kept while its key is rendered
+//     create: (i) => h('div', …),       // a new row element (positioned here)
+//     update: (el, i) => …,             // brings a rendered row up to date, every render
+//   });
+//   rows.setCount();                    // after the list changed length (spacer height)
+//   rows.render({ pinned: [focused], reveal: selected });
+//
+// The owner decides when to render (on scroll, on resize, when its data
+// changes); render() reads the scroll position and the viewport height once,
+// writes the scroll position only to reveal a row, then only writes.
+
+import { ROW_HEIGHT_PX } from './metrics.ts';
+
+/** Rows rendered above and below the viewport, so fast scrolling shows no gaps. */
+const OVERSCAN = 8;
+/** The viewport height assumed before the first layout (clientHeight 0): render a screenful anyway. */
+const UNLAID_VIEW_HEIGHT_PX = 800;
+
+export interface VirtualRowsSource<K> {
+  /** How many rows the list has. */
+  count(): number;
+  /** The identity of row `index`: its element is kept (and updated) while the key stays rendered. */
+  key(index: number): K;
+  /** A new element for row `index`; VirtualRows positions it. */
+  create(index: number): HTMLElement;
+  /** Brings the rendered element of row `index` up to date (called for every rendered row on each render). */
+  update?(el: HTMLElement, index: number): void;
+}
+
+export interface VirtualRowsOptions {
+  /** Lists up to this many rows are rendered whole (no windowing). Default 0: always windowed. */
+  renderAllUpTo?: number;
+  /** Rendered rows go after this child of the spacer (e.g. an indicator that must stay first). */
+  after?: Element;
+}
+
+export interface RenderRequest {
+  /** Rows to keep in the DOM even when scrolled out (the focused row, a row being renamed…). */
+  pinned?: readonly (number | undefined)[];
+  /** A row to scroll into view first, with the least movement. */
+  reveal?: number;
+}
+
+export class VirtualRows<K> {
+  readonly #viewport: HTMLElement;
+  readonly #spacer: HTMLElement;
+  readonly #source: VirtualRowsSource<K>;
+  readonly #renderAllUpTo: number;
+  readonly #after: Element | null;
+  readonly #rendered = new Map<K, HTMLElement>();
+  /** The translateY each rendered element was given, so an unmoved row is not written. */
+  readonly #offsets = new Map<HTMLElement, number>();
+
+  constructor(
+    viewport: HTMLElement,
+    spacer: HTMLElement,
+    source: VirtualRowsSource<K>,
+    options: VirtualRowsOptions = {},
+  ) {
+    this.#viewport = viewport;
+    this.#spacer = spacer;
+    this.#source = source;
+    this.#renderAllUpTo = options.renderAllUpTo ?? 0;
+    this.#after = options.after ?? null;
+  }
+
+  /** The element of the row with `key`, if it is in the DOM. */
+  element(key: K): HTMLElement | undefined {
+    return this.#rendered.get(key);
+  }
+
+  /** The rendered rows by key. */
+  get rendered(): ReadonlyMap<K, HTMLElement> {
+    return this.#rendered;
+  }
+
+  /** Sizes the spacer for the current row count. */
+  setCount(): void {
+    this.#spacer.style.height = `${this.#source.count() * ROW_HEIGHT_PX}px`;
+  }
+
+  /** Rows one PageUp / PageDown moves: a viewport less one row, at least one. */
+  pageRows(): number {
+    return Math.max(1, Math.floor(this.#viewport.clientHeight / ROW_HEIGHT_PX) - 1);
+  }
+
+  /** The row under `y` CSS px from the top of the list (may be out of range). */
+  indexAt(y: number): number {
+    return Math.floor(y / ROW_HEIGHT_PX);
+  }
+
+  /** Removes every rendered row (their content is stale); the next render creates them again. */
+  clear(): void {
+    for (const el of this.#rendered.values()) el.remove();
+    this.#rendered.clear();
+    this.#offsets.clear();
+  }
+
+  /** Puts the rows in view (and the pinned ones) in the DOM, creating, updating and removing as needed. */
+  render(request: RenderRequest = {}): void {
+    const source = this.#source;
+    const n = source.count();
+    // Layout reads first, then only writes.
+    let top = this.#viewport.scrollTop;
+    const height = this.#viewport.clientHeight || UNLAID_VIEW_HEIGHT_PX;
+    const reveal = request.reveal;
+    if (reveal !== undefined && reveal >= 0 && reveal < n) {
+      const revealed = scrolledTo(top, height, reveal * ROW_HEIGHT_PX);
+      if (revealed !== top) {
+        this.#viewport.scrollTop = revealed;
+        top = revealed;
+      }
+    }
+    let first = 0;
+    let last = n - 1;
+    if (n > this.#renderAllUpTo) {
+      first = Math.max(0, Math.floor(top / ROW_HEIGHT_PX) - OVERSCAN);
+      last = Math.min(n - 1, Math.ceil((top + height) / ROW_HEIGHT_PX) + OVERSCAN);
+    }
+    const wanted: number[] = [];
+    for (const i of request.pinned ?? []) {
+      if (i !== undefined && i >= 0 && i < n && (i < first || i > last)) wanted.push(i);
+    }
+    const pinnedCount = wanted.length;
+    for (let i = first; i <= last; i++) wanted.push(i);
+    if (pinnedCount > 0) wanted.sort((a, b) => a - b);
+
+    const active = document.activeElement;
+    const keep = new Set<K>();
+    let previous: Element | null = this.#after;
+    for (const i of wanted) {
+      const key = source.key(i);
+      if (keep.has(key)) continue;
+      keep.add(key);
+      let el = this.#rendered.get(key);
+      if (el === undefined) {
+        el = source.create(i);
+        this.#rendered.set(key, el);
+      }
+      const offset = i * ROW_HEIGHT_PX;
+      if (this.#offsets.get(el) !== offset) {
+        this.#offsets.set(el, offset);
+        el.style.transform = `translateY(${offset}px)`;
+      }
+      source.update?.(el, i);
+      // Move an element only when it is out of place (a move drops its focus).
+      const next = previous === null ? this.#spacer.firstElementChild : previous.nextElementSibling;
+      if (next !== el) {
+        if (previous === null) this.#spacer.prepend(el);
+        else previous.after(el);
+      }
+      previous = el;
+    }
+    for (const [key, el] of this.#rendered) {
+      if (!keep.has(key)) {
+        el.remove();
+        this.#rendered.delete(key);
+        this.#offsets.delete(el);
+      }
+    }
+    // Moving an element in the DOM drops its focus: give it back.
+    if (active instanceof HTMLElement && active !== document.activeElement && active.isConnected) {
+      active.focus({ preventScroll: true });
+    }
+  }
+}
+
+/** The scroll position that shows a row at `rowTop` with the least movement. */
+function scrolledTo(scrollTop: number, viewHeight: number, rowTop: number): number {
+  if (rowTop < scrollTop) return rowTop;
+  if (rowTop + ROW_HEIGHT_PX > scrollTop + viewHeight) return rowTop + ROW_HEIGHT_PX - viewHeight;
+  return scrollTop;
+}
