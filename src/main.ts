@@ -100,7 +100,12 @@ layout.viewport.append(new ViewportToolbar(editor).dom);
 const outliner = new Outliner(editor);
 layout.fill(layout.outliner, outliner.dom);
 layout.fill(layout.inspector, new Inspector(editor).dom);
-layout.fill(layout.animation, new AnimationPanel(editor).dom);
+// The dope sheet's node rows follow the outliner's order and expand / collapse.
+const nodeLines = {
+  lines: () => outliner.visibleRows(),
+  onChange: (listener: () => void) => outliner.onRowsChange(listener),
+};
+layout.fill(layout.animation, new AnimationPanel(editor, { nodeLines }).dom);
 
 // The viewport frames the scene by itself after New / Open.
 const files = new SceneFiles(editor, alerts);

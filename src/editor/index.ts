@@ -5,6 +5,7 @@ export { Editor, type EditorOptions } from './editor.ts';
 export { type LoadedFile, loadSceneFile } from './files.ts';
 export type { KeyDrag } from './key-editing.ts';
 export { CHANNEL_NAMES, KEY_CHANNELS, type KeyQuery, type KeyRef, keyRefId } from './key-refs.ts';
+export { scaledKeyFrame } from './key-retime.ts';
 export type { SelectMode } from './selection.ts';
 export {
   type Clock,

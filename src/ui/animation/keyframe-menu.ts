@@ -1,6 +1,6 @@
-// The context menu of a keyframe (keyframe list rows, timeline diamonds):
+// Context menus of the animation panel: a keyframe's (keyframe list rows):
 // "Go to frame" and "Remove keyframe" (disabled on frame 0, which always
-// exists). A WAI-ARIA menu: focus moves into it, Up/Down/Home/End move,
+// exists); the dope sheet's key menu uses openActionMenu too. A WAI-ARIA menu: focus moves into it, Up/Down/Home/End move,
 // Enter/Space activate, Escape or a click elsewhere closes it and returns
 // focus to where it came from. It lives on <body> only while open, so no
 // ancestor's overflow can clip it.
@@ -8,7 +8,7 @@
 import type { Editor } from '../../editor/index.ts';
 import { h } from '../kit/index.ts';
 
-interface MenuAction {
+export interface MenuAction {
   label: string;
   hint?: string;
   disabled: boolean;
@@ -25,7 +25,6 @@ export function openKeyframeMenu(
   y: number,
   returnFocus: HTMLElement | null,
 ): () => void {
-  closeOpenMenu?.();
   const actions: MenuAction[] = [
     { label: 'Go to frame', disabled: false, run: () => editor.goToFrame(frame) },
     {
@@ -36,8 +35,19 @@ export function openKeyframeMenu(
       run: () => editor.removeKeyframe(frame),
     },
   ];
+  return openActionMenu(`Keyframe ${frame}`, actions, x, y, returnFocus);
+}
 
-  const menu = h('div', 'ke-menu kf-menu', { role: 'menu', 'aria-label': `Keyframe ${frame}` });
+/** Opens a menu named `label` with `actions` at viewport point (x, y); returns a function that closes it. */
+export function openActionMenu(
+  label: string,
+  actions: readonly MenuAction[],
+  x: number,
+  y: number,
+  returnFocus: HTMLElement | null,
+): () => void {
+  closeOpenMenu?.();
+  const menu = h('div', 'ke-menu kf-menu', { role: 'menu', 'aria-label': label });
   const items = actions.map((action) => {
     const item = h(
       'div',

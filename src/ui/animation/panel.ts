@@ -4,13 +4,14 @@
 // fps and end frame, and a "Not keyed" indicator while edits are pending.
 //
 //   [|◀ ◆◀ ▶Play ▶◆ ▶|] [Frame 12] / 300  1.67 s  [◆ Keyframe it] (Not keyed…)   [Cubic] [Loop] [Auto-key]  FPS End
-//   ┌ timeline (slider "Frame") ─────────────────────────────────┐┌ Keyframes ┐
+//   ┌ dope sheet (region "Dope sheet": slider "Frame" + rows) ────┐┌ Keyframes ┐
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
 import './panel.css';
 import { formatFixed, formatTrimmed, h, NumberField } from '../kit/index.ts';
+import { DopeSheet, type DopeSheetOptions } from './dope-sheet/dope-sheet.ts';
 import { KeyframeList } from './keyframe-list.ts';
-import { Timeline } from './timeline.ts';
+import type { Timeline } from './timeline.ts';
 import { lowerBound } from './timeline-draw.ts';
 import { type TransportIconName, transportIcon } from './transport-icons.ts';
 
@@ -44,6 +45,7 @@ function toggleChip(name: string, text: string, title: string, onChange: (on: bo
 
 export class AnimationPanel {
   readonly dom: HTMLElement;
+  readonly dopeSheet: DopeSheet;
   readonly timeline: Timeline;
   readonly keyframeList: KeyframeList;
   readonly #editor: Editor;
@@ -63,7 +65,8 @@ export class AnimationPanel {
   readonly #autoKey: ReturnType<typeof toggleChip>;
   #shownPlaying: boolean | null = null;
 
-  constructor(editor: Editor) {
+  /** `sheetOptions.nodeLines`: the outliner's visible rows, so the dope sheet follows its order and expand / collapse. */
+  constructor(editor: Editor, sheetOptions: DopeSheetOptions = {}) {
     this.#editor = editor;
 
     // --- transport ---
@@ -205,11 +208,12 @@ export class AnimationPanel {
       settings,
     ]);
 
-    this.timeline = new Timeline(editor);
+    this.dopeSheet = new DopeSheet(editor, sheetOptions);
+    this.timeline = this.dopeSheet.timeline;
     this.keyframeList = new KeyframeList(editor);
     this.dom = h('section', 'ap', { 'aria-label': 'Animation' }, [
       toolbar,
-      h('div', 'ap-main', {}, [this.timeline.dom, this.keyframeList.dom]),
+      h('div', 'ap-main', {}, [this.dopeSheet.dom, this.keyframeList.dom]),
     ]);
 
     const update = (): void => this.update();
@@ -255,7 +259,7 @@ export class AnimationPanel {
   dispose(): void {
     for (const off of this.#unsubscribes) off();
     this.#unsubscribes.length = 0;
-    this.timeline.dispose();
+    this.dopeSheet.dispose();
     this.keyframeList.dispose();
     this.#frameField.dispose();
     this.#fpsField.dispose();

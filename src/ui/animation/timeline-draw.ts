@@ -1,7 +1,9 @@
-// Painting the timeline track on a canvas: the frame ruler, the summary row
-// with a diamond at every keyframe, and one row per selected node. All the
-// diamonds of a row are one path, filled once, so 1000 keyframes cost one
-// fill call rather than 1000 DOM nodes.
+// Painting the timeline track on a canvas: the frame ruler and the dope
+// sheet's rows (Summary, nodes, channels: their names are DOM row headers
+// drawn over the header column, dope-sheet/headers.ts) with a diamond at
+// every key. All the diamonds of a row are one path (two when some are
+// selected), filled once, so 1000 keyframes cost one fill call rather than
+// 1000 DOM nodes.
 
 /** Horizontal mapping between frames and CSS pixels for the visible frame range. */
 export interface FrameScale {
@@ -50,14 +52,25 @@ export interface TrackColors {
   accent: string;
   accentDim: string;
   outline: string;
+  /** Fill and rim of selected keys. */
+  selected: string;
+  selectedRim: string;
 }
 
 export interface TrackRow {
-  label: string;
   frames: readonly number[];
+  /** Frames whose diamond is drawn selected. */
+  selected?: ReadonlySet<number>;
   /** Half-diagonal of the diamonds in CSS px. */
   size: number;
   summary: boolean;
+}
+
+/** The rows in view: `rows[0]` is row number `first` of the list, its top `topPx` CSS px below the ruler. */
+export interface TrackRows {
+  rows: readonly TrackRow[];
+  first: number;
+  topPx: number;
 }
 
 export interface TrackLayout {
@@ -87,6 +100,7 @@ function diamondsPath(
   frames: readonly number[],
   cy: number,
   r: number,
+  include?: (frame: number) => boolean,
 ): void {
   ctx.beginPath();
   // Only the visible ones; a diamond within r of the edge still shows partly.
@@ -95,6 +109,7 @@ function diamondsPath(
   for (let i = first; i < frames.length; i++) {
     const x = Math.round(frameToX(scale, frames[i])) + 0.5;
     if (x - r > scale.x1 + r) break;
+    if (include !== undefined && !include(frames[i])) continue;
     // Keys closer than half a pixel draw as one.
     if (x - lastX < 0.5) continue;
     lastX = x;
@@ -111,25 +126,32 @@ export function drawTrack(
   ctx: CanvasRenderingContext2D,
   layout: TrackLayout,
   scale: FrameScale,
-  rows: readonly TrackRow[],
+  view: TrackRows,
   c: TrackColors,
 ): void {
   const { width, height, rulerHeight, rowHeight, headerWidth } = layout;
+  const { rows } = view;
+  const rowTop = (r: number): number => rulerHeight + view.topPx + r * rowHeight;
   ctx.clearRect(0, 0, width, height);
   ctx.fillStyle = c.track;
   ctx.fillRect(0, 0, width, height);
   ctx.fillStyle = c.ruler;
   ctx.fillRect(0, 0, width, rulerHeight);
 
-  // Alternate row shading and row separators.
+  // Alternate row shading.
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(0, rulerHeight, width, height - rulerHeight);
+  ctx.clip();
   for (let r = 0; r < rows.length; r++) {
-    const y = rulerHeight + r * rowHeight;
+    const y = rowTop(r);
     if (y >= height) break;
-    if (r % 2 === 1) {
+    if ((view.first + r) % 2 === 1) {
       ctx.fillStyle = c.rowAlt;
       ctx.fillRect(0, y, width, rowHeight);
     }
   }
+  ctx.restore();
 
   // Grid and ruler ticks.
   const pxPerFrame = (scale.x1 - scale.x0) / Math.max(1e-9, scale.end - scale.start);
@@ -177,29 +199,32 @@ export function drawTrack(
   ctx.clip();
   for (let r = 0; r < rows.length; r++) {
     const row = rows[r];
-    const cy = Math.round(rulerHeight + r * rowHeight + rowHeight / 2) + 0.5;
-    if (cy > height) break;
-    diamondsPath(ctx, scale, row.frames, cy, row.size);
+    const cy = Math.round(rowTop(r) + rowHeight / 2) + 0.5;
+    if (cy > height + row.size) break;
+    if (cy < rulerHeight - row.size) continue;
+    const selected = row.selected;
+    const some = selected !== undefined && selected.size > 0;
+    diamondsPath(ctx, scale, row.frames, cy, row.size, some ? (f) => !selected.has(f) : undefined);
     ctx.fillStyle = row.summary ? c.accent : c.accentDim;
     ctx.fill();
     ctx.strokeStyle = c.outline;
     ctx.stroke();
+    if (some) {
+      diamondsPath(ctx, scale, row.frames, cy, row.size + 0.5, (f) => selected.has(f));
+      ctx.fillStyle = c.selected;
+      ctx.fill();
+      ctx.strokeStyle = c.selectedRim;
+      ctx.stroke();
+    }
   }
   ctx.restore();
 
-  // Row names in the header column.
+  // The header column's background: the row names are DOM row headers on top.
   if (headerWidth > 0) {
     ctx.fillStyle = c.ruler;
     ctx.fillRect(0, rulerHeight, headerWidth, height - rulerHeight);
     ctx.fillStyle = c.gridMajor;
     ctx.fillRect(headerWidth - 1, 0, 1, height);
-    ctx.font = '11px system-ui, sans-serif';
-    for (let r = 0; r < rows.length; r++) {
-      const cy = rulerHeight + r * rowHeight + rowHeight / 2;
-      if (cy > height) break;
-      ctx.fillStyle = rows[r].summary ? c.text : c.textDim;
-      ctx.fillText(fitText(ctx, rows[r].label, headerWidth - 16), 10, cy);
-    }
   }
 }
 
@@ -212,11 +237,12 @@ export function drawCurrentKeys(
   ctx: CanvasRenderingContext2D,
   layout: TrackLayout,
   scale: FrameScale,
-  rows: readonly TrackRow[],
+  view: TrackRows,
   current: number,
   c: TrackColors,
 ): void {
   const { width, height, rulerHeight, rowHeight, headerWidth } = layout;
+  const { rows } = view;
   ctx.save();
   ctx.beginPath();
   ctx.rect(headerWidth, rulerHeight, width - headerWidth, height - rulerHeight);
@@ -225,19 +251,12 @@ export function drawCurrentKeys(
   ctx.lineWidth = 1.5;
   for (let r = 0; r < rows.length; r++) {
     const row = rows[r];
-    const cy = Math.round(rulerHeight + r * rowHeight + rowHeight / 2) + 0.5;
-    if (cy > height) break;
+    const cy = Math.round(rulerHeight + view.topPx + r * rowHeight + rowHeight / 2) + 0.5;
+    if (cy > height + row.size) break;
     const i = lowerBound(row.frames, current);
     if (row.frames[i] !== current) continue;
     diamondsPath(ctx, scale, [current], cy, row.size + 1);
     ctx.stroke();
   }
   ctx.restore();
-}
-
-function fitText(ctx: CanvasRenderingContext2D, text: string, maxWidth: number): string {
-  if (ctx.measureText(text).width <= maxWidth) return text;
-  let end = text.length;
-  while (end > 1 && ctx.measureText(`${text.slice(0, end)}…`).width > maxWidth) end--;
-  return `${text.slice(0, end)}…`;
 }

@@ -1,23 +1,25 @@
 // The frame slider: a timeline track (role="slider", name "Frame") with a
-// frame ruler, a diamond at every keyframe, rows for the selected nodes and
-// the playhead.
+// frame ruler, the dope sheet's rows of key diamonds and the playhead. The
+// rows, and every press on them, belong to the dope sheet that hosts the
+// track (dope-sheet/dope-sheet.ts, through TimelineHost); the track itself
+// owns the ruler, the playhead, zoom and pan.
 //
-// - Click or drag on the track goes to that frame (editor.goToFrame).
-// - Drag a summary diamond to move that keyframe (editor.moveKeyframe on
-//   release, one undo step); right-click a diamond for its menu.
+// - Click or drag on the ruler goes to that frame (editor.goToFrame).
 // - Keyboard (the ARIA slider pattern): Left/Down -1, Right/Up +1,
-//   PageDown/PageUp ±10, Home / End. Handled keys stop here so the app's own
+//   PageDown/PageUp ±10, Home / End — after the host had its say (it nudges
+//   selected keys with Left/Right). Handled keys stop here so the app's own
 //   arrow shortcuts do not step a second time.
-// - Wheel zooms around the pointer, Shift+wheel (or a horizontal wheel) pans;
-//   double-click the ruler to see the whole range again.
+// - Wheel over the ruler zooms around the pointer (over the rows: Ctrl+wheel;
+//   a plain wheel there scrolls the rows), Shift+wheel (or a horizontal
+//   wheel) pans; double-click the ruler to see the whole range again.
 //
 // The canvas is repainted (coalesced to one paint per animation frame) only
-// when keys, the integer frame, the selection, the zoom or the size change;
-// during playback the playhead is a DOM element moved with a transform. A
-// change of the integer frame alone only moves the current key's rim: the
-// rest of the track (ruler, rows, every diamond) is kept in an offscreen
-// layer and copied, since redrawing 1000 diamonds per frame is most of a
-// scrub step's main-thread time on a software-rendered machine.
+// when keys, the integer frame, the selection, the zoom, the scroll or the
+// size change; during playback the playhead is a DOM element moved with a
+// transform. A change of the integer frame alone only moves the current
+// key's rim: the rest of the track (ruler, rows, every diamond) is kept in an
+// offscreen layer and copied, since redrawing 1000 diamonds per frame is most
+// of a scrub step's main-thread time on a software-rendered machine.
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
 import {
@@ -27,29 +29,50 @@ import {
   type PointerDragHandlers,
   ROW_HEIGHT_PX,
 } from '../kit/index.ts';
-import { openKeyframeMenu } from './keyframe-menu.ts';
 import {
   drawCurrentKeys,
   drawTrack,
   type FrameScale,
   frameToX,
-  lowerBound,
   type TrackColors,
   type TrackLayout,
-  type TrackRow,
+  type TrackRows,
   xToFrame,
 } from './timeline-draw.ts';
 
-const RULER_HEIGHT = ROW_HEIGHT_PX;
-const HEADER_WIDTH = 104;
+export const RULER_HEIGHT_PX = ROW_HEIGHT_PX;
+/** The row-name column at the left of the track (the dope sheet's row headers sit over it). */
+export const HEADER_WIDTH_PX = 104;
+const RULER_HEIGHT = RULER_HEIGHT_PX;
+const HEADER_WIDTH = HEADER_WIDTH_PX;
 /** Room right of the last frame so its diamond is not cut in half. */
 const PAD_RIGHT = 12;
 const PAD_LEFT = 12;
-/** How close (CSS px) a press must be to a diamond to grab it. */
-const HIT_RADIUS = 6;
 const MIN_VISIBLE_FRAMES = 10;
-/** Rows of selected nodes shown under the summary (more would not fit the panel). */
-const MAX_NODE_ROWS = 6;
+
+/** What the track's host (the dope sheet) provides: the rows and what happens on them. */
+export interface TimelineHost {
+  /** The rows in view for a track `heightPx` CSS px tall (ruler included). */
+  trackRows(heightPx: number): TrackRows;
+  /** A primary press on the rows (below the ruler, right of the header column); true when taken. */
+  press(e: PointerEvent): boolean;
+  contextMenu(e: MouseEvent): void;
+  /** A key press on the focused track, before the slider's own keys; true when handled. */
+  keyDown(e: KeyboardEvent): boolean;
+  /** A plain vertical wheel over the rows; true when it scrolled them. */
+  wheelRows(e: WheelEvent): boolean;
+  /** Where the playhead is drawn while the host drags keys with it (null: the current frame). */
+  playheadFrame(): number | null;
+}
+
+const NO_HOST: TimelineHost = {
+  trackRows: () => ({ rows: [], first: 0, topPx: 0 }),
+  press: () => false,
+  contextMenu: () => {},
+  keyDown: () => false,
+  wheelRows: () => false,
+  playheadFrame: () => null,
+};
 
 export class Timeline {
   readonly dom: HTMLElement;
@@ -70,12 +93,11 @@ export class Timeline {
   readonly #layer = document.createElement('canvas');
   #layerStale = true;
   /** The rows the layer was drawn with: the rims go on the same rows. */
-  #layerRows: TrackRow[] = [];
+  #layerRows: TrackRows = NO_HOST.trackRows(0);
   #painted = { frame: -1, endFrame: -1 };
-  /** A keyframe being dragged: its original frame and where it would land. */
-  #keyDrag: { from: number; to: number } | null = null;
-  /** The press on the track being followed (a scrub or a key drag). */
+  /** The scrub being followed. */
   #drag: PointerDrag | null = null;
+  #host: TimelineHost = NO_HOST;
 
   constructor(editor: Editor) {
     this.#editor = editor;
@@ -110,13 +132,33 @@ export class Timeline {
     this.#resizeObserver = new ResizeObserver(() => this.#measure());
     this.#resizeObserver.observe(this.dom);
 
-    const repaint = (): void => this.#requestPaint();
     this.#unsubscribes.push(
       editor.on('frame', () => this.update()),
       editor.on('document', () => this.update(true)),
-      editor.on('selection', repaint),
     );
     this.update(true);
+  }
+
+  /** Hands the rows and the presses on them to `host` (the dope sheet). */
+  setHost(host: TimelineHost): void {
+    this.#host = host;
+    this.requestPaint();
+  }
+
+  /** Repaints everything in the next animation frame (rows, selection or drag changed). */
+  requestPaint(): void {
+    this.#placePlayhead();
+    this.#requestPaint();
+  }
+
+  /** The visible frame range and where it is drawn, CSS px from the track's left edge. */
+  get frameScale(): FrameScale {
+    return this.#scale();
+  }
+
+  /** The (unrounded) frame under viewport x `clientX`. */
+  frameAtClientX(clientX: number): number {
+    return xToFrame(this.#scale(), clientX - this.dom.getBoundingClientRect().left);
   }
 
   /** Re-reads the frame and range; `force` repaints the canvas even if the frame did not change. */
@@ -157,8 +199,7 @@ export class Timeline {
   }
 
   #frameAtClientX(clientX: number): number {
-    const rect = this.dom.getBoundingClientRect();
-    const frame = Math.round(xToFrame(this.#scale(), clientX - rect.left));
+    const frame = Math.round(this.frameAtClientX(clientX));
     return Math.min(this.#editor.scene.endFrame, Math.max(0, frame));
   }
 
@@ -174,7 +215,7 @@ export class Timeline {
   }
 
   #placePlayhead(): void {
-    const x = frameToX(this.#scale(), this.#keyDrag?.to ?? this.#editor.frame);
+    const x = frameToX(this.#scale(), this.#host.playheadFrame() ?? this.#editor.frame);
     const visible = x >= HEADER_WIDTH && x <= this.#width;
     this.#playhead.hidden = !visible;
     this.#playhead.style.transform = `translateX(${Math.round(x)}px)`;
@@ -225,32 +266,9 @@ export class Timeline {
       accent,
       accentDim: `color-mix(in srgb, ${accent} 65%, #1a1c22)`,
       outline: '#121418',
+      selected: v('--accent-2', '#4d9de0'),
+      selectedRim: '#e3f1ff',
     };
-  }
-
-  #rows(): TrackRow[] {
-    const editor = this.#editor;
-    const frames = editor.keyframes();
-    const summary: TrackRow = {
-      label: 'Summary',
-      frames: this.#keyDrag ? movedFrames(frames, this.#keyDrag) : frames,
-      size: 5,
-      summary: true,
-    };
-    const rows = [summary];
-    const room = Math.floor((this.#height - RULER_HEIGHT) / ROW_HEIGHT_PX) - 1;
-    const ids = editor.selection.slice(-Math.min(MAX_NODE_ROWS, Math.max(0, room)));
-    for (const id of ids.reverse()) {
-      const node = editor.node(id);
-      if (node === undefined) continue;
-      rows.push({
-        label: node.name,
-        frames: node.keys.map((k) => k.frame),
-        size: 4,
-        summary: false,
-      });
-    }
-    return rows;
   }
 
   #paint(): void {
@@ -274,7 +292,7 @@ export class Timeline {
       const layerCtx = layer.getContext('2d');
       if (layerCtx === null) return;
       layerCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      this.#layerRows = this.#rows();
+      this.#layerRows = this.#host.trackRows(this.#height);
       drawTrack(layerCtx, layout, scale, this.#layerRows, this.#colors);
       this.#layerStale = false;
     }
@@ -283,31 +301,9 @@ export class Timeline {
     ctx.clearRect(0, 0, this.#canvas.width, this.#canvas.height);
     ctx.drawImage(layer, 0, 0);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    const current = this.#keyDrag?.to ?? this.#editor.displayFrame;
+    const current = this.#host.playheadFrame() ?? this.#editor.displayFrame;
     drawCurrentKeys(ctx, layout, scale, this.#layerRows, current, this.#colors);
     this.#painted = { frame: this.#editor.displayFrame, endFrame: this.#editor.scene.endFrame };
-  }
-
-  /** The keyframe whose summary diamond is under the point, if any. */
-  #keyAt(clientX: number, clientY: number): number | undefined {
-    const rect = this.dom.getBoundingClientRect();
-    const y = clientY - rect.top;
-    if (y < RULER_HEIGHT || y > RULER_HEIGHT + ROW_HEIGHT_PX) return undefined;
-    const scale = this.#scale();
-    const frames = this.#editor.keyframes();
-    const frame = xToFrame(scale, clientX - rect.left);
-    const i = lowerBound(frames, frame);
-    let best: number | undefined;
-    let bestDx = HIT_RADIUS + 1;
-    for (const j of [i - 1, i]) {
-      if (j < 0 || j >= frames.length) continue;
-      const dx = Math.abs(frameToX(scale, frames[j]) - (clientX - rect.left));
-      if (dx < bestDx) {
-        bestDx = dx;
-        best = frames[j];
-      }
-    }
-    return bestDx <= HIT_RADIUS ? best : undefined;
   }
 
   readonly #onPointerDown = (e: PointerEvent): void => {
@@ -316,9 +312,8 @@ export class Timeline {
     if (e.clientX - rect.left < HEADER_WIDTH) return;
     e.preventDefault();
     this.dom.focus({ preventScroll: true });
-    const key = this.#keyAt(e.clientX, e.clientY);
-    if (key !== undefined && key !== 0) this.#beginKeyDrag(e, key);
-    else this.#beginScrub(e);
+    if (e.clientY - rect.top >= RULER_HEIGHT && this.#host.press(e)) return;
+    this.#beginScrub(e);
   };
 
   /** Follows a press on the track: class tl-dragging while it lasts. */
@@ -355,38 +350,6 @@ export class Timeline {
     );
   }
 
-  #beginKeyDrag(e: PointerEvent, from: number): void {
-    this.#follow(
-      e,
-      {
-        onMove: (ev) => {
-          // Frame 0 is the base key: nothing may land there.
-          const to = Math.max(1, this.#frameAtClientX(ev.clientX));
-          if (this.#keyDrag?.to === to) return;
-          this.#keyDrag = { from, to };
-          this.dom.classList.add('tl-moving-key');
-          this.#placePlayhead();
-          this.#requestPaint();
-        },
-        onEnd: (commit, moved) => {
-          const drag = this.#keyDrag;
-          this.#keyDrag = null;
-          this.dom.classList.remove('tl-moving-key');
-          if (!moved) {
-            // A click on a diamond goes to its frame.
-            if (commit) this.#editor.goToFrame(from);
-          } else if (commit && drag !== null && drag.to !== drag.from) {
-            this.#editor.moveKeyframe(drag.from, drag.to);
-            this.#editor.goToFrame(drag.to);
-          }
-          this.#placePlayhead();
-          this.#requestPaint();
-        },
-      },
-      'x',
-    );
-  }
-
   readonly #onHoverMove = (e: PointerEvent): void => {
     const rect = this.dom.getBoundingClientRect();
     const x = e.clientX - rect.left;
@@ -398,17 +361,16 @@ export class Timeline {
     this.#hover.hidden = false;
     this.#hover.style.transform = `translateX(${Math.round(frameToX(this.#scale(), frame))}px)`;
     this.#hover.dataset.frame = String(frame);
-    this.dom.classList.toggle('tl-over-key', this.#keyAt(e.clientX, e.clientY) !== undefined);
   };
 
-  readonly #onContextMenu = (e: MouseEvent): void => {
-    const key = this.#keyAt(e.clientX, e.clientY);
-    if (key === undefined) return;
-    e.preventDefault();
-    openKeyframeMenu(this.#editor, key, e.clientX, e.clientY, this.dom);
-  };
+  readonly #onContextMenu = (e: MouseEvent): void => this.#host.contextMenu(e);
 
   readonly #onKeyDown = (e: KeyboardEvent): void => {
+    if (this.#host.keyDown(e)) {
+      e.preventDefault();
+      e.stopPropagation();
+      return;
+    }
     if (e.altKey || e.ctrlKey || e.metaKey) return;
     const editor = this.#editor;
     const frame = editor.displayFrame;
@@ -444,12 +406,18 @@ export class Timeline {
   };
 
   readonly #onWheel = (e: WheelEvent): void => {
+    const rect = this.dom.getBoundingClientRect();
+    const overRows = e.clientY - rect.top >= RULER_HEIGHT;
+    const vertical = !e.shiftKey && Math.abs(e.deltaY) >= Math.abs(e.deltaX);
+    if (overRows && vertical && !e.ctrlKey && !e.metaKey && this.#host.wheelRows(e)) {
+      e.preventDefault();
+      return;
+    }
     const endFrame = this.#editor.scene.endFrame;
     if (endFrame <= MIN_VISIBLE_FRAMES) return;
     e.preventDefault();
     const s = this.#scale();
     const span = s.end - s.start;
-    const rect = this.dom.getBoundingClientRect();
     const horizontal = e.shiftKey || Math.abs(e.deltaX) > Math.abs(e.deltaY);
     let start: number;
     let end: number;
@@ -477,11 +445,4 @@ export class Timeline {
     this.#placePlayhead();
     this.#requestPaint();
   };
-}
-
-/** The keyframe list as it would be with `from` moved to `to` (for drawing a drag). */
-function movedFrames(frames: readonly number[], drag: { from: number; to: number }): number[] {
-  const out = frames.filter((f) => f !== drag.from && f !== drag.to);
-  out.splice(lowerBound(out, drag.to), 0, drag.to);
-  return out;
 }

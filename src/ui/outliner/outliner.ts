@@ -39,6 +39,7 @@ export class Outliner {
   #anchorId: string | null = null;
   readonly #offs: Unsubscribe[] = [];
   readonly #resize: ResizeObserver;
+  readonly #rowListeners = new Set<() => void>();
 
   constructor(editor: Editor) {
     this.#editor = editor;
@@ -115,6 +116,17 @@ export class Outliner {
     this.#render();
   }
 
+  /** The visible rows in order (id, depth 1 = under the root): for panels that follow the tree's expand / collapse (the dope sheet). */
+  visibleRows(): readonly { readonly id: string; readonly level: number }[] {
+    return this.#rows;
+  }
+
+  /** Calls `listener` after the visible rows were rebuilt; returns the unsubscriber. */
+  onRowsChange(listener: () => void): Unsubscribe {
+    this.#rowListeners.add(listener);
+    return () => this.#rowListeners.delete(listener);
+  }
+
   /** Puts the row of `id` (default: the primary selection) into rename mode. */
   startRename(id: string | undefined = this.#editor.selection.at(-1)): void {
     if (id === undefined || this.#editor.node(id) === undefined) return;
@@ -147,6 +159,7 @@ export class Outliner {
     this.#rows = flattenTree(this.#editor.scene.root, this.#collapsed);
     this.#indexOf.clear();
     for (let i = 0; i < this.#rows.length; i++) this.#indexOf.set(this.#rows[i].id, i);
+    for (const listener of this.#rowListeners) listener();
   }
 
   #setExpanded(id: string, expanded: boolean): void {

@@ -1,0 +1,276 @@
+// The dope sheet (region "Dope sheet"): the timeline track (slider "Frame")
+// with one row of key diamonds per Summary / node / channel, the DOM row
+// headers over its left column, an "Only selected" toggle in the corner and
+// a status line "N keys selected". The rows are built here (rows.ts) and
+// drawn by the track (TimelineHost); presses and keys on the track go to
+// KeyGestures. Every edit is one editor command (see key-gestures.ts).
+//
+//   ┌ [✓ Only selected] ┬ ruler 0 ─ 10 ─ 20 ───────────────────────┐
+//   │ Summary           │   ◆        ◆         ◆                     │
+//   │ ▾ Arm             │   ◆        ◆                               │
+//   │     Translation   │   ◆        ◇ (selected)                    │
+//   └───────────────────┴──────────────────────── 2 keys selected ───┘
+
+import './dope-sheet.css';
+import type { Editor, Unsubscribe } from '../../../editor/index.ts';
+import { h, ROW_HEIGHT_PX } from '../../kit/index.ts';
+import { HEADER_WIDTH_PX, RULER_HEIGHT_PX, Timeline, type TimelineHost } from '../timeline.ts';
+import { frameToX, lowerBound, type TrackRows } from '../timeline-draw.ts';
+import { RowHeaders } from './headers.ts';
+import { KeyGestures } from './key-gestures.ts';
+import { KeyMarks } from './key-marks.ts';
+import {
+  allNodeLines,
+  buildDopeRows,
+  type DopeRow,
+  type NodeLine,
+  type NodeLines,
+  rowKeyRefs,
+} from './rows.ts';
+
+/** How close (CSS px) a press must be to a diamond to hit it. */
+const HIT_RADIUS_PX = 6;
+/** Half-diagonals of the diamonds, CSS px. */
+const SUMMARY_DIAMOND_PX = 5;
+const ROW_DIAMOND_PX = 4;
+
+export interface DopeSheetOptions {
+  /** The outliner's visible rows (its order and expand / collapse); default every node, expanded. */
+  nodeLines?: NodeLines;
+}
+
+/** A diamond under the pointer: its row and frame. */
+export interface DiamondHit {
+  row: DopeRow;
+  frame: number;
+}
+
+export class DopeSheet implements TimelineHost {
+  readonly dom: HTMLElement;
+  readonly timeline: Timeline;
+  readonly #editor: Editor;
+  readonly #headers: RowHeaders;
+  readonly #marks: KeyMarks;
+  readonly #gestures: KeyGestures;
+  readonly #onlySelected: HTMLInputElement;
+  readonly #status: HTMLElement;
+  readonly #nodeLines: NodeLines | undefined;
+  readonly #offs: Unsubscribe[] = [];
+  readonly #expanded = new Set<string>();
+  #rows: DopeRow[] = [];
+  /** A message that replaces the count until the selection changes ("Copied 3 keys"). */
+  #statusNote: string | null = null;
+
+  constructor(editor: Editor, options: DopeSheetOptions = {}) {
+    this.#editor = editor;
+    this.#nodeLines = options.nodeLines;
+    this.timeline = new Timeline(editor);
+    this.#marks = new KeyMarks(editor);
+    this.#headers = new RowHeaders({
+      activate: (row, e) => this.#activateRow(row, e),
+      setExpanded: (row, expanded) => this.setExpanded(row.nodeId, expanded),
+      selectRowKeys: (row) => editor.selectKeys(this.rowRefs(row), 'replace'),
+      scrolled: () => this.timeline.requestPaint(),
+    });
+    this.#onlySelected = h('input', 'ds-only-input', {
+      type: 'checkbox',
+      'aria-label': 'Only selected',
+    });
+    this.#onlySelected.checked = true;
+    this.#onlySelected.addEventListener('change', () => this.#rebuild());
+    const corner = h(
+      'label',
+      'ds-corner',
+      { title: 'Show only the selected nodes’ rows (off: every node)' },
+      [this.#onlySelected, h('span', '', {}, ['Only selected'])],
+    );
+    this.#status = h('div', 'ds-status', { role: 'status' });
+    this.dom = h('section', 'ds', { 'aria-label': 'Dope sheet' }, [
+      this.timeline.dom,
+      corner,
+      this.#headers.dom,
+      this.#status,
+    ]);
+    this.#gestures = new KeyGestures(editor, this, this.#marks);
+    this.dom.addEventListener('keydown', (e) => {
+      // The track hands its keys over through keyDown (before its slider keys); the headers keep arrows.
+      if (e.target === this.timeline.dom) return;
+      if (this.#gestures.keyDown(e)) {
+        e.preventDefault();
+        e.stopPropagation();
+      }
+    });
+    this.timeline.setHost(this);
+
+    const repaint = () => this.timeline.requestPaint();
+    this.#offs.push(
+      editor.on('document', () => {
+        this.#marks.documentChanged();
+        this.#rebuild();
+      }),
+      editor.on('selection', () => this.#rebuild()),
+      editor.on('keySelection', () => {
+        this.#statusNote = null;
+        this.#updateStatus();
+        repaint();
+      }),
+      editor.on('keyDrag', () => this.#gestures.dragChanged()),
+    );
+    if (this.#nodeLines !== undefined)
+      this.#offs.push(this.#nodeLines.onChange(() => this.#rebuild()));
+    this.#rebuild();
+  }
+
+  dispose(): void {
+    for (const off of this.#offs) off();
+    this.#offs.length = 0;
+    this.#gestures.dispose();
+    this.timeline.dispose();
+    this.dom.remove();
+  }
+
+  get rows(): readonly DopeRow[] {
+    return this.#rows;
+  }
+
+  setExpanded(nodeId: string, expanded: boolean): void {
+    if (expanded === this.#expanded.has(nodeId)) return;
+    if (expanded) this.#expanded.add(nodeId);
+    else this.#expanded.delete(nodeId);
+    this.#rebuild();
+  }
+
+  /** Shows `note` in the status line until the key selection changes. */
+  note(note: string): void {
+    this.#statusNote = note;
+    this.#updateStatus();
+  }
+
+  /** Every key of `row`. */
+  rowRefs(row: DopeRow) {
+    return rowKeyRefs(this.#editor, row, 0, Number.POSITIVE_INFINITY);
+  }
+
+  /** The row under viewport y `clientY`, if any. */
+  rowAt(clientY: number): DopeRow | undefined {
+    const index = this.#rowIndexAt(clientY);
+    return index === undefined ? undefined : this.#rows[index];
+  }
+
+  /** The diamond nearest to the point within HIT_RADIUS_PX, if any. */
+  diamondAt(clientX: number, clientY: number): DiamondHit | undefined {
+    const row = this.rowAt(clientY);
+    if (row === undefined) return undefined;
+    const rect = this.timeline.dom.getBoundingClientRect();
+    const x = clientX - rect.left;
+    if (x < HEADER_WIDTH_PX) return undefined;
+    const scale = this.timeline.frameScale;
+    const { frames } = this.#marks.marks(row);
+    const i = lowerBound(frames, this.timeline.frameAtClientX(clientX));
+    let best: number | undefined;
+    let bestDx = HIT_RADIUS_PX + 1;
+    for (const j of [i - 1, i]) {
+      if (j < 0 || j >= frames.length) continue;
+      const dx = Math.abs(frameToX(scale, frames[j]) - x);
+      if (dx < bestDx) {
+        bestDx = dx;
+        best = frames[j];
+      }
+    }
+    return best === undefined || bestDx > HIT_RADIUS_PX ? undefined : { row, frame: best };
+  }
+
+  /** The keys drawn inside the viewport rectangle (rows it touches, frames it spans). */
+  refsInBox(x0: number, y0: number, x1: number, y1: number) {
+    const top = Math.min(y0, y1);
+    const bottom = Math.max(y0, y1);
+    const first = this.#rowIndexAt(top, true) ?? 0;
+    const last = this.#rowIndexAt(bottom, true) ?? this.#rows.length - 1;
+    const from = Math.ceil(this.timeline.frameAtClientX(Math.min(x0, x1)));
+    const to = Math.floor(this.timeline.frameAtClientX(Math.max(x0, x1)));
+    if (to < from) return [];
+    return this.#rows
+      .slice(first, last + 1)
+      .flatMap((row) => rowKeyRefs(this.#editor, row, from, to));
+  }
+
+  // ---------------------------------------------------------------- TimelineHost
+
+  trackRows(heightPx: number): TrackRows {
+    const scrollTop = this.#headers.scrollTop;
+    const first = Math.max(0, Math.floor(scrollTop / ROW_HEIGHT_PX));
+    const count = Math.ceil((heightPx - RULER_HEIGHT_PX) / ROW_HEIGHT_PX) + 1;
+    const rows = this.#rows.slice(first, first + count).map((row) => {
+      const marks = this.#marks.marks(row);
+      return {
+        frames: marks.frames,
+        selected: marks.selected,
+        size: row.kind === 'summary' ? SUMMARY_DIAMOND_PX : ROW_DIAMOND_PX,
+        summary: row.kind === 'summary',
+      };
+    });
+    return { rows, first, topPx: first * ROW_HEIGHT_PX - scrollTop };
+  }
+
+  press(e: PointerEvent): boolean {
+    return this.#gestures.press(e);
+  }
+
+  contextMenu(e: MouseEvent): void {
+    this.#gestures.contextMenu(e);
+  }
+
+  keyDown(e: KeyboardEvent): boolean {
+    return this.#gestures.keyDown(e);
+  }
+
+  wheelRows(e: WheelEvent): boolean {
+    return this.#headers.scrollBy(e.deltaMode === 1 ? e.deltaY * ROW_HEIGHT_PX : e.deltaY);
+  }
+
+  playheadFrame(): number | null {
+    return this.#gestures.playheadFrame();
+  }
+
+  // ---------------------------------------------------------------- internals
+
+  /** Index of the row under `clientY`; `clamp` maps points above / below the rows to the nearest row. */
+  #rowIndexAt(clientY: number, clamp = false): number | undefined {
+    const n = this.#rows.length;
+    const rect = this.timeline.dom.getBoundingClientRect();
+    let y = clientY - rect.top - RULER_HEIGHT_PX;
+    if (y < 0) {
+      if (!clamp) return undefined;
+      y = 0;
+    }
+    let index = Math.floor((y + this.#headers.scrollTop) / ROW_HEIGHT_PX);
+    if (clamp) index = Math.min(n - 1, Math.max(0, index));
+    return index >= 0 && index < n ? index : undefined;
+  }
+
+  #lines(): readonly NodeLine[] {
+    if (this.#onlySelected.checked) return [];
+    return this.#nodeLines?.lines() ?? allNodeLines(this.#editor.scene.root);
+  }
+
+  #rebuild(): void {
+    const editor = this.#editor;
+    for (const id of this.#expanded) if (editor.node(id) === undefined) this.#expanded.delete(id);
+    this.#rows = buildDopeRows(editor, this.#lines(), this.#onlySelected.checked, this.#expanded);
+    this.#headers.setRows(this.#rows, new Set(editor.selection));
+    this.#updateStatus();
+    this.timeline.requestPaint();
+  }
+
+  #activateRow(row: DopeRow, e: MouseEvent | KeyboardEvent): void {
+    if (row.kind === 'summary') return;
+    const toggle = e.ctrlKey || e.metaKey || e.shiftKey;
+    this.#editor.select(row.nodeId, toggle ? 'toggle' : 'replace');
+  }
+
+  #updateStatus(): void {
+    const n = this.#editor.keySelection.length;
+    const text = this.#statusNote ?? (n === 0 ? '' : `${n} ${n === 1 ? 'key' : 'keys'} selected`);
+    if (this.#status.textContent !== text) this.#status.textContent = text;
+  }
+}

@@ -1,0 +1,159 @@
+// What each dope-sheet row draws: its diamonds' frames and which of them are
+// selected, with a preview applied (keys being dragged or scaled drawn where
+// they would land, their old places gone unless something else is left
+// there). Derived, ephemeral drawing data: the key selection and the drag are
+// the editor's (editor.keySelection, editor.keyDrag; a scale's landing frames
+// come from scaledKeyFrame); this only indexes them so that drawing a row
+// asks a Set per diamond instead of searching.
+
+import type { Editor, KeyRef } from '../../../editor/index.ts';
+import type { Channel, Key, SceneNode } from '../../../scene/index.ts';
+import { lowerBound } from '../timeline-draw.ts';
+import { channelRowKey, type DopeRow, rowFrames, SUMMARY_KEY } from './rows.ts';
+
+/** Keys drawn elsewhere than in the document: where `target` puts them (originals kept when `duplicate`). */
+export interface KeyPreview {
+  readonly refs: readonly KeyRef[];
+  target(frame: number): number;
+  readonly duplicate: boolean;
+}
+
+export interface RowMarks {
+  /** Sorted, distinct. */
+  readonly frames: readonly number[];
+  readonly selected: ReadonlySet<number>;
+}
+
+const NONE: ReadonlySet<number> = new Set();
+
+/** Frames (with how many keys there) per row key: 'summary', node id, node id + channel. */
+type FrameIndex = Map<string, Map<number, number>>;
+
+function count(index: FrameIndex, rowKey: string, frame: number): void {
+  let frames = index.get(rowKey);
+  if (frames === undefined) {
+    frames = new Map();
+    index.set(rowKey, frames);
+  }
+  frames.set(frame, (frames.get(frame) ?? 0) + 1);
+}
+
+/** The refs indexed by the rows that show them. */
+function indexRefs(refs: readonly KeyRef[], frameOf: (ref: KeyRef) => number): FrameIndex {
+  const index: FrameIndex = new Map();
+  for (const ref of refs) {
+    const frame = frameOf(ref);
+    count(index, SUMMARY_KEY, frame);
+    count(index, ref.nodeId, frame);
+    count(index, channelRowKey(ref.nodeId, ref.channel), frame);
+  }
+  return index;
+}
+
+function channelsAt(node: SceneNode, frame: number): number {
+  const key = node.keys.find((k) => k.frame === frame);
+  return key === undefined ? 0 : channelCount(key);
+}
+
+function channelCount(key: Key): number {
+  let n = 0;
+  for (const channel of ['translation', 'rotation', 'scale', 'color', 'intensity'] as Channel[]) {
+    if (key[channel] !== undefined) n++;
+  }
+  return n;
+}
+
+export class KeyMarks {
+  readonly #editor: Editor;
+  #selected: FrameIndex = new Map();
+  #selectionRefs: readonly KeyRef[] | null = null;
+  #preview: { preview: KeyPreview; from: FrameIndex; to: FrameIndex } | null = null;
+  /** Keys per frame over the whole scene (for the Summary row during a drag), built on demand. */
+  #totals: Map<number, number> | null = null;
+
+  constructor(editor: Editor) {
+    this.#editor = editor;
+  }
+
+  /** Call after a document change. */
+  documentChanged(): void {
+    this.#totals = null;
+  }
+
+  /** Draws keys where a drag or scale would put them (null: as they are). */
+  setPreview(preview: KeyPreview | null): void {
+    this.#preview =
+      preview === null
+        ? null
+        : {
+            preview,
+            from: indexRefs(preview.refs, (ref) => ref.frame),
+            to: indexRefs(preview.refs, (ref) => preview.target(ref.frame)),
+          };
+  }
+
+  get previewing(): boolean {
+    return this.#preview !== null;
+  }
+
+  /** The marks of `row` now (the selection read from the editor). */
+  marks(row: DopeRow): RowMarks {
+    const editor = this.#editor;
+    const refs = editor.keySelection;
+    if (refs !== this.#selectionRefs) {
+      this.#selectionRefs = refs;
+      this.#selected = indexRefs(refs, (ref) => ref.frame);
+    }
+    const preview = this.#preview;
+    if (preview === null) {
+      const selected = this.#selected.get(row.key);
+      return {
+        frames: rowFrames(editor, row),
+        selected: selected === undefined ? NONE : new Set(selected.keys()),
+      };
+    }
+    return this.#previewed(row, preview.preview.duplicate, preview.from, preview.to);
+  }
+
+  #previewed(row: DopeRow, duplicate: boolean, from: FrameIndex, to: FrameIndex): RowMarks {
+    const frames = rowFrames(this.#editor, row);
+    const leaving = from.get(row.key);
+    const arriving = to.get(row.key);
+    if (leaving === undefined && arriving === undefined) {
+      const selected = this.#selected.get(row.key);
+      return { frames, selected: selected === undefined ? NONE : new Set(selected.keys()) };
+    }
+    const kept: number[] = [];
+    for (const frame of frames) {
+      const moved = duplicate ? 0 : (leaving?.get(frame) ?? 0);
+      if (moved === 0 || moved < this.#keysAt(row, frame)) kept.push(frame);
+    }
+    const selected = new Set<number>(arriving?.keys() ?? []);
+    for (const frame of selected) {
+      const i = lowerBound(kept, frame);
+      if (kept[i] !== frame) kept.splice(i, 0, frame);
+    }
+    return { frames: kept, selected };
+  }
+
+  /** How many keys the row's diamond at `frame` stands for. */
+  #keysAt(row: DopeRow, frame: number): number {
+    if (row.kind === 'channel') return 1;
+    if (row.kind === 'node') {
+      const node = this.#editor.node(row.nodeId);
+      return node === undefined ? 0 : channelsAt(node, frame);
+    }
+    if (this.#totals === null) {
+      const totals = new Map<number, number>();
+      const visit = (node: SceneNode) => {
+        for (const key of node.keys) {
+          totals.set(key.frame, (totals.get(key.frame) ?? 0) + channelCount(key));
+        }
+        for (const child of node.children) visit(child);
+      };
+      visit(this.#editor.scene.root);
+      this.#totals = totals;
+    }
+    return this.#totals.get(frame) ?? 0;
+  }
+}
