@@ -48,6 +48,14 @@ export {
   ROOT_ID,
   type SceneInit,
 } from './model/model.ts';
+export type {
+  DeepReadonly,
+  ReadonlyKey,
+  ReadonlyNodePose,
+  ReadonlyNodeState,
+  ReadonlyScene,
+  ReadonlySceneNode,
+} from './model/readonly.ts';
 export {
   addNode,
   cloneNode,

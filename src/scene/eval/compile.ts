@@ -14,8 +14,9 @@
 // Euler angles, which evaluateScene adds, are absent.
 
 import { type Track, TrackBank } from '../../anim/index.ts';
+import type { ReadonlyScene } from '../model/readonly.ts';
 import { walkNodes } from '../model/tree.ts';
-import type { Interpolation, Scene } from '../model/types.ts';
+import type { Interpolation } from '../model/types.ts';
 import { buildNodeTracks } from './tracks.ts';
 
 /** Numbers per node in sample()'s buffer: tx ty tz, qx qy qz qw, sx sy sz. */
@@ -69,7 +70,7 @@ class CompiledSceneImpl implements CompiledScene {
   #poseBuffer: Float64Array | undefined;
   #lightBuffer: Float64Array | undefined;
 
-  constructor(scene: Scene) {
+  constructor(scene: ReadonlyScene) {
     const nodes = walkNodes(scene);
     const indexById = new Map<string, number>();
     this.parentIndices = new Int32Array(nodes.length).fill(-1);
@@ -132,6 +133,6 @@ class CompiledSceneImpl implements CompiledScene {
 }
 
 /** Compiles `scene` into a sampler (a snapshot: recompile after edits). */
-export function compileScene(scene: Scene): CompiledScene {
+export function compileScene(scene: ReadonlyScene): CompiledScene {
   return new CompiledSceneImpl(scene);
 }

@@ -13,17 +13,9 @@
 
 import { type InterpolationMode, quatToEuler, sampleTrack, type Track } from '../../anim/index.ts';
 import { searchKeys } from '../model/frames.ts';
+import type { ReadonlyScene, ReadonlySceneNode } from '../model/readonly.ts';
 import { walkNodes } from '../model/tree.ts';
-import type {
-  Interpolation,
-  Key,
-  NodePose,
-  NodeState,
-  Quat,
-  Scene,
-  SceneNode,
-  Vec3,
-} from '../model/types.ts';
+import type { Interpolation, NodePose, NodeState, Quat, Vec3 } from '../model/types.ts';
 import { buildNodeTracks, type NodeTracks } from './tracks.ts';
 
 // One sample of any channel lands here before being copied into plain arrays.
@@ -40,7 +32,7 @@ function sampleToArray(track: Track, frame: number, mode: InterpolationMode): nu
  * key that carries rotation, or held before the first / after the last such
  * key — otherwise undefined (the caller converts the slerped quaternion).
  */
-function keyedEuler(node: SceneNode, frame: number): Vec3 | undefined {
+function keyedEuler(node: ReadonlySceneNode, frame: number): Vec3 | undefined {
   // The first and last keys that carry rotation, searched from either end:
   // O(1) in the usual case (frame 0 carries every channel), not O(K).
   const keys = node.keys;
@@ -49,8 +41,8 @@ function keyedEuler(node: SceneNode, frame: number): Vec3 | undefined {
   if (firstIndex === keys.length) return undefined;
   let lastIndex = keys.length - 1;
   while (keys[lastIndex].rotation === undefined) lastIndex--;
-  const first: Key = keys[firstIndex];
-  const last: Key = keys[lastIndex];
+  const first = keys[firstIndex];
+  const last = keys[lastIndex];
   if (frame <= first.frame) return [...first.rotation!];
   if (frame >= last.frame) return [...last.rotation!];
   if (!Number.isInteger(frame)) return undefined;
@@ -69,7 +61,7 @@ function assertFiniteFrame(frame: number): void {
  * them between calls; they must have been built from the node's current keys.
  */
 export function evaluateNode(
-  node: SceneNode,
+  node: ReadonlySceneNode,
   frame: number,
   interpolation: Interpolation,
   tracks: NodeTracks = buildNodeTracks(node),
@@ -93,7 +85,7 @@ export function evaluateNode(
 
 /** Every node's pose at `frame`, by id, in walkNodes order; interpolation defaults to the scene's. */
 export function evaluateScene(
-  scene: Scene,
+  scene: ReadonlyScene,
   frame: number,
   interpolation: Interpolation = scene.interpolation,
 ): Map<string, NodePose> {
@@ -103,7 +95,11 @@ export function evaluateScene(
 }
 
 /** A node's full state at `frame` (every channel, rotation as Euler degrees): what keyAll snapshots. */
-export function stateAt(node: SceneNode, frame: number, interpolation: Interpolation): NodeState {
+export function stateAt(
+  node: ReadonlySceneNode,
+  frame: number,
+  interpolation: Interpolation,
+): NodeState {
   const pose = evaluateNode(node, frame, interpolation);
   const state: NodeState = {
     translation: pose.translation,

@@ -9,7 +9,8 @@
 
 import { alignQuatHemispheres, createTrack, eulerToQuat, type Track } from '../../anim/index.ts';
 import { defaultState } from '../model/model.ts';
-import type { Channel, Key, SceneNode } from '../model/types.ts';
+import type { ReadonlyKey, ReadonlySceneNode } from '../model/readonly.ts';
+import type { Channel } from '../model/types.ts';
 
 export interface NodeTracks {
   translation: Track;
@@ -24,14 +25,14 @@ export interface NodeTracks {
 // Scratch for one Euler → quaternion conversion; copied out at once.
 const quatScratch = new Float64Array(4);
 
-function keysWith(node: SceneNode, channel: Channel): Key[] {
+function keysWith(node: ReadonlySceneNode, channel: Channel): readonly ReadonlyKey[] {
   const carrying = node.keys.filter((key) => key[channel] !== undefined);
   // A document without a key for the channel is invalid, but evaluation
   // should not crash on it: hold the node's default value.
   return carrying.length > 0 ? carrying : [{ frame: 0, ...defaultState(node) }];
 }
 
-function vectorTrack(node: SceneNode, channel: 'translation' | 'scale' | 'color'): Track {
+function vectorTrack(node: ReadonlySceneNode, channel: 'translation' | 'scale' | 'color'): Track {
   const keys = keysWith(node, channel);
   const times = new Float64Array(keys.length);
   const values = new Float64Array(keys.length * 3);
@@ -42,7 +43,7 @@ function vectorTrack(node: SceneNode, channel: 'translation' | 'scale' | 'color'
   return createTrack(times, values, 3);
 }
 
-function intensityTrack(node: SceneNode): Track {
+function intensityTrack(node: ReadonlySceneNode): Track {
   const keys = keysWith(node, 'intensity');
   const times = new Float64Array(keys.length);
   const values = new Float64Array(keys.length);
@@ -53,7 +54,7 @@ function intensityTrack(node: SceneNode): Track {
   return createTrack(times, values, 1);
 }
 
-function rotationTrack(node: SceneNode): Track {
+function rotationTrack(node: ReadonlySceneNode): Track {
   const keys = keysWith(node, 'rotation');
   const times = new Float64Array(keys.length);
   const values = new Float64Array(keys.length * 4);
@@ -69,7 +70,7 @@ function rotationTrack(node: SceneNode): Track {
  * only), over the keys that carry the channel; rotations as hemisphere-aligned
  * unit quaternions. A snapshot of the keys: rebuild after editing them.
  */
-export function buildNodeTracks(node: SceneNode): NodeTracks {
+export function buildNodeTracks(node: ReadonlySceneNode): NodeTracks {
   const tracks: NodeTracks = {
     translation: vectorTrack(node, 'translation'),
     rotation: rotationTrack(node),

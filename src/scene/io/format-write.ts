@@ -12,7 +12,7 @@
 // It is written for speed (plain string appends, no per-value path tracking):
 // the path of a bad number is found by a second walk only when one is met.
 
-import type { Key, Scene, SceneNode } from '../model/types.ts';
+import type { ReadonlyKey, ReadonlyScene, ReadonlySceneNode } from '../model/readonly.ts';
 import { formatPath, type PathSegment, SceneFormatError } from './format-errors.ts';
 import { SCENE_FORMAT, SCENE_FORMAT_VERSION, SCENE_LIMITS } from './schema.ts';
 
@@ -63,7 +63,7 @@ function vector(v: readonly number[]): string {
   return `${out}]`;
 }
 
-function key(k: Key, indent: string): string {
+function key(k: ReadonlyKey, indent: string): string {
   const inner = `${indent}  `;
   let out = `{\n${inner}"frame": ${num(k.frame)}`;
   for (const channel of CHANNEL_FIELDS) {
@@ -77,7 +77,7 @@ function key(k: Key, indent: string): string {
 const MATERIAL_FIELDS = ['color', 'ambient', 'specular', 'shininess', 'opacity'];
 const LIGHT_FIELDS = ['kind', 'distance', 'angleDeg', 'penumbra', 'ambient'];
 
-function node(n: SceneNode, indent: string, depth: number): string {
+function node(n: ReadonlySceneNode, indent: string, depth: number): string {
   if (depth > SCENE_LIMITS.maxDepth) throw new TooDeep();
   const inner = `${indent}  `;
   const item = `${inner}  `;
@@ -131,7 +131,7 @@ function findBadNumber(v: unknown, path: PathSegment[], depth = 0): string | und
  * deep-equals s for any valid s. Throws SceneFormatError for a non-finite
  * number or a tree deeper than the format allows (e.g. a node inside itself).
  */
-export function serializeScene(scene: Scene): string {
+export function serializeScene(scene: ReadonlyScene): string {
   try {
     return (
       `{\n  "format": ${text(SCENE_FORMAT)},\n  "version": ${SCENE_FORMAT_VERSION},` +

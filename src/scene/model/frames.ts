@@ -1,5 +1,6 @@
 // Small shared helpers for frame numbers and sorted key lists.
 
+import type { ReadonlyKey } from './readonly.ts';
 import type { Channel, Key } from './types.ts';
 
 /**
@@ -17,7 +18,7 @@ export function assertFrame(frame: number, what = 'Frame'): number {
  * Binary search of a node's keys (sorted, strictly increasing frames): the
  * index of the key at `frame`, or `~insertionIndex` (negative) when absent.
  */
-export function searchKeys(keys: readonly Key[], frame: number): number {
+export function searchKeys(keys: readonly ReadonlyKey[], frame: number): number {
   let lo = 0;
   let hi = keys.length - 1;
   while (lo <= hi) {
@@ -31,7 +32,7 @@ export function searchKeys(keys: readonly Key[], frame: number): number {
 }
 
 /** Copies a channel's value from one key to another (vectors copied, never shared). */
-export function copyChannel(from: Key, to: Key, channel: Channel): void {
+export function copyChannel(from: ReadonlyKey, to: Key, channel: Channel): void {
   const value = from[channel];
   if (value === undefined) return;
   if (channel === 'intensity') to.intensity = value as number;

@@ -8,6 +8,7 @@
 import { stateAt } from '../eval/evaluate.ts';
 import { assertFrame, copyChannel, searchKeys } from './frames.ts';
 import { nodeChannels } from './model.ts';
+import type { ReadonlyScene, ReadonlySceneNode } from './readonly.ts';
 import { walkNodes } from './tree.ts';
 import type { Channel, Key, NodeState, Scene, SceneNode } from './types.ts';
 
@@ -15,7 +16,7 @@ const FRAME_ZERO_REMOVE = 'Frame 0 cannot be removed: every node keeps its full 
 const FRAME_ZERO_MOVE = 'Frame 0 cannot be moved: every node keeps its full state there';
 
 /** Sorted union of every node's key frames; always contains 0. */
-export function keyframeList(scene: Scene): number[] {
+export function keyframeList(scene: ReadonlyScene): number[] {
   const frames = new Set<number>([0]);
   for (const node of walkNodes(scene)) for (const key of node.keys) frames.add(key.frame);
   return [...frames].sort((a, b) => a - b);
@@ -171,7 +172,7 @@ export function moveKey(node: SceneNode, from: number, to: number): void {
 }
 
 /** Whether the node has a key at `frame` (carrying `channel`, if given). False for non-integer frames. */
-export function hasKey(node: SceneNode, frame: number, channel?: Channel): boolean {
+export function hasKey(node: ReadonlySceneNode, frame: number, channel?: Channel): boolean {
   if (!Number.isInteger(frame)) return false;
   const i = searchKeys(node.keys, frame);
   if (i < 0) return false;

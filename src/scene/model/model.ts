@@ -4,6 +4,7 @@
 
 import { assertFrame, copyChannel } from './frames.ts';
 import { newId } from './ids.ts';
+import type { ReadonlySceneNode } from './readonly.ts';
 import {
   type Channel,
   type Color,
@@ -62,7 +63,7 @@ export function createScene(init: SceneInit = {}): Scene {
 }
 
 /** The channels a node animates: the transform, plus colour and intensity on lights. */
-export function nodeChannels(node: SceneNode): readonly Channel[] {
+export function nodeChannels(node: ReadonlySceneNode): readonly Channel[] {
   return node.type === 'light' ? LIGHT_CHANNELS : TRANSFORM_CHANNELS;
 }
 
@@ -76,7 +77,7 @@ function defaultIntensity(kind: LightKind): number {
 }
 
 /** The identity transform, plus white at the kind's default intensity for lights. */
-export function defaultState(node: SceneNode): NodeState {
+export function defaultState(node: ReadonlySceneNode): NodeState {
   const state: NodeState = identityTransform();
   if (node.type === 'light') {
     state.color = [1, 1, 1];

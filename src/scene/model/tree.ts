@@ -8,17 +8,22 @@
 
 import { newId, reserveIds } from './ids.ts';
 import { completeFrameZeroKey } from './model.ts';
+import type { ReadonlyScene, ReadonlySceneNode } from './readonly.ts';
 import type { Scene, SceneNode } from './types.ts';
 
 /** Every node of `scene`, depth-first pre-order, root first (compileScene's order). */
-export function walkNodes(scene: Scene): SceneNode[] {
+export function walkNodes(scene: Scene): SceneNode[];
+export function walkNodes(scene: ReadonlyScene): ReadonlySceneNode[];
+export function walkNodes(scene: ReadonlyScene): ReadonlySceneNode[] {
   return walkSubtree(scene.root);
 }
 
 /** `node` and its descendants, depth-first pre-order. Iterative: deep chains do not overflow the stack. */
-export function walkSubtree(node: SceneNode): SceneNode[] {
-  const out: SceneNode[] = [];
-  const stack: SceneNode[] = [node];
+export function walkSubtree(node: SceneNode): SceneNode[];
+export function walkSubtree(node: ReadonlySceneNode): ReadonlySceneNode[];
+export function walkSubtree(node: ReadonlySceneNode): ReadonlySceneNode[] {
+  const out: ReadonlySceneNode[] = [];
+  const stack: ReadonlySceneNode[] = [node];
   while (stack.length > 0) {
     const current = stack.pop()!;
     out.push(current);
@@ -28,8 +33,10 @@ export function walkSubtree(node: SceneNode): SceneNode[] {
 }
 
 /** The node with this id, or undefined. */
-export function findNode(scene: Scene, id: string): SceneNode | undefined {
-  const stack: SceneNode[] = [scene.root];
+export function findNode(scene: Scene, id: string): SceneNode | undefined;
+export function findNode(scene: ReadonlyScene, id: string): ReadonlySceneNode | undefined;
+export function findNode(scene: ReadonlyScene, id: string): ReadonlySceneNode | undefined {
+  const stack: ReadonlySceneNode[] = [scene.root];
   while (stack.length > 0) {
     const current = stack.pop()!;
     if (current.id === id) return current;
@@ -42,8 +49,16 @@ export function findNode(scene: Scene, id: string): SceneNode | undefined {
 export function findParent(
   scene: Scene,
   id: string,
-): { parent: SceneNode; index: number } | undefined {
-  const stack: SceneNode[] = [scene.root];
+): { parent: SceneNode; index: number } | undefined;
+export function findParent(
+  scene: ReadonlyScene,
+  id: string,
+): { parent: ReadonlySceneNode; index: number } | undefined;
+export function findParent(
+  scene: ReadonlyScene,
+  id: string,
+): { parent: ReadonlySceneNode; index: number } | undefined {
+  const stack: ReadonlySceneNode[] = [scene.root];
   while (stack.length > 0) {
     const current = stack.pop()!;
     const children = current.children;
@@ -56,9 +71,11 @@ export function findParent(
 }
 
 /** The chain of nodes from the root down to node `id` (both included), or undefined for an unknown id. */
-export function nodePath(scene: Scene, id: string): SceneNode[] | undefined {
-  const path: SceneNode[] = [];
-  const visit = (node: SceneNode): boolean => {
+export function nodePath(scene: Scene, id: string): SceneNode[] | undefined;
+export function nodePath(scene: ReadonlyScene, id: string): ReadonlySceneNode[] | undefined;
+export function nodePath(scene: ReadonlyScene, id: string): ReadonlySceneNode[] | undefined {
+  const path: ReadonlySceneNode[] = [];
+  const visit = (node: ReadonlySceneNode): boolean => {
     path.push(node);
     if (node.id === id) return true;
     for (const child of node.children) if (visit(child)) return true;
@@ -150,13 +167,13 @@ export function moveNode(
   return { parentId: found.parent.id, index: found.index };
 }
 
-function findNodeIn(root: SceneNode, id: string): boolean {
+function findNodeIn(root: ReadonlySceneNode, id: string): boolean {
   return walkSubtree(root).some((n) => n.id === id);
 }
 
 /** A deep copy of the whole document (same ids). */
-export function cloneScene(scene: Scene): Scene {
-  return structuredClone(scene);
+export function cloneScene(scene: ReadonlyScene): Scene {
+  return structuredClone(scene) as Scene;
 }
 
 /**
@@ -164,7 +181,7 @@ export function cloneScene(scene: Scene): Scene {
  * from the names), for Duplicate. Insert it with addNode.
  */
 export function cloneNode(scene: Scene, id: string): SceneNode {
-  const copy = structuredClone(requireNode(scene, id, 'Node'));
+  const copy = structuredClone(requireNode(scene, id, 'Node')) as SceneNode;
   for (const n of walkSubtree(copy)) n.id = newId(scene, n.name);
   return copy;
 }
