@@ -39,7 +39,8 @@ import { StateEditing } from './editing.ts';
 import { Emitter } from './events.ts';
 import { type LoadedFile, loadSceneFile, sceneFileName, warningSummary } from './files.ts';
 import { History } from './history.ts';
-import { type KeyDrag, KeyEditing } from './key-editing.ts';
+import type { KeyDrag, KeyDragMode } from './key-drag.ts';
+import { KeyEditing } from './key-editing.ts';
 import type { KeyQuery, KeyRef } from './key-refs.ts';
 import { Playback } from './playback.ts';
 import { DisplaySampler, overlayPose, PoseOverlay } from './pose.ts';
@@ -323,12 +324,25 @@ export class Editor {
     return this.#keys.drag;
   }
 
-  beginKeyDrag(refs: readonly KeyRef[], options?: { duplicate?: boolean }): void {
+  /** mode 'move' (default) | 'duplicate' (Shift+D) | 'scale' (about pivotFrame, default the current frame). */
+  beginKeyDrag(
+    refs: readonly KeyRef[],
+    options?: { mode?: KeyDragMode; pivotFrame?: number },
+  ): void {
     this.#keys.beginDrag(refs, options);
   }
 
   previewKeyDrag(deltaFrames: number): number {
     return this.#keys.previewDrag(deltaFrames);
+  }
+
+  previewKeyScale(factor: number): number {
+    return this.#keys.previewScale(factor);
+  }
+
+  /** Where to draw a key that sits at `frame` while the key drag moves it (`frame` when no drag). */
+  keyDragFrame(frame: number): number {
+    return this.#keys.draggedFrame(frame);
   }
 
   commitKeyDrag(): void {

@@ -3,7 +3,7 @@ export { ManualClock, systemClock } from './clock.ts';
 export type { PrimitivePatch } from './commands/validate.ts';
 export { Editor, type EditorOptions } from './editor.ts';
 export { type LoadedFile, loadSceneFile } from './files.ts';
-export type { KeyDrag } from './key-editing.ts';
+export type { KeyDrag, KeyDragMode } from './key-drag.ts';
 export { CHANNEL_NAMES, KEY_CHANNELS, type KeyQuery, type KeyRef, keyRefId } from './key-refs.ts';
 export type { SelectMode } from './selection.ts';
 export {

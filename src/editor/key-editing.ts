@@ -7,18 +7,17 @@
 // duplicated keys become the selection; after any other document change
 // (undo included) refs that no longer name a key are dropped.
 //
-// A key drag (begin / preview / commit or cancel) previews without touching
-// the document: the UI draws the dragged keys `deltaFrames` away (keyDrag
-// event), and commit makes ONE move (or duplicate) step, so dragging 10 000
-// keys costs one edit, not one per mouse move.
+// The key drag's rules are in key-drag.ts.
 
-import { type Channel, SCENE_LIMITS, type SceneNode } from '../scene/index.ts';
+import type { Channel, SceneNode } from '../scene/index.ts';
 import { Transaction } from './commands/edits.ts';
 import * as keyCommands from './commands/key-commands.ts';
+import { Refusal } from './commands/refusal.ts';
 import type { CommandInfo } from './commands/types.ts';
 import type { DocumentStore } from './document.ts';
 import type { StateEditing } from './editing.ts';
 import type { Emitter } from './events.ts';
+import { draggedFrame, type KeyDrag, type KeyDragMode, KeyDragState } from './key-drag.ts';
 import {
   isKeyRef,
   type KeyQuery,
@@ -29,14 +28,6 @@ import {
 } from './key-refs.ts';
 import type { PoseOverlay } from './pose.ts';
 import type { SelectMode } from './selection.ts';
-
-export interface KeyDrag {
-  readonly refs: readonly KeyRef[];
-  /** Whole frames, clamped so that no key would leave [0, maxFrame]. */
-  readonly deltaFrames: number;
-  /** Commit leaves the originals and moves copies (Shift+D). */
-  readonly duplicate: boolean;
-}
 
 export interface KeyEditingHost {
   readonly store: DocumentStore;
@@ -60,7 +51,7 @@ export class KeyEditing {
   /** The refs of the last keySelection event, to emit only on a change. */
   #announced: readonly KeyRef[] = this.#selection.refs;
   #clip: keyCommands.KeyClip | null = null;
-  #drag: (KeyDrag & { lowest: number; highest: number }) | null = null;
+  #drag: KeyDragState | null = null;
 
   constructor(host: KeyEditingHost) {
     this.#host = host;
@@ -153,62 +144,74 @@ export class KeyEditing {
   // ------------------------------------------------------------ drag
 
   get drag(): KeyDrag | null {
-    const drag = this.#drag;
-    return drag === null
-      ? null
-      : { refs: drag.refs, deltaFrames: drag.deltaFrames, duplicate: drag.duplicate };
+    return this.#drag?.drag ?? null;
   }
 
-  beginDrag(refs: readonly KeyRef[], options: { duplicate?: boolean } = {}): void {
+  /** Where the UI draws a key that sits at `frame` while it is dragged (the frame itself when no drag). */
+  draggedFrame(frame: number): number {
+    return this.#drag === null ? frame : draggedFrame(this.#drag.drag, frame);
+  }
+
+  beginDrag(
+    refs: readonly KeyRef[],
+    options: { mode?: KeyDragMode; pivotFrame?: number } = {},
+  ): void {
     this.cancelDrag();
+    const mode = options?.mode ?? 'move';
+    const pivotFrame = options?.pivotFrame ?? this.#host.frame();
     let checked: KeyRef[];
     try {
+      if (mode !== 'move' && mode !== 'duplicate' && mode !== 'scale') {
+        throw new Refusal(`Unknown key drag mode '${mode}'`);
+      }
+      if (!Number.isFinite(pivotFrame))
+        throw new Refusal(`Pivot frame must be a number, got ${pivotFrame}`);
       const groups = keyCommands.checkRefs(new Transaction(this.#host.store), refs);
       checked = [...groups.values()].flatMap((g) => g.refs);
     } catch (error) {
       this.#host.report(error);
       return;
     }
-    const moving = checked.filter((ref) => ref.frame !== 0);
-    const frames = (moving.length > 0 ? moving : checked).map((ref) => ref.frame);
-    this.#drag = {
-      refs: Object.freeze(checked),
-      deltaFrames: 0,
-      duplicate: options.duplicate === true,
-      lowest: Math.min(...frames),
-      highest: Math.max(...frames),
-    };
+    this.#drag = new KeyDragState(Object.freeze(checked), mode, pivotFrame);
     this.#emitDrag();
   }
 
-  /** Sets the drag's offset (rounded to whole frames, clamped to [0, maxFrame]); returns the offset used. */
+  /** Move / duplicate drags: the offset in frames (rounded, clamped); returns the offset used. */
   previewDrag(deltaFrames: number): number {
-    const drag = this.#drag;
-    if (drag === null) return 0;
-    if (!Number.isFinite(deltaFrames)) {
-      this.#host.warn(`Frames to move by must be a number, got ${deltaFrames}`);
-      return drag.deltaFrames;
+    const state = this.#drag;
+    if (state === null) return 0;
+    if (state.drag.mode === 'scale' || !Number.isFinite(deltaFrames)) {
+      this.#host.warn(`A ${state.drag.mode} drag cannot move by ${deltaFrames} frames`);
+      return state.drag.deltaFrames;
     }
-    const delta =
-      Math.min(
-        Math.max(Math.round(deltaFrames), -drag.lowest),
-        SCENE_LIMITS.maxFrame - drag.highest,
-      ) + 0;
-    if (delta !== drag.deltaFrames) {
-      this.#drag = { ...drag, deltaFrames: delta };
-      this.#emitDrag();
+    if (state.offset(deltaFrames)) this.#emitDrag();
+    return state.drag.deltaFrames;
+  }
+
+  /** Scale drags: the factor (finite, not 0; one that would push a key out of range is ignored); returns the factor used. */
+  previewScale(factor: number): number {
+    const state = this.#drag;
+    if (state === null) return 1;
+    if (state.drag.mode !== 'scale' || !Number.isFinite(factor) || factor === 0) {
+      this.#host.warn(`A ${state.drag.mode} drag cannot scale by ${factor}`);
+      return state.drag.factor;
     }
-    return delta;
+    if (state.scale(factor)) this.#emitDrag();
+    return state.drag.factor;
   }
 
   commitDrag(): void {
-    const drag = this.#drag;
-    if (drag === null) return;
+    const drag = this.#drag?.drag;
+    if (drag === undefined) return;
     this.#drag = null;
     this.#emitDrag();
-    if (drag.deltaFrames === 0) return;
-    const options = { duplicate: drag.duplicate };
-    this.#run((tx) => keyCommands.moveKeys(tx, drag.refs, drag.deltaFrames, options));
+    const { refs, mode, deltaFrames, factor, pivotFrame } = drag;
+    if (mode === 'scale') {
+      if (factor !== 1) this.#run((tx) => keyCommands.scaleKeys(tx, refs, factor, pivotFrame));
+    } else if (deltaFrames !== 0) {
+      const options = { duplicate: mode === 'duplicate' };
+      this.#run((tx) => keyCommands.moveKeys(tx, refs, deltaFrames, options));
+    }
   }
 
   cancelDrag(): void {

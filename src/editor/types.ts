@@ -1,7 +1,7 @@
 // The editor core's public types: the event map, preferences and the injected clock.
 
 import type { LightKind, PrimitiveKind } from '../scene/index.ts';
-import type { KeyDrag } from './key-editing.ts';
+import type { KeyDrag } from './key-drag.ts';
 import type { KeyRef } from './key-refs.ts';
 
 /** Preferences: saved by the UI (e.g. in localStorage) but never part of undo. */

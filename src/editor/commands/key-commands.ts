@@ -99,6 +99,7 @@ export { copyKeyClip, type KeyClip, pasteKeys } from './key-clipboard.ts';
 export {
   moveKeys,
   reverseKeys,
+  scaledFrame,
   scaleKeys,
   scaleTime,
   setFpsKeepTiming,

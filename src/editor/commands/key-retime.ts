@@ -123,6 +123,11 @@ export function moveKeys(
   };
 }
 
+/** Where scaling puts a key: round(pivot + (frame - pivot) * factor), a whole frame (never -0). */
+export function scaledFrame(frame: number, factor: number, pivotFrame: number): number {
+  return Math.round(pivotFrame + (frame - pivotFrame) * factor) + 0;
+}
+
 /**
  * Scales the keys' frames about `pivotFrame` (fractional allowed): frame ->
  * round(pivot + (frame - pivot) * factor). A negative factor also reverses.
@@ -139,7 +144,7 @@ export function scaleKeys(
     refuse(`Scale factor must be a number other than 0, got ${JSON.stringify(factor)}`);
   }
   if (!isFiniteNumber(pivotFrame)) refuse(`Pivot frame must be a number, got ${pivotFrame}`);
-  const target = (frame: number) => Math.round(pivotFrame + (frame - pivotFrame) * factor) + 0;
+  const target = (frame: number) => scaledFrame(frame, factor, pivotFrame);
   const frameZero = keepFrameZero(groups, target(0) !== 0, 'moved');
   checkTargets(groups, target);
   const result = retime(tx, groups, target);
@@ -189,7 +194,7 @@ export function scaleTime(tx: Transaction, factor: number, label?: string): Comm
   if (!(isFiniteNumber(factor) && factor > 0)) {
     refuse(`Time scale must be a number greater than 0, got ${JSON.stringify(factor)}`);
   }
-  const target = (frame: number) => Math.round(frame * factor) + 0;
+  const target = (frame: number) => scaledFrame(frame, factor, 0);
   const endFrame = Math.min(Math.max(1, target(tx.scene.endFrame)), SCENE_LIMITS.maxFrame);
   const groups = allKeys(tx);
   checkTargets(groups, target);

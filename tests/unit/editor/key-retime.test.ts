@@ -31,7 +31,9 @@ describe('key drag', () => {
     editor.beginKeyDrag(editor.keySelection);
     expect(editor.previewKeyDrag(4.4)).toBe(4);
     expect(editor.previewKeyDrag(6.6)).toBe(7);
-    expect(editor.keyDrag).toMatchObject({ deltaFrames: 7, duplicate: false });
+    expect(editor.keyDrag).toMatchObject({ deltaFrames: 7, mode: 'move' });
+    expect(editor.keyDragFrame(30)).toBe(37);
+    expect(editor.keyDragFrame(0)).toBe(0);
     expect(snapshot(editor)).toBe(before);
     expect(events.of('document')).toEqual([]);
     editor.commitKeyDrag();
@@ -68,13 +70,34 @@ describe('key drag', () => {
 
   it('duplicate: the originals stay, the copies move and become the selection', () => {
     const { editor } = makeEditor();
-    editor.beginKeyDrag([ref('arm', 'rotation', 30)], { duplicate: true });
+    editor.beginKeyDrag([ref('arm', 'rotation', 30)], { mode: 'duplicate' });
     editor.previewKeyDrag(10);
     editor.commitKeyDrag();
     expect(framesOf(editor, 'arm')).toEqual([0, 30, 40]);
     expect(editor.node('arm')!.keys[2]).toEqual({ frame: 40, rotation: [0, 90, 0] });
     expect(editor.undoLabel).toBe('Duplicate 1 key');
     expect(editor.keySelection).toEqual([ref('arm', 'rotation', 40)]);
+  });
+
+  it('scale drag: previews a factor about the pivot, refuses one that leaves the range, commits one step', () => {
+    const { editor, events } = makeEditor();
+    const before = snapshot(editor);
+    editor.goToFrame(20);
+    editor.beginKeyDrag(editor.keyRefs({ nodeIds: ['arm'] }), { mode: 'scale' });
+    expect(editor.keyDrag).toMatchObject({ mode: 'scale', factor: 1, pivotFrame: 20 });
+    expect(editor.previewKeyScale(2)).toBe(2);
+    expect(editor.keyDragFrame(30)).toBe(40);
+    expect(editor.keyDragFrame(0)).toBe(0);
+    expect(editor.previewKeyScale(-1)).toBe(-1); // 30 -> 10
+    expect(editor.previewKeyScale(-3)).toBe(-1); // 30 -> -10: kept at the last good factor
+    expect(editor.previewKeyDrag(5)).toBe(0); // not a move drag: notice
+    expect(events.of('notice')).toHaveLength(1);
+    expect(snapshot(editor)).toBe(before);
+    editor.commitKeyDrag();
+    expect(framesOf(editor, 'arm')).toEqual([0, 10]);
+    expect(editor.undoLabel).toBe('Scale 3 keys');
+    editor.undo();
+    expect(snapshot(editor)).toBe(before);
   });
 
   it('refuses bad refs at begin; an undo ends the drag', () => {
