@@ -15,7 +15,9 @@ import {
   type CompiledScene,
   createScene,
   evaluateNode,
+  exportLegacyScene,
   type Interpolation,
+  type Lighting,
   type LightParams,
   type Material,
   type NodePose,
@@ -79,6 +81,7 @@ export class Editor {
   readonly #store: DocumentStore;
   readonly #history: History<Edit[]>;
   readonly #selection = new Selection();
+  readonly #holds: { reason: string }[] = [];
   readonly #overlay = new PoseOverlay();
   readonly #sampler: DisplaySampler;
   readonly #playback: Playback;
@@ -221,10 +224,12 @@ export class Editor {
   // ------------------------------------------------------------ editing node state (editing.ts)
 
   editState(id: string, state: Partial<NodeState>, label?: string): void {
+    if (this.#refusedWhileHeld()) return;
     this.#editing.editState(id, state, label);
   }
 
   beginDrag(id: string, label: string): void {
+    if (this.#refusedWhileHeld()) return;
     this.#editing.beginDrag(id, label);
   }
 
@@ -405,6 +410,10 @@ export class Editor {
     this.#run((tx) => props.setInterpolation(tx, mode));
   }
 
+  setLighting(mode: Lighting): void {
+    this.#run((tx) => props.setLighting(tx, mode));
+  }
+
   /** `keepTiming`: key frames and the end frame scale by new / old (the animation keeps its duration). */
   setFps(fps: number, options: { keepTiming?: boolean } = {}): void {
     if (options?.keepTiming !== true) {
@@ -489,6 +498,7 @@ export class Editor {
   // ------------------------------------------------------------ history
 
   undo(): void {
+    if (this.#refusedWhileHeld()) return;
     if (this.#refuseInBatch('Undo')) return;
     this.cancelDrag();
     const entry = this.#history.undo();
@@ -498,6 +508,7 @@ export class Editor {
   }
 
   redo(): void {
+    if (this.#refusedWhileHeld()) return;
     if (this.#refuseInBatch('Redo')) return;
     this.cancelDrag();
     const entry = this.#history.redo();
@@ -552,6 +563,24 @@ export class Editor {
     this.#history.markSaved();
     this.#emitFile();
     return { fileName: this.fileName, text };
+  }
+
+  /**
+   * The document in the CS 4621 modeler's format (`<scene name>.txt`), for the
+   * course's Java program. Not a save (dirty stays). One notice: what the
+   * format could not express, or that nothing was lost.
+   */
+  exportLegacy(): { fileName: string; text: string; dropped: readonly string[] } {
+    const { text, dropped } = exportLegacyScene(this.scene);
+    const fileName = this.fileName.replace(/\.json$/, '.txt');
+    if (dropped.length === 0) this.#notice('info', `Exported ${fileName} for the CS 4621 modeler`);
+    else {
+      this.#notice(
+        'warning',
+        `Exported ${fileName} for the CS 4621 modeler; its format could not hold everything: ${dropped.join('; ')}`,
+      );
+    }
+    return { fileName, text, dropped };
   }
 
   get fileName(): string {
@@ -625,6 +654,35 @@ export class Editor {
     this.#emitter.emit('prefs', { prefs });
   }
 
+  // ------------------------------------------------------------ holding edits (e.g. during an export)
+
+  /**
+   * Until the returned release is called, every change to the document
+   * (commands, state edits, drags, undo, redo, New, Open) is refused with a
+   * warning notice naming `reason` ("Exporting video"); viewing, selecting,
+   * scrubbing and playback go on. Holds nest; releasing twice is harmless.
+   */
+  holdEdits(reason: string): () => void {
+    const hold = { reason };
+    this.#holds.push(hold);
+    return () => {
+      const index = this.#holds.indexOf(hold);
+      if (index >= 0) this.#holds.splice(index, 1);
+    };
+  }
+
+  /** The reason of the latest hold on edits, or null when edits go through. */
+  get editsHeld(): string | null {
+    return this.#holds.at(-1)?.reason ?? null;
+  }
+
+  #refusedWhileHeld(): boolean {
+    const reason = this.editsHeld;
+    if (reason === null) return false;
+    this.#notice('warning', `${reason}: document edits wait until it ends (or cancel it)`);
+    return true;
+  }
+
   dispose(): void {
     this.#playback.stop();
     this.#emitter.clear();
@@ -638,6 +696,7 @@ export class Editor {
    * leaves no undo step. Returns the builder's info, or null if it failed.
    */
   #run(build: (tx: Transaction) => CommandInfo, options: ChangeOptions = {}): CommandInfo | null {
+    if (this.#refusedWhileHeld()) return null;
     const tx = new Transaction(this.#store);
     let info: CommandInfo;
     try {

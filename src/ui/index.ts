@@ -21,6 +21,7 @@ import './shell/restore-banner.css';
 import './shell/toolbar.css';
 
 export { AnimationPanel } from './animation/index.ts';
+export { downloadBlob, type ExportKind, openExportDialog } from './export/index.ts';
 export { Inspector } from './inspector/index.ts';
 export { Outliner } from './outliner/index.ts';
 export {
