@@ -8,7 +8,6 @@ import type {
   Lighting,
   LightParams,
   Material,
-  Primitive,
   Scene,
   SceneNode,
 } from '../../scene/index.ts';
