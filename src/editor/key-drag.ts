@@ -21,9 +21,9 @@ export interface KeyDrag {
   readonly pivotFrame: number;
 }
 
-/** Where a dragged key that sits at `frame` is shown now; frame-0 keys never move. */
+/** Where a dragged key that sits at `frame` is shown now; frame-0 keys never move (their duplicates do). */
 export function draggedFrame(drag: KeyDrag, frame: number): number {
-  if (frame === 0) return 0;
+  if (frame === 0 && drag.mode !== 'duplicate') return 0;
   return drag.mode === 'scale'
     ? scaledFrame(frame, drag.factor, drag.pivotFrame)
     : frame + drag.deltaFrames;
@@ -37,7 +37,9 @@ export class KeyDragState {
 
   constructor(refs: readonly KeyRef[], mode: KeyDragMode, pivotFrame: number) {
     this.drag = Object.freeze({ refs, mode, deltaFrames: 0, factor: 1, pivotFrame });
-    const movable = refs.filter((ref) => ref.frame !== 0).map((ref) => ref.frame);
+    const movable = refs
+      .filter((ref) => ref.frame !== 0 || mode === 'duplicate')
+      .map((ref) => ref.frame);
     this.#lowest = movable.length > 0 ? Math.min(...movable) : 0;
     this.#highest = movable.length > 0 ? Math.max(...movable) : 0;
   }

@@ -104,7 +104,8 @@ export function moveKeys(
   const duplicate = options.duplicate === true;
   const verb = duplicate ? 'Duplicate' : 'Move';
   const target = (frame: number) => frame + deltaFrames;
-  const frameZero = keepFrameZero(groups, deltaFrames !== 0, 'moved');
+  // Duplicating copies frame-0 keys elsewhere and leaves them: nothing to keep.
+  const frameZero = keepFrameZero(groups, deltaFrames !== 0 && !duplicate, 'moved');
   const label = `${verb} ${plural(countRefs(groups), 'key')}`;
   if (deltaFrames === 0) return { label };
   checkTargets(groups, target);

@@ -79,6 +79,20 @@ describe('key drag', () => {
     expect(editor.keySelection).toEqual([ref('arm', 'rotation', 40)]);
   });
 
+  it('duplicate copies frame-0 keys too (the originals stay), and cannot go before frame 0', () => {
+    const { editor, events } = makeEditor();
+    editor.beginKeyDrag([ref('box', 'scale', 0)], { mode: 'duplicate' });
+    expect(editor.previewKeyDrag(-3)).toBe(0);
+    expect(editor.previewKeyDrag(8)).toBe(8);
+    expect(editor.keyDragFrame(0)).toBe(8);
+    editor.commitKeyDrag();
+    expect(editor.node('box')!.keys.map((k) => Object.keys(k).sort())).toEqual([
+      ['frame', 'rotation', 'scale', 'translation'],
+      ['frame', 'scale'],
+    ]);
+    expect(events.of('notice')).toEqual([]);
+  });
+
   it('scale drag: previews a factor about the pivot, refuses one that leaves the range, commits one step', () => {
     const { editor, events } = makeEditor();
     const before = snapshot(editor);
