@@ -47,6 +47,16 @@ const FRAME_BUDGET_MS = 16;
 /** A discrete action (a click) should not be a long task. */
 const CLICK_BUDGET_MS = 50;
 
+/**
+ * BENCH_SECTIONS=outliner,playback runs only those sections after opening the
+ * scene (playback, scrubbing, outliner, keyframes); all of them by default.
+ */
+const SECTIONS = process.env.BENCH_SECTIONS?.split(',').map((s) => s.trim());
+const runs = (section: string): boolean => SECTIONS === undefined || SECTIONS.includes(section);
+
+/** The issue-9 target for the outliner's ArrowDown: median main-thread time outside WebGL rendering. */
+const ARROW_MEDIAN_MS = 8;
+
 function progress(message: string): void {
   process.stderr.write(`  … ${message}\n`);
 }
@@ -157,254 +167,293 @@ test('the editor on a 1000-node, 1000-keyframe scene', async ({ page, browser })
   await page.waitForTimeout(1500); // let the open's garbage be collected before timing frames
 
   // ------------------------------------------------------------ 2. playback
-  section(`2. Playback: ${PLAY_SECONDS} s (button "Play" … "Stop"), node "Mesh 0.1" selected`);
-  await page.getByRole('treeitem', { name: 'Mesh 0.1', exact: true }).click();
-  await page.getByRole('slider', { name: 'Frame' }).press('Home');
-  progress(`playing ${PLAY_SECONDS} s`);
-  const playback = await play(page, PLAY_SECONDS);
-  expect(playback.apply.length, 'anim-apply measures during playback').toBeGreaterThan(0);
-  expect(playback.render.length, 'viewport-render measures during playback').toBeGreaterThan(0);
-  const apply = stats(playback.apply);
-  const render = stats(playback.render);
-  const readback = stats(playback.readback);
-  console.log(
-    formatTable(
-      ['per frame', 'frames', 'median ms', 'p95 ms', 'max ms', 'target', 'met?'],
-      [
+  if (runs('playback')) {
+    section(`2. Playback: ${PLAY_SECONDS} s (button "Play" … "Stop"), node "Mesh 0.1" selected`);
+    await page.getByRole('treeitem', { name: 'Mesh 0.1', exact: true }).click();
+    await page.getByRole('slider', { name: 'Frame' }).press('Home');
+    progress(`playing ${PLAY_SECONDS} s`);
+    const playback = await play(page, PLAY_SECONDS);
+    expect(playback.apply.length, 'anim-apply measures during playback').toBeGreaterThan(0);
+    expect(playback.render.length, 'viewport-render measures during playback').toBeGreaterThan(0);
+    const apply = stats(playback.apply);
+    const render = stats(playback.render);
+    const matrices = stats(playback.matrices);
+    const matricesPerFrame = matrices.n / Math.max(1, render.n);
+    const readback = stats(playback.readback);
+    console.log(
+      formatTable(
+        ['per frame', 'frames', 'median ms', 'p95 ms', 'max ms', 'target', 'met?'],
         [
-          'anim-apply (sample + apply)',
-          String(apply.n),
-          ...statCells(apply),
-          ...targets.check('playback: anim-apply median per frame', apply.median, 1),
+          [
+            'anim-apply (sample + apply)',
+            String(apply.n),
+            ...statCells(apply),
+            ...targets.check('playback: anim-apply median per frame', apply.median, 1),
+          ],
+          ['viewport-render (three.js → WebGL)', String(render.n), ...statCells(render), '—', '—'],
+          [
+            'scene-matrices (world-matrix update)',
+            String(matrices.n),
+            ...statCells(matrices),
+            '—',
+            '—',
+          ],
+          [
+            'waiting for SwiftShader (readback)',
+            String(readback.n),
+            ...statCells(readback),
+            '—',
+            '—',
+          ],
         ],
-        ['viewport-render (three.js → WebGL)', String(render.n), ...statCells(render), '—', '—'],
-        [
-          'waiting for SwiftShader (readback)',
-          String(readback.n),
-          ...statCells(readback),
-          '—',
-          '—',
-        ],
-      ],
-    ),
-  );
-  console.log(
-    `render rate: ${fmt(playback.renderFps)} frames/s drawn (viewport-render measures); the page ` +
-      `got ${fmt(playback.rafFps)} animation frames/s; the playhead moved ${playback.framesAdvanced} ` +
-      `frames (${fmt(playback.framesAdvanced / Math.max(1, render.n))} per drawn frame); long tasks ` +
-      `(> 50 ms): ${playback.longTasks.length}` +
-      (playback.longTasks.length > 0 ? ` (max ${fmt(Math.max(...playback.longTasks))} ms)` : ''),
-  );
-  console.log('\nDOM mutations during playback, by region of the shell:\n');
-  const perFrame = (n: number) => n / Math.max(1, render.n);
-  const regions = [
-    'outliner',
-    'keyframe list',
-    'timeline',
-    'animation toolbar',
-    'inspector',
-    'viewport HUD',
-    'other',
-  ];
-  const none: MutationCount = { records: 0, attributes: 0, text: 0, added: 0, removed: 0 };
-  const mutationRows = regions.map((region) => {
-    const m = playback.mutations[region] ?? none;
-    return [
-      region,
-      String(m.records),
-      String(m.attributes),
-      String(m.text),
-      String(m.added),
-      String(m.removed),
-      fmt(perFrame(m.records)),
-      fmt(perFrame(m.added + m.removed)),
+      ),
+    );
+    console.log(
+      `world-matrix updates per drawn frame: ${fmt(matricesPerFrame)} ` +
+        `(${matrices.n} scene-matrices measures / ${render.n} viewport-render measures)`,
+    );
+    console.log(
+      `render rate: ${fmt(playback.renderFps)} frames/s drawn (viewport-render measures); the page ` +
+        `got ${fmt(playback.rafFps)} animation frames/s; the playhead moved ${playback.framesAdvanced} ` +
+        `frames (${fmt(playback.framesAdvanced / Math.max(1, render.n))} per drawn frame); long tasks ` +
+        `(> 50 ms): ${playback.longTasks.length}` +
+        (playback.longTasks.length > 0 ? ` (max ${fmt(Math.max(...playback.longTasks))} ms)` : ''),
+    );
+    console.log('\nDOM mutations during playback, by region of the shell:\n');
+    const perFrame = (n: number) => n / Math.max(1, render.n);
+    const regions = [
+      'outliner',
+      'keyframe list',
+      'timeline',
+      'animation toolbar',
+      'inspector',
+      'viewport HUD',
+      'other',
     ];
-  });
-  console.log(
-    formatTable(
-      [
-        'region',
-        'records',
-        'attributes',
-        'text',
-        'nodes added',
-        'removed',
-        'records/frame',
-        'nodes/frame',
-      ],
-      mutationRows,
-    ),
-  );
-  const outliner = playback.mutations.outliner ?? none;
-  const keyList = playback.mutations['keyframe list'] ?? none;
-  const churnPerKey = (keyList.added + keyList.removed) / Math.max(1, playback.framesAdvanced);
-  const glResource = Object.entries(playback.gl).filter(([name]) => GL_RESOURCE_CALLS.test(name));
-  const glResourceCalls = glResource.reduce((sum, [, n]) => sum + n, 0);
-  const draws = Object.entries(playback.gl)
-    .filter(([name]) => name.startsWith('draw'))
-    .reduce((sum, [, n]) => sum + n, 0);
-  console.log(
-    `\nWebGL during playback: ${fmt(draws / Math.max(1, render.n))} draw calls per rendered frame; ` +
-      `resource calls (create / delete / buffer and texture uploads / shader compiles): ` +
-      (glResource.length === 0 ? 'none' : glResource.map(([n, c]) => `${n} ${c}`).join(', ')),
-  );
-  console.log();
-  console.log(
-    formatTable(
-      ['no per-frame rebuild during playback', 'measured', 'target', 'met?'],
-      [
+    const none: MutationCount = { records: 0, attributes: 0, text: 0, added: 0, removed: 0 };
+    const mutationRows = regions.map((region) => {
+      const m = playback.mutations[region] ?? none;
+      return [
+        region,
+        String(m.records),
+        String(m.attributes),
+        String(m.text),
+        String(m.added),
+        String(m.removed),
+        fmt(perFrame(m.records)),
+        fmt(perFrame(m.added + m.removed)),
+      ];
+    });
+    console.log(
+      formatTable(
         [
-          'outliner: DOM mutation records',
-          String(outliner.records),
-          ...targets.check('playback: outliner DOM mutation records', outliner.records, 0, ''),
+          'region',
+          'records',
+          'attributes',
+          'text',
+          'nodes added',
+          'removed',
+          'records/frame',
+          'nodes/frame',
         ],
+        mutationRows,
+      ),
+    );
+    const outliner = playback.mutations.outliner ?? none;
+    const keyList = playback.mutations['keyframe list'] ?? none;
+    const churnPerKey = (keyList.added + keyList.removed) / Math.max(1, playback.framesAdvanced);
+    const glResource = Object.entries(playback.gl).filter(([name]) => GL_RESOURCE_CALLS.test(name));
+    const glResourceCalls = glResource.reduce((sum, [, n]) => sum + n, 0);
+    const draws = Object.entries(playback.gl)
+      .filter(([name]) => name.startsWith('draw'))
+      .reduce((sum, [, n]) => sum + n, 0);
+    console.log(
+      `\nWebGL during playback: ${fmt(draws / Math.max(1, render.n))} draw calls per rendered frame; ` +
+        `resource calls (create / delete / buffer and texture uploads / shader compiles): ` +
+        (glResource.length === 0 ? 'none' : glResource.map(([n, c]) => `${n} ${c}`).join(', ')),
+    );
+    console.log();
+    console.log(
+      formatTable(
+        ['no per-frame rebuild during playback', 'measured', 'target', 'met?'],
         [
-          'keyframe list: nodes added + removed per keyframe passed',
-          fmt(churnPerKey),
-          // The list follows the playhead, one row per keyframe passed (here every frame is
-          // one): a row leaves and one enters. Rebuilding the window would be ~2 × 23.
-          ...targets.check(
-            'playback: keyframe list nodes added + removed per keyframe passed',
-            churnPerKey,
-            2,
-            '',
-          ),
+          [
+            'outliner: DOM mutation records',
+            String(outliner.records),
+            ...targets.check('playback: outliner DOM mutation records', outliner.records, 0, ''),
+          ],
+          [
+            'keyframe list: nodes added + removed per keyframe passed',
+            fmt(churnPerKey),
+            // The list follows the playhead, one row per keyframe passed (here every frame is
+            // one): a row leaves and one enters. Rebuilding the window would be ~2 × 23.
+            ...targets.check(
+              'playback: keyframe list nodes added + removed per keyframe passed',
+              churnPerKey,
+              2,
+              '',
+            ),
+          ],
+          [
+            'scene world matrices: updates per drawn frame',
+            fmt(matricesPerFrame),
+            ...targets.check(
+              'playback: scene world-matrix updates per drawn frame',
+              matricesPerFrame,
+              1,
+              '',
+            ),
+          ],
+          [
+            'three.js objects: WebGL resource calls',
+            String(glResourceCalls),
+            ...targets.check(
+              'playback: WebGL resource calls (a rebuilt object would make some)',
+              glResourceCalls,
+              0,
+              '',
+            ),
+          ],
         ],
-        [
-          'three.js objects: WebGL resource calls',
-          String(glResourceCalls),
-          ...targets.check(
-            'playback: WebGL resource calls (a rebuilt object would make some)',
-            glResourceCalls,
-            0,
-            '',
-          ),
-        ],
-      ],
-    ),
-  );
+      ),
+    );
+  }
 
   // ------------------------------------------------------------ 3. scrubbing
-  section(
-    `3. Scrubbing: ${SCRUB_STEPS} × ArrowRight on the slider "Frame" (frames 1–${SCRUB_STEPS})`,
-  );
-  await page.getByRole('slider', { name: 'Frame' }).press('Home');
-  progress(`scrubbing ${SCRUB_STEPS} frames`);
-  const scrub = await keySteps(page, SLIDER, ['ArrowRight'], SCRUB_STEPS);
-  const frameReached = await page
-    .getByRole('slider', { name: 'Frame' })
-    .getAttribute('aria-valuenow');
-  expect(frameReached, 'frame after scrubbing').toBe(String(SCRUB_STEPS));
-  const stepParts: [keyof StepCost, string][] = [
-    ['handlerMs', 'keydown handler'],
-    ['frameMs', 'the frame (rAF callbacks → painted)'],
-    ['renderMs', '  of which viewport-render (three.js → WebGL)'],
-    ['readbackMs', '  of which waiting for SwiftShader (readback)'],
-    ['applyMs', '  of which anim-apply'],
-    ['outsideRenderMs', 'outside WebGL: handler + frame − render − wait'],
-  ];
-  console.log(
-    formatTable(['per step', 'median ms', 'p95 ms', 'max ms'], stepRows(scrub.steps, stepParts)),
-  );
-  const outside = stats(scrub.steps.map((s) => s.outsideRenderMs));
-  const over = scrub.steps.filter((s) => s.outsideRenderMs > FRAME_BUDGET_MS).length;
-  console.log();
-  console.log(
-    formatTable(
-      ['scrub step outside WebGL rendering', 'measured ms', 'target', 'met?'],
-      [
+  if (runs('scrubbing')) {
+    section(
+      `3. Scrubbing: ${SCRUB_STEPS} × ArrowRight on the slider "Frame" (frames 1–${SCRUB_STEPS})`,
+    );
+    await page.getByRole('slider', { name: 'Frame' }).press('Home');
+    progress(`scrubbing ${SCRUB_STEPS} frames`);
+    const scrub = await keySteps(page, SLIDER, ['ArrowRight'], SCRUB_STEPS);
+    const frameReached = await page
+      .getByRole('slider', { name: 'Frame' })
+      .getAttribute('aria-valuenow');
+    expect(frameReached, 'frame after scrubbing').toBe(String(SCRUB_STEPS));
+    const stepParts: [keyof StepCost, string][] = [
+      ['handlerMs', 'keydown handler'],
+      ['frameMs', 'the frame (rAF callbacks → painted)'],
+      ['renderMs', '  of which viewport-render (three.js → WebGL)'],
+      ['readbackMs', '  of which waiting for SwiftShader (readback)'],
+      ['applyMs', '  of which anim-apply'],
+      ['outsideRenderMs', 'outside WebGL: handler + frame − render − wait'],
+    ];
+    console.log(
+      formatTable(['per step', 'median ms', 'p95 ms', 'max ms'], stepRows(scrub.steps, stepParts)),
+    );
+    const outside = stats(scrub.steps.map((s) => s.outsideRenderMs));
+    const over = scrub.steps.filter((s) => s.outsideRenderMs > FRAME_BUDGET_MS).length;
+    console.log();
+    console.log(
+      formatTable(
+        ['scrub step outside WebGL rendering', 'measured ms', 'target', 'met?'],
         [
-          'worst step',
-          fmt(outside.max),
-          ...targets.check(
-            'scrub: worst step outside WebGL rendering',
-            outside.max,
-            FRAME_BUDGET_MS,
-          ),
+          [
+            'worst step',
+            fmt(outside.max),
+            ...targets.check(
+              'scrub: worst step outside WebGL rendering',
+              outside.max,
+              FRAME_BUDGET_MS,
+            ),
+          ],
+          ['p95 (information)', fmt(outside.p95), '—', '—'],
+          [
+            'anim-apply median over the steps (information)',
+            fmt(stats(scrub.steps.map((s) => s.applyMs)).median),
+            '—',
+            '—',
+          ],
         ],
-        ['p95 (information)', fmt(outside.p95), '—', '—'],
-        [
-          'anim-apply median over the steps (information)',
-          fmt(stats(scrub.steps.map((s) => s.applyMs)).median),
-          '—',
-          '—',
-        ],
-      ],
-    ),
-  );
-  console.log(
-    `steps over ${FRAME_BUDGET_MS} ms outside rendering: ${over}/${scrub.steps.length}; long tasks ` +
-      `(> 50 ms) during the scrub: ${scrub.longTasks.length}` +
-      (scrub.longTasks.length > 0 ? ` (max ${fmt(Math.max(...scrub.longTasks))} ms)` : ''),
-  );
+      ),
+    );
+    console.log(
+      `steps over ${FRAME_BUDGET_MS} ms outside rendering: ${over}/${scrub.steps.length}; long tasks ` +
+        `(> 50 ms) during the scrub: ${scrub.longTasks.length}` +
+        (scrub.longTasks.length > 0 ? ` (max ${fmt(Math.max(...scrub.longTasks))} ms)` : ''),
+    );
+  }
 
   // ------------------------------------------------------------ 4. outliner
-  section(`4. Outliner with ${NODE_COUNT} nodes (tree "Scene")`);
-  progress('outliner');
-  const tree = await pokeOutliner(page, OUTLINER_ROUNDS);
-  const outlinerRows = Math.max(tree.rowsAtTop, tree.rowsScrolled);
-  console.log(
-    formatTable(
-      ['check', 'steps', 'median ms', 'p95 ms', 'max ms', 'target', 'met?'],
-      [
+  if (runs('outliner')) {
+    section(`4. Outliner with ${NODE_COUNT} nodes (tree "Scene")`);
+    progress('outliner');
+    const tree = await pokeOutliner(page, OUTLINER_ROUNDS);
+    const outlinerRows = Math.max(tree.rowsAtTop, tree.rowsScrolled);
+    console.log(
+      formatTable(
+        ['check', 'steps', 'median ms', 'p95 ms', 'max ms', 'target', 'met?'],
         [
-          'treeitems in the DOM (top / scrolled)',
-          '—',
-          `${tree.rowsAtTop} / ${tree.rowsScrolled}`,
-          '—',
-          '—',
-          ...targets.check(
-            `outliner: treeitems in the DOM for ${NODE_COUNT} nodes`,
-            outlinerRows,
-            100,
-            '',
-          ),
+          [
+            'treeitems in the DOM (top / scrolled)',
+            '—',
+            `${tree.rowsAtTop} / ${tree.rowsScrolled}`,
+            '—',
+            '—',
+            ...targets.check(
+              `outliner: treeitems in the DOM for ${NODE_COUNT} nodes`,
+              outlinerRows,
+              100,
+              '',
+            ),
+          ],
+          actionRow('select a row (pointer)', tree.select, CLICK_BUDGET_MS, targets),
+          actionRow('collapse / expand a group', tree.toggle, CLICK_BUDGET_MS, targets),
+          actionRow('scroll to another part', tree.scroll, FRAME_BUDGET_MS, targets),
         ],
-        actionRow('select a row (pointer)', tree.select, CLICK_BUDGET_MS, targets),
-        actionRow('collapse / expand a group', tree.toggle, CLICK_BUDGET_MS, targets),
-        actionRow('scroll to another part', tree.scroll, FRAME_BUDGET_MS, targets),
-      ],
-    ),
-  );
-  progress('outliner keyboard');
-  await page.getByRole('treeitem', { name: 'Group 0', exact: true }).click();
-  const arrows = await keySteps(page, `${TREE} [role="treeitem"]`, ['ArrowDown'], OUTLINER_ROUNDS);
-  console.log(
-    formatTable(
-      ['keyboard', 'steps', 'median ms', 'p95 ms', 'max ms', 'target', 'met?'],
-      [actionRow('ArrowDown (select the next row)', arrows.steps, FRAME_BUDGET_MS, targets)],
-    ),
-  );
-  console.log('Times per step: outside WebGL rendering, as in section 3.');
+      ),
+    );
+    progress('outliner keyboard');
+    await page.getByRole('treeitem', { name: 'Group 0', exact: true }).click();
+    const arrows = await keySteps(
+      page,
+      `${TREE} [role="treeitem"]`,
+      ['ArrowDown'],
+      OUTLINER_ROUNDS,
+    );
+    console.log(
+      formatTable(
+        ['keyboard', 'steps', 'median ms', 'p95 ms', 'max ms', 'target', 'met?'],
+        [
+          actionRow('ArrowDown (select the next row)', arrows.steps, FRAME_BUDGET_MS, targets),
+          medianRow('ArrowDown (select the next row)', arrows.steps, ARROW_MEDIAN_MS, targets),
+        ],
+      ),
+    );
+    console.log('Times per step: outside WebGL rendering, as in section 3.');
+  }
 
   // ------------------------------------------------------------ 5. keyframe list
-  section(`5. Keyframe list with ${KEYS_PER_NODE * KEY_SPACING} keyframes (listbox "Keyframes")`);
-  progress('keyframe list');
-  const options = await countRole(page, KEYFRAMES, 'option');
-  const next = await keySteps(page, KEYFRAMES, ['ArrowDown'], KEYFRAME_LIST_STEPS);
-  const jumps = await keySteps(page, KEYFRAMES, ['End', 'Home'], OUTLINER_ROUNDS);
-  console.log(
-    formatTable(
-      ['check', 'steps', 'median ms', 'p95 ms', 'max ms', 'target', 'met?'],
-      [
+  if (runs('keyframes')) {
+    section(`5. Keyframe list with ${KEYS_PER_NODE * KEY_SPACING} keyframes (listbox "Keyframes")`);
+    progress('keyframe list');
+    const options = await countRole(page, KEYFRAMES, 'option');
+    const next = await keySteps(page, KEYFRAMES, ['ArrowDown'], KEYFRAME_LIST_STEPS);
+    const jumps = await keySteps(page, KEYFRAMES, ['End', 'Home'], OUTLINER_ROUNDS);
+    console.log(
+      formatTable(
+        ['check', 'steps', 'median ms', 'p95 ms', 'max ms', 'target', 'met?'],
         [
-          'options in the DOM',
-          '—',
-          String(options),
-          '—',
-          '—',
-          ...targets.check(
-            `keyframe list: options in the DOM for ${KEYS_PER_NODE * KEY_SPACING} keyframes`,
-            options,
-            100,
-            '',
-          ),
+          [
+            'options in the DOM',
+            '—',
+            String(options),
+            '—',
+            '—',
+            ...targets.check(
+              `keyframe list: options in the DOM for ${KEYS_PER_NODE * KEY_SPACING} keyframes`,
+              options,
+              100,
+              '',
+            ),
+          ],
+          actionRow('ArrowDown (next keyframe)', next.steps, FRAME_BUDGET_MS, targets),
+          actionRow('End / Home (jump 999 frames)', jumps.steps, CLICK_BUDGET_MS, targets),
         ],
-        actionRow('ArrowDown (next keyframe)', next.steps, FRAME_BUDGET_MS, targets),
-        actionRow('End / Home (jump 999 frames)', jumps.steps, CLICK_BUDGET_MS, targets),
-      ],
-    ),
-  );
+      ),
+    );
+  }
 
   // ------------------------------------------------------------ summary
   section('Summary');
@@ -417,6 +466,17 @@ test('the editor on a 1000-node, 1000-keyframe scene', async ({ page, browser })
   );
   expect(pageErrors, 'page errors').toEqual([]);
 });
+
+/** A table row for a timed UI action whose target is the median step (outside WebGL rendering). */
+function medianRow(label: string, steps: StepCost[], limit: number, targets: Targets): string[] {
+  const s = stats(steps.map((t) => t.outsideRenderMs));
+  return [
+    `${label}, median`,
+    String(s.n),
+    ...statCells(s),
+    ...targets.check(`${label}: median step outside WebGL rendering`, s.median, limit),
+  ];
+}
 
 /** A table row for a timed UI action: its steps' time outside WebGL rendering. */
 function actionRow(label: string, steps: StepCost[], limit: number, targets: Targets): string[] {

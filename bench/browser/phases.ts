@@ -8,6 +8,7 @@ import { GpuTrace, overlapMs, type StepCost, stepCosts } from './trace.ts';
 
 const APPLY = 'anim-apply'; // src/view/perf.ts APPLY_MEASURE
 const RENDER = 'viewport-render'; // src/view/perf.ts RENDER_MEASURE
+const MATRICES = 'scene-matrices'; // src/view/perf.ts MATRICES_MEASURE
 
 export interface OpenResult {
   /** File input `change` → the tree has the new rows (end of the task that opened it). */
@@ -84,6 +85,8 @@ export interface PlaybackResult {
   framesAdvanced: number;
   apply: number[];
   render: number[];
+  /** Durations of the scene's world-matrix updates (scene-matrices measures), ms. */
+  matrices: number[];
   /** Main-thread waits for the GPU process to draw each frame (trace.ts), ms. */
   readback: number[];
   /** Rendered frames per second (viewport-render measures over the playback). */
@@ -115,7 +118,7 @@ export async function play(page: Page, seconds: number): Promise<PlaybackResult>
   await page.waitForTimeout(seconds * 1000);
   await page.getByRole('button', { name: 'Stop', exact: true }).click();
   const result = await page.evaluate(
-    ({ from, glBefore, APPLY, RENDER }) => {
+    ({ from, glBefore, APPLY, RENDER, MATRICES }) => {
       const probe = window.__bench;
       const to = performance.now();
       const frames = probe.countFrames(false);
@@ -140,6 +143,7 @@ export async function play(page: Page, seconds: number): Promise<PlaybackResult>
         seconds,
         apply: inWindow(APPLY).map((e) => e.duration),
         render: renders.map((e) => e.duration),
+        matrices: inWindow(MATRICES).map((e) => e.duration),
         renderFps: span > 0 ? ((renders.length - 1) * 1000) / span : Number.NaN,
         rafFps: frames / seconds,
         mutations,
@@ -147,7 +151,7 @@ export async function play(page: Page, seconds: number): Promise<PlaybackResult>
         longTasks: inWindow('self').map((e) => e.duration),
       };
     },
-    { from: before.at, glBefore: before.gl, APPLY, RENDER },
+    { from: before.at, glBefore: before.gl, APPLY, RENDER, MATRICES },
   );
   const waits = await trace.stop(page);
   const { from, to, frame, ...rest } = result;

@@ -11,8 +11,10 @@ import { defineConfig } from '@playwright/test';
 import { CHROMIUM_ARGS, findChromium } from '../../tests/e2e/browser.mjs';
 
 const chromium = findChromium();
-const port = 4185;
-const outDir = 'node_modules/.cache/bench-dist';
+// BENCH_PORT lets two checkouts run the benchmark side by side (each builds into its own folder).
+const port = Number(process.env.BENCH_PORT ?? 4185);
+const outDir =
+  port === 4185 ? 'node_modules/.cache/bench-dist' : `node_modules/.cache/bench-dist-${port}`;
 /** The repository root: vite runs there (index.html, vite.config.ts). */
 const root = new URL('../..', import.meta.url).pathname;
 

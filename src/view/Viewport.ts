@@ -27,7 +27,7 @@ import { SceneGraph } from './graph.ts';
 import { buildGrid, disposeGrid } from './grid.ts';
 import { NODE_ID } from './lights.ts';
 import { AxisNavigator } from './navigator.ts';
-import { APPLY_MEASURE, MeasureTiming, RENDER_MEASURE } from './perf.ts';
+import { APPLY_MEASURE, MATRICES_MEASURE, MeasureTiming, RENDER_MEASURE } from './perf.ts';
 import { SelectionOutline } from './selection-outline.ts';
 import './viewport.css';
 
@@ -36,12 +36,23 @@ const CLEAR_COLOR = 0x1b1e25;
 /** A press that moves less than this (CSS px) before release is a click, not an orbit. */
 const CLICK_SLOP_PX = 4;
 
+/** A scene whose world-matrix updates leave a MATRICES_MEASURE each (perf.ts). */
+class MeasuredScene extends THREE.Scene {
+  readonly #timing = new MeasureTiming(MATRICES_MEASURE);
+
+  override updateMatrixWorld(force?: boolean): void {
+    this.#timing.start();
+    super.updateMatrixWorld(force);
+    this.#timing.end();
+  }
+}
+
 export class Viewport {
   /** The root element (fills the container it is put in). */
   readonly dom: HTMLElement;
   readonly #editor: Editor;
   readonly #renderer: THREE.WebGLRenderer;
-  readonly #scene = new THREE.Scene();
+  readonly #scene = new MeasuredScene();
   readonly #camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
   readonly #orbit: OrbitControls;
   readonly #gizmo: Gizmo;

@@ -26,8 +26,9 @@
 //
 // For tests and tools: the canvas has role "img" and the name "Viewport"; the
 // orientation widget's buttons are named "Front view", "Top view", …; every
-// pose apply leaves an `anim-apply` User Timing measure and every drawn frame
-// a `viewport-render` one (see perf.ts).
+// pose apply leaves an `anim-apply` User Timing measure, every drawn frame
+// a `viewport-render` one and every world-matrix update a `scene-matrices`
+// one (see perf.ts).
 //
 // Lighting: the document's lights only (intensity × π, no distance decay;
 // directional and spot lights shine along the node's local −Z; see
@@ -35,5 +36,5 @@
 // document has no light at all. Material ambient × the lights' ambient terms
 // is added as emissive (see materials.ts).
 export type { CameraView } from './camera.ts';
-export { APPLY_MEASURE, MAX_MEASURES, RENDER_MEASURE } from './perf.ts';
+export { APPLY_MEASURE, MATRICES_MEASURE, MAX_MEASURES, RENDER_MEASURE } from './perf.ts';
 export { Viewport } from './Viewport.ts';

@@ -3,7 +3,10 @@
 // (sample + apply, ms) and every drawn frame one `viewport-render` measure
 // (renderer.render of the scene, the selection outline and the gizmo overlay:
 // three's matrix update, culling and WebGL calls) on the performance
-// timeline, e.g. performance.getEntriesByName('viewport-render').
+// timeline, e.g. performance.getEntriesByName('viewport-render'). Each
+// update of the scene's world matrices (Scene.updateMatrixWorld, which every
+// renderer.render of the scene starts with unless told not to) leaves one
+// `scene-matrices` measure: the benchmark counts them per drawn frame.
 //
 // The start mark is cleared right after each measure, and once MAX_MEASURES
 // measures of a name have piled up they are all cleared, so an editor left
@@ -13,6 +16,7 @@
 
 export const APPLY_MEASURE = 'anim-apply';
 export const RENDER_MEASURE = 'viewport-render';
+export const MATRICES_MEASURE = 'scene-matrices';
 export const MAX_MEASURES = 1000;
 
 /** start() / end() pairs leave one measure named `name` each; see the header. */

@@ -201,7 +201,10 @@ export class SelectionOutline {
     });
   }
 
-  /** Draws the outline over what `renderer` just rendered to the screen (which needs a stencil buffer). */
+  /**
+   * Draws the outline over what `renderer` just rendered to the screen (which
+   * needs a stencil buffer), reusing that render's world matrices.
+   */
   render(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera): void {
     if (!this.active) return;
     const size = renderer.getDrawingBufferSize(scratchSize);
@@ -214,6 +217,13 @@ export class SelectionOutline {
     const savedOverride = scene.overrideMaterial;
     const savedBackground = scene.background;
     const savedAutoClear = renderer.autoClear;
+    // The main render has just updated every world matrix and nothing moves
+    // between it and these passes: each renderer.render would otherwise walk
+    // the whole graph again (Scene.updateMatrixWorld), once per pass.
+    const savedSceneAutoUpdate = scene.matrixWorldAutoUpdate;
+    const savedCameraAutoUpdate = camera.matrixWorldAutoUpdate;
+    scene.matrixWorldAutoUpdate = false;
+    camera.matrixWorldAutoUpdate = false;
     scene.background = null;
     renderer.autoClear = false;
     const pass = (layer: number, material: THREE.Material): void => {
@@ -235,6 +245,8 @@ export class SelectionOutline {
     scene.overrideMaterial = savedOverride;
     scene.background = savedBackground;
     renderer.autoClear = savedAutoClear;
+    scene.matrixWorldAutoUpdate = savedSceneAutoUpdate;
+    camera.matrixWorldAutoUpdate = savedCameraAutoUpdate;
   }
 
   dispose(): void {

@@ -32,8 +32,6 @@ export class KeyframeList {
   #renderHandle = 0;
   /** A row index to scroll into view at the next render (the newly selected keyframe). */
   #scrollTarget: number | null = null;
-  // The visible window changes with the panel's height.
-  readonly #resizeObserver = new ResizeObserver(() => this.#requestRender());
 
   constructor(editor: Editor) {
     this.#editor = editor;
@@ -66,14 +64,15 @@ export class KeyframeList {
             el.setAttribute('aria-selected', String(selected));
           }
         },
+        pinned: () => [
+          this.#selected === null ? undefined : lowerBound(this.#frames, this.#selected),
+        ],
       },
       { renderAllUpTo: VIRTUALISE_ABOVE },
     );
     this.#list.addEventListener('click', this.#onClick);
     this.#list.addEventListener('contextmenu', this.#onContextMenu);
     this.#list.addEventListener('keydown', this.#onKeyDown);
-    this.#list.addEventListener('scroll', () => this.#requestRender());
-    this.#resizeObserver.observe(this.#list);
 
     this.#unsubscribes.push(
       editor.on('document', () => this.update()),
@@ -116,7 +115,7 @@ export class KeyframeList {
   dispose(): void {
     for (const off of this.#unsubscribes) off();
     this.#unsubscribes.length = 0;
-    this.#resizeObserver.disconnect();
+    this.#rows.dispose();
     cancelAnimationFrame(this.#renderHandle);
     this.dom.remove();
   }
@@ -130,10 +129,9 @@ export class KeyframeList {
   }
 
   #render(): void {
-    const selected = this.#selected === null ? undefined : lowerBound(this.#frames, this.#selected);
     const reveal = this.#scrollTarget ?? undefined;
     this.#scrollTarget = null;
-    this.#rows.render({ pinned: [selected], reveal });
+    this.#rows.render(reveal);
     const active = this.#selected === null ? null : optionId(this.#selected);
     if (active === null) this.#list.removeAttribute('aria-activedescendant');
     else if (this.#list.getAttribute('aria-activedescendant') !== active) {

@@ -106,15 +106,29 @@ function diamondsPath(
   }
 }
 
-/** Paints the whole track but the current frame's rims (drawCurrentKeys). */
+/**
+ * Paints the whole track but the current frame's rims (drawCurrentKeys).
+ * With `fromRow` > 0 only the band from that row down is painted again (the
+ * rest of `ctx` is left as it is): the same drawing, clipped to that band,
+ * so its pixels are those of a full paint; rows above it are not drawn at
+ * all (the summary row's diamonds are most of the work).
+ */
 export function drawTrack(
   ctx: CanvasRenderingContext2D,
   layout: TrackLayout,
   scale: FrameScale,
   rows: readonly TrackRow[],
   c: TrackColors,
+  fromRow = 0,
 ): void {
   const { width, height, rulerHeight, rowHeight, headerWidth } = layout;
+  const bandTop = fromRow === 0 ? 0 : rulerHeight + fromRow * rowHeight;
+  ctx.save();
+  if (fromRow > 0) {
+    ctx.beginPath();
+    ctx.rect(0, bandTop, width, height - bandTop);
+    ctx.clip();
+  }
   ctx.clearRect(0, 0, width, height);
   ctx.fillStyle = c.track;
   ctx.fillRect(0, 0, width, height);
@@ -175,7 +189,7 @@ export function drawTrack(
   ctx.beginPath();
   ctx.rect(headerWidth, rulerHeight, width - headerWidth, height - rulerHeight);
   ctx.clip();
-  for (let r = 0; r < rows.length; r++) {
+  for (let r = fromRow; r < rows.length; r++) {
     const row = rows[r];
     const cy = Math.round(rulerHeight + r * rowHeight + rowHeight / 2) + 0.5;
     if (cy > height) break;
@@ -201,6 +215,7 @@ export function drawTrack(
       ctx.fillText(fitText(ctx, rows[r].label, headerWidth - 16), 10, cy);
     }
   }
+  ctx.restore();
 }
 
 /**

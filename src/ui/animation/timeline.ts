@@ -68,7 +68,8 @@ export class Timeline {
   #paintHandle = 0;
   /** The track without the current frame's rims, in device pixels (see the header). */
   readonly #layer = document.createElement('canvas');
-  #layerStale = true;
+  /** What of the layer must be painted again: false = nothing (see #requestPaint). */
+  #layerStale: false | 'all' | 'node-rows' = 'all';
   /** The rows the layer was drawn with: the rims go on the same rows. */
   #layerRows: TrackRow[] = [];
   #painted = { frame: -1, endFrame: -1 };
@@ -110,7 +111,9 @@ export class Timeline {
     this.#resizeObserver = new ResizeObserver(() => this.#measure());
     this.#resizeObserver.observe(this.dom);
 
-    const repaint = (): void => this.#requestPaint();
+    // A selection change leaves the summary row (all of the scene's keys) as
+    // it is: only the selected nodes' rows are painted again.
+    const repaint = (): void => this.#requestPaint('node-rows');
     this.#unsubscribes.push(
       editor.on('frame', () => this.update()),
       editor.on('document', () => this.update(true)),
@@ -131,7 +134,7 @@ export class Timeline {
     this.#followPlayhead(editor.frame);
     this.#placePlayhead();
     if (force || endFrame !== this.#painted.endFrame) this.#requestPaint();
-    else if (frame !== this.#painted.frame) this.#requestPaint(false);
+    else if (frame !== this.#painted.frame) this.#requestPaint('current-keys');
   }
 
   dispose(): void {
@@ -195,13 +198,18 @@ export class Timeline {
     this.#canvas.style.width = `${width}px`;
     this.#canvas.style.height = `${height}px`;
     this.#placePlayhead();
-    this.#layerStale = true;
+    this.#layerStale = 'all';
     this.#paint();
   }
 
-  /** Paints in the next animation frame; `all` = false when only the current frame changed. */
-  #requestPaint(all = true): void {
-    if (all) this.#layerStale = true;
+  /**
+   * Paints in the next animation frame: 'all' of the track, its 'node-rows'
+   * (the selection changed), or only the 'current-keys' rims (the frame changed).
+   */
+  #requestPaint(what: 'all' | 'node-rows' | 'current-keys' = 'all'): void {
+    if (what === 'all' || (what === 'node-rows' && this.#layerStale === false)) {
+      this.#layerStale = what;
+    }
     if (this.#paintHandle !== 0) return;
     this.#paintHandle = requestAnimationFrame(() => {
       this.#paintHandle = 0;
@@ -268,14 +276,19 @@ export class Timeline {
     };
     const scale = this.#scale();
     const layer = this.#layer;
-    if (this.#layerStale) {
-      if (layer.width !== this.#canvas.width) layer.width = this.#canvas.width;
-      if (layer.height !== this.#canvas.height) layer.height = this.#canvas.height;
+    if (this.#layerStale !== false) {
+      if (layer.width !== this.#canvas.width || layer.height !== this.#canvas.height) {
+        // Resizing clears the layer: all of it must be painted.
+        layer.width = this.#canvas.width;
+        layer.height = this.#canvas.height;
+        this.#layerStale = 'all';
+      }
       const layerCtx = layer.getContext('2d');
       if (layerCtx === null) return;
       layerCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
       this.#layerRows = this.#rows();
-      drawTrack(layerCtx, layout, scale, this.#layerRows, this.#colors);
+      const fromRow = this.#layerStale === 'node-rows' ? 1 : 0;
+      drawTrack(layerCtx, layout, scale, this.#layerRows, this.#colors, fromRow);
       this.#layerStale = false;
     }
     // A 1:1 copy in device pixels: the same pixels as painting the track here.

@@ -107,9 +107,12 @@ export class Inspector {
   }
 
   #clear(): void {
+    // Detach the whole body at once, then let the parts go: each part
+    // removing its own elements from the live document costs a style
+    // invalidation apiece (measured on ArrowDown in a 1000-node outliner).
+    this.#body.replaceChildren();
     for (const part of this.#parts) part.dispose();
     this.#parts = [];
-    this.#body.replaceChildren();
     this.#nameInput = this.#caption = this.#badge = this.#multi = null;
     this.#nameShown = '';
   }

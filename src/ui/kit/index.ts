@@ -15,7 +15,6 @@ export {
   type PointerDragOptions,
 } from './pointer-drag.ts';
 export {
-  type RenderRequest,
   VirtualRows,
   type VirtualRowsOptions,
   type VirtualRowsSource,

@@ -13,11 +13,15 @@
 //     update: (el, i) => …,             // brings a rendered row up to date, every render
 //   });
 //   rows.setCount();                    // after the list changed length (spacer height)
-//   rows.render({ pinned: [focused], reveal: selected });
+//   rows.render(selectedIndex);         // after the data changed; scrolls that row into view
 //
-// The owner decides when to render (on scroll, on resize, when its data
-// changes); render() reads the scroll position and the viewport height once,
-// writes the scroll position only to reveal a row, then only writes.
+// It renders by itself on scroll and when the viewport is resized; the owner
+// renders when its data changes. render() never reads layout: the scroll
+// position and the viewport height are remembered from the scroll events and
+// the ResizeObserver, and a scroll to reveal a row is written in the next
+// animation frame. So a keypress that changes the selection (and with it
+// other panels' DOM) does not force the browser to lay the page out in the
+// middle of the handler (issue 9 §4: ArrowDown in a 1000-node outliner).
 
 import { ROW_HEIGHT_PX } from './metrics.ts';
 
@@ -35,6 +39,8 @@ export interface VirtualRowsSource<K> {
   create(index: number): HTMLElement;
   /** Brings the rendered element of row `index` up to date (called for every rendered row on each render). */
   update?(el: HTMLElement, index: number): void;
+  /** Rows to keep in the DOM even when scrolled out (the focused row, a row being renamed…). */
+  pinned?(): readonly (number | undefined)[];
 }
 
 export interface VirtualRowsOptions {
@@ -42,13 +48,6 @@ export interface VirtualRowsOptions {
   renderAllUpTo?: number;
   /** Rendered rows go after this child of the spacer (e.g. an indicator that must stay first). */
   after?: Element;
-}
-
-export interface RenderRequest {
-  /** Rows to keep in the DOM even when scrolled out (the focused row, a row being renamed…). */
-  pinned?: readonly (number | undefined)[];
-  /** A row to scroll into view first, with the least movement. */
-  reveal?: number;
 }
 
 export class VirtualRows<K> {
@@ -60,6 +59,13 @@ export class VirtualRows<K> {
   readonly #rendered = new Map<K, HTMLElement>();
   /** The translateY each rendered element was given, so an unmoved row is not written. */
   readonly #offsets = new Map<HTMLElement, number>();
+  readonly #resizeObserver: ResizeObserver;
+  /** The viewport's scroll position as last seen (scroll event) or set (reveal), CSS px. */
+  #scrollTop = 0;
+  /** The viewport's height at the last resize, CSS px; 0 before the first layout. */
+  #viewHeight = 0;
+  /** The animation frame that writes #scrollTop to the viewport, if one is pending. */
+  #scrollHandle = 0;
 
   constructor(
     viewport: HTMLElement,
@@ -72,6 +78,26 @@ export class VirtualRows<K> {
     this.#source = source;
     this.#renderAllUpTo = options.renderAllUpTo ?? 0;
     this.#after = options.after ?? null;
+    viewport.addEventListener(
+      'scroll',
+      () => {
+        if (this.#scrollHandle !== 0) return; // our own write is on its way
+        this.#scrollTop = viewport.scrollTop;
+        this.render();
+      },
+      { passive: true },
+    );
+    this.#resizeObserver = new ResizeObserver(() => {
+      this.#viewHeight = viewport.clientHeight;
+      this.render();
+    });
+    this.#resizeObserver.observe(viewport);
+  }
+
+  dispose(): void {
+    this.#resizeObserver.disconnect();
+    cancelAnimationFrame(this.#scrollHandle);
+    this.#scrollHandle = 0;
   }
 
   /** The element of the row with `key`, if it is in the DOM. */
@@ -91,7 +117,7 @@ export class VirtualRows<K> {
 
   /** Rows one PageUp / PageDown moves: a viewport less one row, at least one. */
   pageRows(): number {
-    return Math.max(1, Math.floor(this.#viewport.clientHeight / ROW_HEIGHT_PX) - 1);
+    return Math.max(1, Math.floor(this.#viewHeight / ROW_HEIGHT_PX) - 1);
   }
 
   /** The row under `y` CSS px from the top of the list (may be out of range). */
@@ -106,21 +132,20 @@ export class VirtualRows<K> {
     this.#offsets.clear();
   }
 
-  /** Puts the rows in view (and the pinned ones) in the DOM, creating, updating and removing as needed. */
-  render(request: RenderRequest = {}): void {
+  /**
+   * Puts the rows in view (and the pinned ones) in the DOM, creating,
+   * updating and removing as needed; first scrolls row `reveal` into view
+   * with the least movement, if given.
+   */
+  render(reveal?: number): void {
     const source = this.#source;
     const n = source.count();
-    // Layout reads first, then only writes.
-    let top = this.#viewport.scrollTop;
-    const height = this.#viewport.clientHeight || UNLAID_VIEW_HEIGHT_PX;
-    const reveal = request.reveal;
+    const height = this.#viewHeight || UNLAID_VIEW_HEIGHT_PX;
     if (reveal !== undefined && reveal >= 0 && reveal < n) {
-      const revealed = scrolledTo(top, height, reveal * ROW_HEIGHT_PX);
-      if (revealed !== top) {
-        this.#viewport.scrollTop = revealed;
-        top = revealed;
-      }
+      const revealed = scrolledTo(this.#scrollTop, this.#viewHeight, reveal * ROW_HEIGHT_PX);
+      if (revealed !== this.#scrollTop) this.#scrollTo(revealed);
     }
+    const top = this.#scrollTop;
     let first = 0;
     let last = n - 1;
     if (n > this.#renderAllUpTo) {
@@ -128,7 +153,7 @@ export class VirtualRows<K> {
       last = Math.min(n - 1, Math.ceil((top + height) / ROW_HEIGHT_PX) + OVERSCAN);
     }
     const wanted: number[] = [];
-    for (const i of request.pinned ?? []) {
+    for (const i of source.pinned?.() ?? []) {
       if (i !== undefined && i >= 0 && i < n && (i < first || i > last)) wanted.push(i);
     }
     const pinnedCount = wanted.length;
@@ -172,6 +197,17 @@ export class VirtualRows<K> {
     if (active instanceof HTMLElement && active !== document.activeElement && active.isConnected) {
       active.focus({ preventScroll: true });
     }
+  }
+
+  /** Scrolls to `top` (CSS px): remembered now, written to the viewport in the next animation frame. */
+  #scrollTo(top: number): void {
+    const max = Math.max(0, this.#source.count() * ROW_HEIGHT_PX - this.#viewHeight);
+    this.#scrollTop = Math.min(max, Math.max(0, top));
+    if (this.#scrollHandle !== 0) return;
+    this.#scrollHandle = requestAnimationFrame(() => {
+      this.#scrollHandle = 0;
+      if (this.#viewport.scrollTop !== this.#scrollTop) this.#viewport.scrollTop = this.#scrollTop;
+    });
   }
 }
 

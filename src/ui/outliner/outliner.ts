@@ -38,7 +38,6 @@ export class Outliner {
   /** Where Shift-click / Shift-arrow ranges start. */
   #anchorId: string | null = null;
   readonly #offs: Unsubscribe[] = [];
-  readonly #resize: ResizeObserver;
 
   constructor(editor: Editor) {
     this.#editor = editor;
@@ -62,7 +61,9 @@ export class Outliner {
       draggedIds: (id) => this.#draggedIds(id),
       drop: (ids, target) => this.#drop(ids, target),
     });
-    this.#rename = new InlineRename(editor, (id) => this.#list.element(id)?.focus());
+    this.#rename = new InlineRename(editor, (id) =>
+      this.#list.element(id)?.focus({ preventScroll: true }),
+    );
     this.#spacer.append(this.#drag.indicator);
     this.tree.append(this.#spacer, this.#empty);
     this.dom.append(header, this.tree, this.#drag.ghost);
@@ -74,11 +75,14 @@ export class Outliner {
         key: (i) => this.#rows[i].id,
         create: (i) => createRowElement(this.#rows[i].id),
         update: (el, i) => this.#updateRow(el, this.#rows[i]),
+        pinned: () => [
+          this.#indexOfOrUndefined(this.#focusId),
+          this.#indexOfOrUndefined(this.#rename.id),
+        ],
       },
       { after: this.#drag.indicator },
     );
 
-    this.tree.addEventListener('scroll', () => this.#render(), { passive: true });
     this.tree.addEventListener('pointerdown', this.#onPointerDown);
     this.tree.addEventListener('dblclick', this.#onDoubleClick);
     this.tree.addEventListener('keydown', this.#onKeyDown);
@@ -86,8 +90,6 @@ export class Outliner {
       const id = (e.target as HTMLElement).dataset?.id;
       if (id !== undefined) this.#setFocusId(id);
     });
-    this.#resize = new ResizeObserver(() => this.#render());
-    this.#resize.observe(this.tree);
 
     this.#offs.push(
       editor.on('document', () => this.update()),
@@ -131,12 +133,12 @@ export class Outliner {
     if (id === undefined) return;
     this.#reveal(id);
     this.#setFocusId(id);
-    this.#list.element(id)?.focus();
+    this.#list.element(id)?.focus({ preventScroll: true });
   }
 
   dispose(): void {
     for (const off of this.#offs) off();
-    this.#resize.disconnect();
+    this.#list.dispose();
     this.#drag.cancel();
     this.dom.remove();
   }
@@ -171,12 +173,11 @@ export class Outliner {
   // ---- rendering ----
 
   #render(reveal?: number): void {
-    const focus = this.#focusId === null ? undefined : this.#indexOf.get(this.#focusId);
-    const renaming = this.#rename.id;
-    this.#list.render({
-      pinned: [focus, renaming === undefined ? undefined : this.#indexOf.get(renaming)],
-      reveal,
-    });
+    this.#list.render(reveal);
+  }
+
+  #indexOfOrUndefined(id: string | null | undefined): number | undefined {
+    return id == null ? undefined : this.#indexOf.get(id);
   }
 
   #updateRow(el: HTMLElement, row: TreeRow): void {
@@ -339,14 +340,18 @@ export class Outliner {
   #go(to: number, extend: boolean): void {
     const next = this.#rows[Math.max(0, Math.min(this.#rows.length - 1, to))];
     if (next === undefined) return;
+    // Focus first, while only this tree has changed: focusing after the
+    // selection change would make the browser recompute the styles of what
+    // the other panels rebuilt for it, in the middle of this key press. The
+    // list scrolls to the row in the next frame, so focus must not scroll.
+    this.#setFocusId(next.id);
+    this.#reveal(next.id);
+    this.#list.element(next.id)?.focus({ preventScroll: true });
     if (extend && this.#anchorId !== null && this.#indexOf.has(this.#anchorId)) {
       this.#selectRange(this.#anchorId, next.id, false);
     } else {
       this.#anchorId = next.id;
       this.#editor.select(next.id, 'replace');
     }
-    this.#setFocusId(next.id);
-    this.#reveal(next.id);
-    this.#list.element(next.id)?.focus();
   }
 }

@@ -68,6 +68,9 @@ export interface RowState {
   tabbable: boolean;
 }
 
+/** What each rendered row element shows, so that an unchanged row costs one string comparison. */
+const shown = new WeakMap<HTMLElement, string>();
+
 /** Brings a row element up to date; writes only what changed. */
 export function updateRowElement(
   el: HTMLElement,
@@ -75,6 +78,22 @@ export function updateRowElement(
   node: SceneNode,
   state: RowState,
 ): void {
+  const tabIndex = state.tabbable ? 0 : -1;
+  if (el.tabIndex !== tabIndex) el.tabIndex = tabIndex;
+  const iconName = nodeIcon(node);
+  const signature = [
+    row.level,
+    row.posInSet,
+    row.setSize,
+    row.hasChildren ? row.expanded : '-',
+    state.selected,
+    state.primary,
+    state.pending,
+    iconName,
+    node.name,
+  ].join('|');
+  if (shown.get(el) === signature) return;
+  shown.set(el, signature);
   el.style.setProperty('--indent', `${(row.level - 1) * INDENT_PX}px`);
   setAttr(el, 'aria-level', String(row.level));
   setAttr(el, 'aria-posinset', String(row.posInSet));
@@ -86,9 +105,7 @@ export function updateRowElement(
   el.classList.toggle('is-primary', state.primary);
   el.classList.toggle('is-pending', state.pending);
   setAttr(el, 'aria-description', state.pending ? 'edited, not keyed' : null);
-  el.tabIndex = state.tabbable ? 0 : -1;
   const [, iconSlot, name] = el.children as unknown as HTMLElement[];
-  const iconName = nodeIcon(node);
   if (iconSlot.dataset.icon !== iconName) {
     iconSlot.dataset.icon = iconName;
     iconSlot.replaceChildren(icon(iconName, 14));
