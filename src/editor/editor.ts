@@ -11,31 +11,38 @@
 // ephemeral state (frame, playback, selection, pending edits, drag).
 
 import {
+  type Channel,
   type CompiledScene,
   createScene,
   evaluateNode,
+  exportLegacyScene,
   type Interpolation,
+  type Lighting,
   type LightParams,
   type Material,
   type NodePose,
   type NodeState,
-  type Primitive,
   type Scene,
   type SceneNode,
   serializeScene,
 } from '../scene/index.ts';
+import { BatchRecorder, type ChangeOptions } from './batch.ts';
 import { systemClock } from './clock.ts';
 import { applyEdits, type Edit, mergeEdits, revertEdits, Transaction } from './commands/edits.ts';
+import { setFpsKeepTiming } from './commands/key-commands.ts';
 import { moveKeyframeTo, removeKeyframeAt } from './commands/keys.ts';
 import * as nodes from './commands/nodes.ts';
 import * as props from './commands/props.ts';
 import { Refusal } from './commands/refusal.ts';
 import type { CommandInfo } from './commands/types.ts';
+import type { PrimitivePatch } from './commands/validate.ts';
 import { DocumentStore } from './document.ts';
 import { StateEditing } from './editing.ts';
 import { Emitter } from './events.ts';
 import { type LoadedFile, loadSceneFile, sceneFileName, warningSummary } from './files.ts';
 import { History } from './history.ts';
+import { type KeyDrag, KeyEditing } from './key-editing.ts';
+import type { KeyQuery, KeyRef } from './key-refs.ts';
 import { Playback } from './playback.ts';
 import { DisplaySampler, overlayPose, PoseOverlay } from './pose.ts';
 import { patchPrefs } from './prefs.ts';
@@ -65,15 +72,6 @@ export interface EditorOptions {
   unsaved?: boolean;
 }
 
-interface ChangeOptions {
-  /** Drop every pending edit (undo, redo, New, Open) instead of only those of vanished nodes. */
-  discardPending?: boolean;
-  /** Clear the selection and go to frame 0 (New, Open). */
-  reset?: boolean;
-  /** The new state is the saved one (New, Open). */
-  markSaved?: boolean;
-}
-
 const SELECT_MODES = new Set<SelectMode>(['replace', 'toggle', 'add']);
 
 export class Editor {
@@ -82,13 +80,17 @@ export class Editor {
   readonly #store: DocumentStore;
   readonly #history: History<Edit[]>;
   readonly #selection = new Selection();
+  readonly #holds: { reason: string }[] = [];
   readonly #overlay = new PoseOverlay();
   readonly #sampler: DisplaySampler;
   readonly #playback: Playback;
   readonly #editing: StateEditing;
+  readonly #keys: KeyEditing;
   #prefs: Readonly<EditorPrefs>;
   #frame = 0;
   #sourceName: string;
+  /** The open batch (outermost level), or null. */
+  #batch: BatchRecorder | null = null;
   /** The last `file` event's content, so it is only emitted on a change. */
   #lastFile: { name: string; dirty: boolean };
 
@@ -117,6 +119,18 @@ export class Editor {
       stopPlayback: () => this.stop(),
       run: (build) => this.#run(build),
       report: (error) => this.#report(error),
+    });
+    this.#keys = new KeyEditing({
+      store: this.#store,
+      overlay: this.#overlay,
+      emitter: this.#emitter,
+      editing: this.#editing,
+      frame: () => this.displayFrame,
+      stopPlayback: () => this.stop(),
+      run: (build) => this.#run(build),
+      report: (error) => this.#report(error),
+      warn: (message) => this.#notice('warning', message),
+      holding: () => this.#batch !== null,
     });
   }
 
@@ -209,10 +223,12 @@ export class Editor {
   // ------------------------------------------------------------ editing node state (editing.ts)
 
   editState(id: string, state: Partial<NodeState>, label?: string): void {
+    if (this.#refusedWhileHeld()) return;
     this.#editing.editState(id, state, label);
   }
 
   beginDrag(id: string, label: string): void {
+    if (this.#refusedWhileHeld()) return;
     this.#editing.beginDrag(id, label);
   }
 
@@ -240,6 +256,92 @@ export class Editor {
 
   moveKeyframe(from: number, to: number): void {
     this.#run((tx) => moveKeyframeTo(tx, from, to));
+  }
+
+  // ------------------------------------------------------------ single keys (key-editing.ts)
+
+  /** The selected keys (ephemeral; follows moved keys; refs to vanished keys are dropped). */
+  get keySelection(): readonly KeyRef[] {
+    return this.#keys.selection;
+  }
+
+  isKeySelected(nodeId: string, channel: Channel, frame: number): boolean {
+    return this.#keys.isSelected(nodeId, channel, frame);
+  }
+
+  /** Every key matching the query (all keys without one), in document, channel, frame order. */
+  keyRefs(query?: KeyQuery): KeyRef[] {
+    return this.#keys.keyRefs(query);
+  }
+
+  selectKeys(refs: readonly KeyRef[], mode: SelectMode = 'replace'): void {
+    this.#keys.select(refs, mode);
+  }
+
+  moveKeys(refs: readonly KeyRef[], deltaFrames: number): void {
+    this.#keys.moveKeys(refs, deltaFrames);
+  }
+
+  scaleKeys(refs: readonly KeyRef[], factor: number, pivotFrame: number): void {
+    this.#keys.scaleKeys(refs, factor, pivotFrame);
+  }
+
+  reverseKeys(refs: readonly KeyRef[]): void {
+    this.#keys.reverseKeys(refs);
+  }
+
+  deleteKeys(refs: readonly KeyRef[]): void {
+    this.#keys.deleteKeys(refs);
+  }
+
+  /** Copies the keys' values (not undoable); returns how many were copied. */
+  copyKeys(refs: readonly KeyRef[]): number {
+    return this.#keys.copyKeys(refs);
+  }
+
+  /** Keys in the key clipboard. */
+  get keyClipboardSize(): number {
+    return this.#keys.clipboardSize;
+  }
+
+  /** Pastes the copied keys with their relative timing, the earliest at `frame`; returns (and selects) them. */
+  pasteKeys(frame: number, targetNodeIds?: readonly string[]): readonly KeyRef[] {
+    return this.#keys.pasteKeys(frame, targetNodeIds);
+  }
+
+  /** "Key selected": keys the nodes' channels (all by default) at the current frame with their displayed state. */
+  keyNodes(ids: readonly string[], channels?: readonly Channel[]): void {
+    this.cancelDrag();
+    this.#keys.keyNodes(ids, channels);
+  }
+
+  unkeyChannel(id: string, channel: Channel, frame: number): void {
+    this.#keys.unkeyChannel(id, channel, frame);
+  }
+
+  /** "Scale time…": every key's frame and the end frame times `factor` (> 0), about frame 0. */
+  scaleTime(factor: number): void {
+    this.#keys.scaleTime(factor);
+  }
+
+  get keyDrag(): KeyDrag | null {
+    return this.#keys.drag;
+  }
+
+  beginKeyDrag(refs: readonly KeyRef[], options?: { duplicate?: boolean }): void {
+    this.#keys.beginDrag(refs, options);
+  }
+
+  previewKeyDrag(deltaFrames: number): number {
+    return this.#keys.previewDrag(deltaFrames);
+  }
+
+  commitKeyDrag(): void {
+    this.#keys.commitDrag();
+  }
+
+  cancelKeyDrag(): void {
+    this.#keys.cancelDrag();
   }
 
   // ------------------------------------------------------------ node commands
@@ -277,8 +379,9 @@ export class Editor {
     return created;
   }
 
-  setPrimitive(id: string, primitive: Primitive): void {
-    this.#run((tx) => props.setPrimitive(tx, id, primitive));
+  /** A kind change starts from that kind's defaults; `{ kind: 'sphere' }` is enough. */
+  setPrimitive(id: string, patch: PrimitivePatch): void {
+    this.#run((tx) => props.setPrimitive(tx, id, patch));
   }
 
   setMaterial(id: string, material: Partial<Material>): void {
@@ -293,8 +396,23 @@ export class Editor {
     this.#run((tx) => props.setInterpolation(tx, mode));
   }
 
-  setFps(fps: number): void {
-    this.#run((tx) => props.setFps(tx, fps));
+  setLighting(mode: Lighting): void {
+    this.#run((tx) => props.setLighting(tx, mode));
+  }
+
+  /** `keepTiming`: key frames and the end frame scale by new / old (the animation keeps its duration). */
+  setFps(fps: number, options: { keepTiming?: boolean } = {}): void {
+    if (options?.keepTiming !== true) {
+      this.#run((tx) => props.setFps(tx, fps));
+      return;
+    }
+    const ratio = fps / this.scene.fps;
+    const before = this.undoDepth;
+    const done = this.#run((tx) => setFpsKeepTiming(tx, fps));
+    // The playhead stays at the same time too.
+    if (done !== null && this.undoDepth !== before && !this.playing && !this.batching) {
+      this.#setFrame(Math.min(Math.round(this.#frame * ratio), this.scene.endFrame));
+    }
   }
 
   setEndFrame(frame: number): void {
@@ -305,9 +423,69 @@ export class Editor {
     this.#run((tx) => props.setSceneName(tx, name));
   }
 
+  // ------------------------------------------------------------ batches (batch.ts)
+
+  /**
+   * Runs `fn` (which calls commands) as ONE undo step labelled `label`, with one
+   * `document` and one `history` event at the end. A command refused inside it
+   * gives its notice and the others go on; an exception thrown by `fn` reverts
+   * everything this batch did, becomes an 'error' notice and makes it return
+   * false. Nested batches fold into the outermost one (its label wins). A batch
+   * that changed nothing adds no step and emits no document event.
+   */
+  batch(label: string, fn: () => void): boolean {
+    if (typeof label !== 'string' || label.trim() === '') {
+      this.#notice('warning', 'A batch needs a label (what Undo will say)');
+      return false;
+    }
+    if (typeof fn !== 'function') {
+      this.#notice('warning', `Batch '${label}' needs a function to run`);
+      return false;
+    }
+    const outer = this.#batch;
+    const batch = outer ?? new BatchRecorder();
+    const mark = batch.mark();
+    this.#batch = batch;
+    let ok = true;
+    try {
+      fn();
+    } catch (error) {
+      ok = false;
+      batch.revertTo(this.#store, mark);
+      const reason = error instanceof Error ? error.message : String(error);
+      this.#notice('error', `${label} failed and was undone: ${reason}`);
+    }
+    if (outer !== null) return ok;
+    this.#batch = null;
+    this.#finishBatch(label.trim(), batch);
+    return ok;
+  }
+
+  /** Whether a batch is open (commands are being gathered into one undo step). */
+  get batching(): boolean {
+    return this.#batch !== null;
+  }
+
+  #finishBatch(label: string, batch: BatchRecorder): void {
+    if (batch.edits.length > 0) {
+      // No merge key: a batch is a gesture of its own, never folded into the previous step.
+      this.#history.push(label, batch.edits, undefined, this.#clock.now());
+      if (batch.options.markSaved) this.#history.markSaved();
+      this.#documentChanged(label, batch.options, batch.selectionChanged);
+      return;
+    }
+    // Nothing to record; a reverted exception may still have left selection on vanished ids.
+    const pruned = batch.reverted && this.#selection.prune((id) => this.#store.has(id));
+    if (pruned || batch.selectionChanged) this.#emitSelection();
+    if (batch.reverted) this.#keys.documentChanged();
+    else this.#keys.announce();
+  }
+
   // ------------------------------------------------------------ history
 
   undo(): void {
+    if (this.#refusedWhileHeld()) return;
+    if (this.#refuseInBatch('Undo')) return;
     this.cancelDrag();
     const entry = this.#history.undo();
     if (entry === undefined) return;
@@ -316,6 +494,8 @@ export class Editor {
   }
 
   redo(): void {
+    if (this.#refusedWhileHeld()) return;
+    if (this.#refuseInBatch('Redo')) return;
     this.cancelDrag();
     const entry = this.#history.redo();
     if (entry === undefined) return;
@@ -369,6 +549,24 @@ export class Editor {
     this.#history.markSaved();
     this.#emitFile();
     return { fileName: this.fileName, text };
+  }
+
+  /**
+   * The document in the CS 4621 modeler's format (`<scene name>.txt`), for the
+   * course's Java program. Not a save (dirty stays). One notice: what the
+   * format could not express, or that nothing was lost.
+   */
+  exportLegacy(): { fileName: string; text: string; dropped: readonly string[] } {
+    const { text, dropped } = exportLegacyScene(this.scene);
+    const fileName = this.fileName.replace(/\.json$/, '.txt');
+    if (dropped.length === 0) this.#notice('info', `Exported ${fileName} for the CS 4621 modeler`);
+    else {
+      this.#notice(
+        'warning',
+        `Exported ${fileName} for the CS 4621 modeler; its format could not hold everything: ${dropped.join('; ')}`,
+      );
+    }
+    return { fileName, text, dropped };
   }
 
   get fileName(): string {
@@ -442,6 +640,35 @@ export class Editor {
     this.#emitter.emit('prefs', { prefs });
   }
 
+  // ------------------------------------------------------------ holding edits (e.g. during an export)
+
+  /**
+   * Until the returned release is called, every change to the document
+   * (commands, state edits, drags, undo, redo, New, Open) is refused with a
+   * warning notice naming `reason` ("Exporting video"); viewing, selecting,
+   * scrubbing and playback go on. Holds nest; releasing twice is harmless.
+   */
+  holdEdits(reason: string): () => void {
+    const hold = { reason };
+    this.#holds.push(hold);
+    return () => {
+      const index = this.#holds.indexOf(hold);
+      if (index >= 0) this.#holds.splice(index, 1);
+    };
+  }
+
+  /** The reason of the latest hold on edits, or null when edits go through. */
+  get editsHeld(): string | null {
+    return this.#holds.at(-1)?.reason ?? null;
+  }
+
+  #refusedWhileHeld(): boolean {
+    const reason = this.editsHeld;
+    if (reason === null) return false;
+    this.#notice('warning', `${reason}: document edits wait until it ends (or cancel it)`);
+    return true;
+  }
+
   dispose(): void {
     this.#playback.stop();
     this.#emitter.clear();
@@ -455,6 +682,7 @@ export class Editor {
    * leaves no undo step. Returns the builder's info, or null if it failed.
    */
   #run(build: (tx: Transaction) => CommandInfo, options: ChangeOptions = {}): CommandInfo | null {
+    if (this.#refusedWhileHeld()) return null;
     const tx = new Transaction(this.#store);
     let info: CommandInfo;
     try {
@@ -464,7 +692,10 @@ export class Editor {
       this.#report(error);
       return null;
     }
-    if (tx.edits.length > 0) {
+    if (info.keys !== undefined || info.keyMoves !== undefined) this.#keys.commandDone(info);
+    if (this.#batch !== null) {
+      this.#batch.record(tx.edits, options);
+    } else if (tx.edits.length > 0) {
       this.#history.push(info.label, tx.edits, info.mergeKey, this.#clock.now());
       if (options.markSaved) this.#history.markSaved();
       this.#documentChanged(info.label, options);
@@ -474,16 +705,17 @@ export class Editor {
   }
 
   /** After the document changed: keep the ephemeral state consistent with it, then tell everyone. */
-  #documentChanged(reason: string, options: ChangeOptions): void {
+  #documentChanged(reason: string, options: ChangeOptions, selectionHeld = false): void {
     const exists = (id: string) => this.#store.has(id);
     const drag = this.#overlay.drag;
     if (drag !== null && !exists(drag.id)) this.#overlay.endDrag();
     const pendingBefore = this.pendingIds.length;
     if (options.discardPending) this.#overlay.clearPending();
     else this.#overlay.prunePending(exists);
-    const selectionChanged = options.reset
-      ? this.#selection.select(null, 'replace', exists)
-      : this.#selection.prune(exists);
+    const selectionChanged =
+      (options.reset
+        ? this.#selection.select(null, 'replace', exists)
+        : this.#selection.prune(exists)) || selectionHeld;
     const frame = options.reset ? 0 : Math.min(this.#frame, this.scene.endFrame);
     const frameChanged = frame !== this.#frame;
     this.#frame = frame;
@@ -491,6 +723,7 @@ export class Editor {
 
     this.#emitter.emit('document', { reason });
     if (selectionChanged) this.#emitSelection();
+    this.#keys.documentChanged();
     if (this.pendingIds.length !== pendingBefore) {
       this.#emitter.emit('pending', { ids: this.pendingIds });
     }
@@ -510,6 +743,11 @@ export class Editor {
   }
 
   #emitSelection(): void {
+    // Inside a batch the UI has not seen the new document yet: say it once, at the end.
+    if (this.#batch !== null) {
+      this.#batch.selectionChanged = true;
+      return;
+    }
     this.#emitter.emit('selection', { ids: this.#selection.ids });
   }
 
@@ -518,6 +756,12 @@ export class Editor {
     if (file.name === this.#lastFile.name && file.dirty === this.#lastFile.dirty) return;
     this.#lastFile = file;
     this.#emitter.emit('file', file);
+  }
+
+  #refuseInBatch(what: string): boolean {
+    if (this.#batch === null) return false;
+    this.#notice('warning', `${what} is not possible inside a batch`);
+    return true;
   }
 
   #notice(level: NoticeLevel, message: string): void {

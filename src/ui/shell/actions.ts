@@ -155,6 +155,23 @@ export const APP_ACTIONS: readonly AppAction[] = [
     scope: 'text-too',
     run: (app) => void app.files.saveAs(),
   },
+  ...(
+    [
+      ['video', 'Export video…'],
+      ['png-sequence', 'Export PNG sequence…'],
+      ['still', 'Export frame as PNG'],
+    ] as const
+  ).map(
+    ([kind, label]): AppAction => ({
+      id: `file.export-${kind}`,
+      menu: 'File',
+      group: 'export',
+      label,
+      // Only when main.ts gave the app an exporter (src/view renders the frames).
+      visible: (app) => app.exportFile !== undefined,
+      run: (app) => app.exportFile?.(kind),
+    }),
+  ),
 
   // ---- Edit
   {

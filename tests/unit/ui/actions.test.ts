@@ -19,7 +19,9 @@ import {
 } from '../../../src/ui/shell/index.ts';
 import { bindings } from '../../../src/ui/shell/keymap.ts';
 
-function makeApp(options: { cameraViews?: boolean; grid?: boolean } = {}): AppCommands {
+function makeApp(
+  options: { cameraViews?: boolean; grid?: boolean; exportFile?: (kind: string) => void } = {},
+): AppCommands {
   const scene = createScene({ name: 'T' });
   const box = createMesh(scene, 'box', 'Box');
   addNode(scene, ROOT_ID, box);
@@ -28,23 +30,29 @@ function makeApp(options: { cameraViews?: boolean; grid?: boolean } = {}): AppCo
   const files = { samples: [{ id: 's', name: 'Sample' }] } as unknown as SceneFiles;
   const outliner = {} as Outliner;
   let gridVisible = true;
-  return new AppCommands(editor, files, outliner, {
-    frameAll: () => {},
-    frameSelection: () => {},
-    cameraViews: options.cameraViews
-      ? [{ label: 'Front', hint: 'Numpad 1', run: () => {} }]
-      : undefined,
-    grid: options.grid
-      ? {
-          get visible() {
-            return gridVisible;
-          },
-          setVisible: (v) => {
-            gridVisible = v;
-          },
-        }
-      : undefined,
-  });
+  return new AppCommands(
+    editor,
+    files,
+    outliner,
+    {
+      frameAll: () => {},
+      frameSelection: () => {},
+      cameraViews: options.cameraViews
+        ? [{ label: 'Front', hint: 'Numpad 1', run: () => {} }]
+        : undefined,
+      grid: options.grid
+        ? {
+            get visible() {
+              return gridVisible;
+            },
+            setVisible: (v) => {
+              gridVisible = v;
+            },
+          }
+        : undefined,
+    },
+    options.exportFile,
+  );
 }
 
 /** A menu as text: labels, '—' for separators, hints and states in brackets. */
@@ -121,6 +129,20 @@ describe('the action table', () => {
     const edit = describeMenu(appMenus(app)[1].items());
     expect(edit[0]).toBe('Undo Rename Box [Ctrl+Z | Control+Z]');
     expect(edit[3]).toBe('Rename [F2 | F2]');
+  });
+
+  it('shows File ▸ Export… only when the app can export, behind a separator', () => {
+    const asked: string[] = [];
+    const file = appMenus(makeApp({ exportFile: (kind) => asked.push(kind) }))[0].items();
+    expect(describeMenu(file).slice(-4)).toEqual([
+      '—',
+      'Export video…',
+      'Export PNG sequence…',
+      'Export frame as PNG',
+    ]);
+    const video = file.at(-3);
+    if (video?.kind === 'item') video.run();
+    expect(asked).toEqual(['video']);
   });
 
   it('leaves out View entries the viewport does not offer, with their separators', () => {
