@@ -26,8 +26,9 @@
 //
 // For tests and tools: the canvas has role "img" and the name "Viewport"; the
 // orientation widget's buttons are named "Front view", "Top view", …; every
-// pose apply leaves an `anim-apply` User Timing measure and every drawn frame
-// a `viewport-render` one (see perf.ts).
+// pose apply leaves an `anim-apply` User Timing measure, every drawn frame
+// a `viewport-render` one and every world-matrix update a `scene-matrices`
+// one (see perf.ts).
 //
 // Lighting: the document's lights only (intensity × π, no distance decay;
 // directional and spot lights shine along the node's local −Z; see
@@ -43,6 +44,6 @@ export {
   RenderOut,
   VIDEO_FORMATS,
 } from './export/index.ts';
-export { APPLY_MEASURE, MAX_MEASURES, RENDER_MEASURE } from './perf.ts';
+export { APPLY_MEASURE, MATRICES_MEASURE, MAX_MEASURES, RENDER_MEASURE } from './perf.ts';
 export { FrameRenderer, maxRenderSize, type RenderCamera } from './render-out.ts';
 export { Viewport } from './Viewport.ts';

@@ -22,7 +22,6 @@ export {
   type PointerDragOptions,
 } from './pointer-drag.ts';
 export {
-  type RenderRequest,
   VirtualRows,
   type VirtualRowsOptions,
   type VirtualRowsSource,
