@@ -28,11 +28,14 @@ import { buildGrid, disposeGrid } from './grid.ts';
 import { NODE_ID } from './lights.ts';
 import { AxisNavigator } from './navigator.ts';
 import { APPLY_MEASURE, MeasureTiming, RENDER_MEASURE } from './perf.ts';
+import { type QuadPane, QuadView } from './quad-view.ts';
 import { SelectionOutline } from './selection.ts';
 import './viewport.css';
 
 /** The viewport's clear colour: a shade below the shell's --panel. */
 const CLEAR_COLOR = 0x1b1e25;
+/** Classic lighting draws on black, as the 2013 modeler did. */
+const CLASSIC_CLEAR_COLOR = 0x000000;
 /** A press that moves less than this (CSS px) before release is a click, not an orbit. */
 const CLICK_SLOP_PX = 4;
 
@@ -73,6 +76,8 @@ export class Viewport {
   #lastScene: Scene | null = null;
   #down: { x: number; y: number; onGizmo: boolean; id: number } | null = null;
   #disposed = false;
+  /** Four views (setLayout('quad')), or null for the single view. */
+  #quad: QuadView | null = null;
 
   constructor(editor: Editor, container: HTMLElement) {
     this.#editor = editor;
@@ -120,6 +125,7 @@ export class Viewport {
     // The gizmo listens first, so a press on a handle disables orbiting before OrbitControls sees it.
     this.#gizmo = new Gizmo(editor, this.#camera, canvas, (dragging) => {
       this.#orbit.enabled = !dragging;
+      this.#quad?.setDragging(dragging);
     });
     this.#gizmo.controls.addEventListener('change', () => this.requestRender());
     this.#overlay.add(this.#gizmo.helper);
@@ -166,7 +172,9 @@ export class Viewport {
    */
   frameAll(): void {
     this.#sync();
-    frameBox(this.#camera, this.#orbit.target, this.#graph.bounds(undefined, scratchBox, true));
+    const box = this.#graph.bounds(undefined, scratchBox, true);
+    if (this.#quad !== null) this.#quad.frameBox(box);
+    else frameBox(this.#camera, this.#orbit.target, box);
     this.#orbit.update();
   }
 
@@ -180,7 +188,8 @@ export class Viewport {
     }
     const box = scratchBox.makeEmpty();
     for (const id of ids) box.union(this.#graph.bounds(id, scratchBox2));
-    frameBox(this.#camera, this.#orbit.target, box);
+    if (this.#quad !== null) this.#quad.frameBox(box);
+    else frameBox(this.#camera, this.#orbit.target, box);
     this.#orbit.update();
   }
 
@@ -208,6 +217,44 @@ export class Viewport {
     return this.#grid.visible;
   }
 
+  /** 'quad': Four views (quad-view.ts) with their own cameras; 'single': the one free camera. */
+  setLayout(layout: 'single' | 'quad'): void {
+    if (layout === this.layout) return;
+    const canvas = this.#renderer.domElement;
+    if (layout === 'quad') {
+      this.#quad = new QuadView({
+        onChange: () => this.requestRender(),
+        onActivate: (pane) => this.#bindGizmo(pane),
+        onClick: (pane, event) => this.#click(event, pane),
+        onKeyDown: this.#onKeyDown,
+      });
+      this.dom.insertBefore(this.#quad.dom, this.#hud);
+      this.#bindGizmo(this.#quad.active);
+    } else {
+      this.#quad?.dispose();
+      this.#quad = null;
+      this.#bindGizmo(null);
+      canvas.focus({ preventScroll: true });
+    }
+    this.dom.classList.toggle('kf-viewport-quad', layout === 'quad');
+    this.#renderer.getSize(scratchSize);
+    this.#quad?.resize(scratchSize.x, scratchSize.y);
+    this.requestRender();
+  }
+
+  get layout(): 'single' | 'quad' {
+    return this.#quad === null ? 'single' : 'quad';
+  }
+
+  /** The gizmo works in the active pane of Four views (its camera, its region's pointer), else on the canvas. */
+  #bindGizmo(pane: QuadPane | null): void {
+    const controls = this.#gizmo.controls;
+    controls.disconnect();
+    controls.camera = pane?.camera ?? this.#camera;
+    controls.connect(pane?.dom ?? this.#renderer.domElement);
+    this.requestRender();
+  }
+
   /** Matches the drawing buffer to the element's size (called by a ResizeObserver; harmless to call). */
   resize(): void {
     const width = Math.max(1, this.dom.clientWidth);
@@ -217,6 +264,7 @@ export class Viewport {
     this.#renderer.setSize(width, height, false);
     this.#camera.aspect = width / height;
     this.#camera.updateProjectionMatrix();
+    this.#quad?.resize(width, height);
     this.requestRender();
   }
 
@@ -237,6 +285,7 @@ export class Viewport {
     canvas.removeEventListener('pointerup', this.#onPointerUp);
     canvas.removeEventListener('pointercancel', this.#onPointerCancel);
     canvas.removeEventListener('keydown', this.#onKeyDown);
+    this.#quad?.dispose();
     this.#gizmo.dispose();
     this.#orbit.dispose();
     this.#outline.dispose();
@@ -274,6 +323,8 @@ export class Viewport {
     if (this.#structureDirty) {
       this.#structureDirty = false;
       this.#graph.sync(editor.scene);
+      const classic = editor.scene.lighting === 'classic';
+      this.#renderer.setClearColor(classic ? CLASSIC_CLEAR_COLOR : CLEAR_COLOR, 1);
       this.#poseDirty = true;
       this.#selectionDirty = true;
       // A new or opened document gets a fresh view of itself.
@@ -338,17 +389,24 @@ export class Viewport {
     this.#sync();
     const renderer = this.#renderer;
     this.#renderTiming.start();
-    renderer.render(this.#scene, this.#camera);
-    this.#outline.render(renderer, this.#scene, this.#camera);
-    if (this.#gizmo.controls.object !== undefined) {
-      renderer.autoClear = false;
-      renderer.render(this.#overlay, this.#camera);
-      renderer.autoClear = true;
-    }
+    if (this.#quad === null) this.#draw(this.#camera, true);
+    else this.#quad.render(renderer, (pane, active) => this.#draw(pane.camera, active));
     this.#renderTiming.end();
     this.#navigator.update(this.#camera);
     this.#updateHud();
   };
+
+  /** One view of the scene: the document, the selection outline, and the gizmo when `withGizmo`. */
+  #draw(camera: THREE.Camera, withGizmo: boolean): void {
+    const renderer = this.#renderer;
+    renderer.render(this.#scene, camera);
+    this.#outline.render(renderer, this.#scene, camera);
+    if (withGizmo && this.#gizmo.controls.object !== undefined) {
+      renderer.autoClear = false;
+      renderer.render(this.#overlay, camera);
+      renderer.autoClear = true;
+    }
+  }
 
   #updateHud(): void {
     const editor = this.#editor;
@@ -383,26 +441,32 @@ export class Viewport {
     this.#down = null;
     if (down === null || event.button !== 0 || down.id !== event.pointerId || down.onGizmo) return;
     if (Math.hypot(event.clientX - down.x, event.clientY - down.y) > CLICK_SLOP_PX) return;
-    const id = this.#pick(event.clientX, event.clientY);
+    this.#click(event, null);
+  };
+
+  /** A click (not a drag) at the event's position, in `pane` of Four views or on the single view. */
+  #click(event: PointerEvent, pane: QuadPane | null): void {
+    if (pane !== null && this.#gizmo.engaged) return;
+    const id = this.#pick(event.clientX, event.clientY, pane);
     const additive = event.shiftKey || event.ctrlKey || event.metaKey;
     if (id !== null) this.#editor.select(id, additive ? 'toggle' : 'replace');
     else if (!additive && this.#editor.selection.length > 0) this.#editor.select(null);
-  };
+  }
 
   readonly #onPointerCancel = (): void => {
     this.#down = null;
   };
 
   /** The id of the node drawn at a client position, or null. */
-  #pick(clientX: number, clientY: number): string | null {
+  #pick(clientX: number, clientY: number, pane: QuadPane | null = null): string | null {
     this.#sync();
-    const rect = this.#renderer.domElement.getBoundingClientRect();
+    const rect = (pane?.dom ?? this.#renderer.domElement).getBoundingClientRect();
     this.#pointer.set(
       ((clientX - rect.left) / rect.width) * 2 - 1,
       -((clientY - rect.top) / rect.height) * 2 + 1,
     );
     this.#scene.updateMatrixWorld();
-    this.#raycaster.setFromCamera(this.#pointer, this.#camera);
+    this.#raycaster.setFromCamera(this.#pointer, pane?.camera ?? this.#camera);
     const hits = this.#raycaster.intersectObjects(this.#graph.pickables, false);
     for (const hit of hits) {
       const id = hit.object.userData[NODE_ID];

@@ -16,6 +16,7 @@ import * as THREE from 'three';
 import {
   type Color,
   type CompiledScene,
+  type Lighting,
   type LightNode,
   type MeshNode,
   POSE_STRIDE,
@@ -116,13 +117,14 @@ export class SceneGraph {
     const pass = ++this.#pass;
     this.#geometries.mark();
     this.#materials.mark();
-    const sceneAmbient = this.#sceneAmbient(scene);
+    const lighting = scene.lighting ?? 'physical';
+    const sceneAmbient = this.#sceneAmbient(scene, lighting);
     this.pickables.length = 0;
     // Iterative pre-order walk: deep chains do not overflow the stack.
     const stack: [SceneNode, THREE.Object3D][] = [[scene.root, this.root]];
     while (stack.length > 0) {
       const [node, parent] = stack.pop()!;
-      const entry = this.#syncNode(node, sceneAmbient, pass);
+      const entry = this.#syncNode(node, sceneAmbient, lighting, pass);
       if (entry.group.parent !== parent) parent.add(entry.group);
       if (entry.mesh !== null) this.pickables.push(entry.mesh);
       if (entry.light !== null) this.pickables.push(entry.light.pick);
@@ -143,8 +145,13 @@ export class SceneGraph {
     this.#compiled = null;
   }
 
-  /** Sum of the lights' scene-wide ambient terms (the original's global ambient). */
-  #sceneAmbient(scene: Scene): Color {
+  /**
+   * The lights' scene-wide ambient terms combined: their sum (Physical), or
+   * per channel the largest (Classic: the original shader took ONE ambient
+   * intensity, and all lights of a modeler file carry the same one).
+   */
+  #sceneAmbient(scene: Scene, lighting: Lighting): Color {
+    const combine = lighting === 'classic' ? Math.max : (x: number, y: number) => x + y;
     const sum: Color = [0, 0, 0];
     let lights = 0;
     const stack: SceneNode[] = [scene.root];
@@ -154,9 +161,9 @@ export class SceneGraph {
         lights++;
         const a = node.light.ambient;
         if (a !== undefined) {
-          sum[0] += a[0];
-          sum[1] += a[1];
-          sum[2] += a[2];
+          sum[0] = combine(sum[0], a[0]);
+          sum[1] = combine(sum[1], a[1]);
+          sum[2] = combine(sum[2], a[2]);
         }
       }
       for (const child of node.children) stack.push(child);
@@ -165,7 +172,7 @@ export class SceneGraph {
     return sum;
   }
 
-  #syncNode(node: SceneNode, sceneAmbient: Color, pass: number): Entry {
+  #syncNode(node: SceneNode, sceneAmbient: Color, lighting: Lighting, pass: number): Entry {
     let entry = this.#entries.get(node.id);
     if (entry !== undefined && entry.type !== node.type) {
       entry.group.removeFromParent();
@@ -190,18 +197,18 @@ export class SceneGraph {
     }
     entry.seen = pass;
     entry.group.name = node.name;
-    if (node.type === 'mesh') this.#syncMesh(entry, node, sceneAmbient);
+    if (node.type === 'mesh') this.#syncMesh(entry, node, sceneAmbient, lighting);
     else if (node.type === 'light') this.#syncLight(entry, node);
     return entry;
   }
 
-  #syncMesh(entry: Entry, node: MeshNode, sceneAmbient: Color): void {
+  #syncMesh(entry: Entry, node: MeshNode, sceneAmbient: Color, lighting: Lighting): void {
     const placeholder = node.primitive.kind === 'placeholder';
     entry.plane = node.primitive.kind === 'plane';
     const geometry = this.#geometries.get(node.primitive);
     const material = placeholder
       ? this.#hiddenMaterial
-      : this.#materials.get(node.material, sceneAmbient, entry.plane);
+      : this.#materials.get(node.material, sceneAmbient, entry.plane, lighting);
     let mesh = entry.mesh;
     if (mesh === null) {
       mesh = new THREE.Mesh(geometry, material);

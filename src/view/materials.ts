@@ -10,7 +10,8 @@
 // colour space: Color.setRGB takes them as they are.
 
 import * as THREE from 'three';
-import type { Color, Material } from '../scene/index.ts';
+import type { Color, Lighting, Material } from '../scene/index.ts';
+import { buildClassicMaterial } from './classic-material.ts';
 
 function clamp01(value: number): number {
   return Number.isFinite(value) ? Math.min(1, Math.max(0, value)) : 0;
@@ -52,17 +53,32 @@ export function buildMaterial(
   });
 }
 
-/** Materials by materialKey; mark() / sweep() as in GeometryCache. */
+/** Materials by lighting + materialKey; mark() / sweep() as in GeometryCache. */
 export class MaterialCache {
-  readonly #byKey = new Map<string, THREE.MeshPhongMaterial>();
+  readonly #byKey = new Map<string, THREE.Material>();
   readonly #used = new Set<string>();
 
-  get(material: Material, sceneAmbient: Color, doubleSided: boolean): THREE.MeshPhongMaterial {
-    const key = materialKey(material, sceneAmbient, doubleSided);
+  get(material: Material, sceneAmbient: Color, doubleSided: boolean): THREE.MeshPhongMaterial;
+  get(
+    material: Material,
+    sceneAmbient: Color,
+    doubleSided: boolean,
+    lighting: Lighting,
+  ): THREE.Material;
+  get(
+    material: Material,
+    sceneAmbient: Color,
+    doubleSided: boolean,
+    lighting: Lighting = 'physical',
+  ): THREE.Material {
+    const key = `${lighting}|${materialKey(material, sceneAmbient, doubleSided)}`;
     this.#used.add(key);
     let built = this.#byKey.get(key);
     if (built === undefined) {
-      built = buildMaterial(material, sceneAmbient, doubleSided);
+      built =
+        lighting === 'classic'
+          ? buildClassicMaterial(material, sceneAmbient, doubleSided)
+          : buildMaterial(material, sceneAmbient, doubleSided);
       this.#byKey.set(key, built);
     }
     return built;
