@@ -17,7 +17,13 @@ import type { Transaction } from './edits.ts';
 import { requireNode } from './nodes.ts';
 import { refuse } from './refusal.ts';
 import type { CommandInfo } from './types.ts';
-import { checkMaterial, checkPrimitive, isFiniteNumber, patchLightParams } from './validate.ts';
+import {
+  checkMaterial,
+  isFiniteNumber,
+  type PrimitivePatch,
+  patchLightParams,
+  patchPrimitive,
+} from './validate.ts';
 
 /** Highest frame rate accepted; beyond it frames are shorter than any display refresh. */
 
@@ -29,10 +35,11 @@ function sameJson(a: unknown, b: unknown): boolean {
   return JSON.stringify(a) === JSON.stringify(b);
 }
 
-export function setPrimitive(tx: Transaction, id: string, primitive: Primitive): CommandInfo {
+/** A kind change starts from that kind's defaults (patchPrimitive); same kind: the given fields change. */
+export function setPrimitive(tx: Transaction, id: string, patch: PrimitivePatch): CommandInfo {
   const node = requireNode(tx, id);
   if (node.type !== 'mesh') refuse(`${node.name} is not a mesh`);
-  checkPrimitive(primitive);
+  const primitive = patchPrimitive(node.primitive, patch);
   if (!sameJson(node.primitive, primitive)) tx.setNodeFields(node, { primitive });
   return { label: `Change ${node.name} shape`, mergeKey: `primitive:${id}` };
 }
