@@ -16,7 +16,7 @@ import { fmt, formatTable, section, Targets } from './report.ts';
 const WIDTH = 1280;
 const HEIGHT = 720;
 const START = 0;
-const END = 89;
+const END = 59;
 const FRAMES = END - START + 1;
 const MEASURES = {
   render: 'render-out-render',
@@ -86,25 +86,25 @@ test('export the robot arm at 1280×720: video vs render-only', async ({ page })
   await page.goto('/');
   await expect(page.getByRole('img', { name: 'Viewport' })).toBeVisible();
 
-  const pngBytes = await exportThroughDialog(page, 'Export PNG sequence…', 'Export PNG sequence');
-  const png = await readSplit(page);
-  const videoBytes = await exportThroughDialog(
-    page,
-    'Export video…',
-    'Export video',
-    'MP4 / H.264',
-  );
-  const video = await readSplit(page);
-  expect(png.frames).toBe(FRAMES);
-  expect(video.frames).toBe(FRAMES);
+  // A-B-B-A, so warming up (shader compiles, caches) and drifting machine load weigh on both alike.
+  const passes: { label: string; split: Split; bytes: number }[] = [];
+  for (const kind of ['png', 'video', 'video', 'png'] as const) {
+    const bytes =
+      kind === 'png'
+        ? await exportThroughDialog(page, 'Export PNG sequence…', 'Export PNG sequence')
+        : await exportThroughDialog(page, 'Export video…', 'Export video', 'MP4 / H.264');
+    const split = await readSplit(page);
+    expect(split.frames).toBe(FRAMES);
+    passes.push({
+      label: kind === 'png' ? 'PNG sequence (render-only peer)' : 'MP4 / H.264',
+      split,
+      bytes,
+    });
+  }
   expect(pageErrors).toEqual([]);
 
   section(`Render out: robot arm, frames ${START}–${END} (${FRAMES}) at ${WIDTH}×${HEIGHT}`);
   const perFrame = (ms: number) => fmt(ms / FRAMES);
-  const rows = [
-    ['PNG sequence (render-only peer)', png],
-    ['MP4 / H.264', video],
-  ] as const;
   console.log(
     formatTable(
       [
@@ -113,11 +113,11 @@ test('export the robot arm at 1280×720: video vs render-only', async ({ page })
         'fps',
         'render ms/f',
         'read-back ms/f',
-        'encode hand-off ms/f',
+        'hand-off ms/f',
         'rest ms',
         'file',
       ],
-      rows.map(([label, s]) => [
+      passes.map(({ label, split: s, bytes }) => [
         label,
         fmt(s.totalMs),
         fmt((FRAMES * 1000) / s.totalMs),
@@ -125,18 +125,25 @@ test('export the robot arm at 1280×720: video vs render-only', async ({ page })
         perFrame(s.readbackMs),
         perFrame(s.consumeMs),
         fmt(s.totalMs - s.renderMs - s.readbackMs - s.consumeMs),
-        `${fmt((label.startsWith('PNG') ? pngBytes : videoBytes) / 1e6)} MB`,
+        `${fmt(bytes / 1e6)} MB`,
       ]),
     ),
   );
-  const renderOnly = png.renderMs;
+  const mean = (values: number[]) => values.reduce((a, b) => a + b, 0) / values.length;
+  const renderOnlyMs = mean(
+    passes.filter((p) => p.label.startsWith('PNG')).map((p) => p.split.renderMs),
+  );
+  const videos = passes.filter((p) => !p.label.startsWith('PNG')).map((p) => p.split);
+  const videoTotalMs = mean(videos.map((v) => v.totalMs));
+  const ratio = videoTotalMs / renderOnlyMs;
+  console.log(
+    `\nMP4 / H.264 export: ${fmt((FRAMES * 1000) / videoTotalMs)} fps; total ${fmt(videoTotalMs)} ms = ` +
+      `render ${fmt(mean(videos.map((v) => v.renderMs)))} + read-back ${fmt(mean(videos.map((v) => v.readbackMs)))} + ` +
+      `encoder hand-off ${fmt(mean(videos.map((v) => v.consumeMs)))} + set-up / flush / mux ` +
+      `${fmt(mean(videos.map((v) => v.totalMs - v.renderMs - v.readbackMs - v.consumeMs)))} ms; ` +
+      `render-only (PNG passes' render time) ${fmt(renderOnlyMs)} ms`,
+  );
   const targets = new Targets();
-  const ratio = video.totalMs / renderOnly;
-  console.log(
-    `\nvideo total / render-only (PNG pass's render time) = ${fmt(ratio)}; video total / its own render time = ${fmt(video.totalMs / video.renderMs)}`,
-  );
-  console.log(
-    `\n${formatTable(['target', 'measured', 'limit', 'met?'], [['video total ÷ render-only', fmt(ratio), ...targets.check('video total ÷ render-only', ratio, 1.2, '')]])}`,
-  );
+  targets.check('MP4 / H.264 export total ÷ render-only', ratio, 1.2, '');
   console.log(`\n${targets.summary()}`);
 });

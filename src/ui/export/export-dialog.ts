@@ -72,6 +72,9 @@ class ExportDialog {
   #form!: ExportForm;
   #abort: AbortController | null = null;
   #resolve!: () => void;
+  /** Focus goes back here when the dialog closes (as with the kit's other dialogs). */
+  readonly #previousFocus =
+    document.activeElement instanceof HTMLElement ? document.activeElement : null;
 
   constructor(host: ExportDialogHost, kind: ExportKind) {
     this.#host = host;
@@ -260,6 +263,7 @@ class ExportDialog {
   #close(): void {
     if (this.#dialog.open) this.#dialog.close();
     this.#dialog.remove();
+    if (this.#previousFocus?.isConnected) this.#previousFocus.focus();
     this.#resolve();
   }
 }

@@ -51,6 +51,27 @@ function timestampUs(index: number, fps: number): number {
   return Math.round((index * 1e6) / fps);
 }
 
+/**
+ * Resolves when the encoder takes a frame off its queue, or the export is
+ * cancelled, or the encoder fails (it then closes and never dequeues again).
+ */
+function queueMoved(encoder: VideoEncoder, signal: AbortSignal | undefined): Promise<void> {
+  return new Promise((resolve) => {
+    const done = () => {
+      encoder.removeEventListener('dequeue', done);
+      signal?.removeEventListener('abort', done);
+      clearInterval(poll);
+      resolve();
+    };
+    encoder.addEventListener('dequeue', done);
+    signal?.addEventListener('abort', done);
+    // A failed encoder closes without a dequeue event: look at its state now and then.
+    const poll = setInterval(() => {
+      if (encoder.state === 'closed') done();
+    }, 100);
+  });
+}
+
 /** Renders and encodes `job` with `renderer` (sized to the config); null when cancelled. */
 export async function encodeVideo(
   renderer: FrameRenderer,
@@ -110,10 +131,8 @@ export async function encodeVideo(
         } finally {
           frame.close(); // the encoder keeps its own reference
         }
-        while (encoder.encodeQueueSize > MAX_QUEUED_FRAMES) {
-          await new Promise<void>((resolve) =>
-            encoder.addEventListener('dequeue', () => resolve(), { once: true }),
-          );
+        while (encoder.encodeQueueSize > MAX_QUEUED_FRAMES && failure === null) {
+          await queueMoved(encoder, hooks.signal);
           throwIfCancelled(hooks.signal);
         }
       },
