@@ -190,10 +190,17 @@ class ExportDialog {
       value: 0,
     });
     const text = h('p', 'ke-export-progress-text', { 'aria-live': 'polite' }, ['Starting…']);
-    const panel = h('div', 'ke-export-running', {}, [bar, text]);
+    const summary = `Frames ${values.startFrame}–${values.endFrame} · ${values.width} × ${values.height}`;
+    const panel = h('div', 'ke-export-running', {}, [
+      h('p', 'ke-dialog-message', {}, [summary]),
+      bar,
+      text,
+    ]);
     this.#body.append(panel);
+    // A compact panel while it runs: the settings are hidden (and disabled), the progress shows.
+    this.#form.dom.hidden = true;
     this.#form.setDisabled(true);
-    this.#exportButton.disabled = true;
+    this.#exportButton.hidden = true;
     // Non-modal while it runs: the editor behind stays usable for viewing.
     this.#dialog.close();
     this.#dialog.classList.add('ke-export-busy');
@@ -219,8 +226,9 @@ class ExportDialog {
         : await service.exportPngSequence(values, hooks);
     this.#abort = null;
     panel.remove();
+    this.#form.dom.hidden = false;
     this.#form.setDisabled(false);
-    this.#exportButton.disabled = false;
+    this.#exportButton.hidden = false;
     this.#dialog.classList.remove('ke-export-busy');
     return result;
   }
