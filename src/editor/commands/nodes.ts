@@ -136,14 +136,30 @@ export function groupNodes(tx: Transaction, ids: readonly string[]): CommandInfo
   return { label: countLabel('Group', nodes), ids: [group.id] };
 }
 
-/** Copies each node (with its subtree, fresh ids) right after the original. */
+/**
+ * Blender's copy name: the base name (without a trailing ".NNN") with the
+ * lowest ".001", ".002", … that no sibling in `taken` uses. "Fore" → "Fore.001",
+ * "Fore.001" → "Fore.002" (when Fore.002 is free).
+ */
+export function duplicateName(name: string, taken: ReadonlySet<string>): string {
+  const base = name.replace(/\.\d{3,}$/, '');
+  for (let n = 1; ; n++) {
+    const candidate = `${base}.${String(n).padStart(3, '0')}`;
+    if (!taken.has(candidate)) return candidate;
+  }
+}
+
+/** Copies each node (with its subtree, fresh ids) right after the original, named like Blender ("Fore.001"). */
 export function duplicateNodes(tx: Transaction, ids: readonly string[]): CommandInfo {
   const nodes = topLevel(tx, ids, 'duplicate', 'duplicated');
   const created: string[] = [];
   for (const node of nodes) {
     const parentId = tx.store.parentOf(node.id)!;
-    const index = tx.store.node(parentId)!.children.indexOf(node) + 1;
+    const siblings = tx.store.node(parentId)!.children;
+    const index = siblings.indexOf(node) + 1;
     const copy = cloneNode(tx.scene, node.id);
+    // Only the copied node is renamed: its descendants have new siblings of their own.
+    copy.name = duplicateName(node.name, new Set(siblings.map((s) => s.name)));
     tx.insert(parentId, copy, index);
     created.push(copy.id);
   }

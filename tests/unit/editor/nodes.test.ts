@@ -148,8 +148,9 @@ describe('duplicateNodes', () => {
     expect(copies).toHaveLength(1); // wrist comes along with upper
     const copy = editor.node(copies[0])!;
     expect(copy.id).not.toBe('upper');
-    expect(copy.name).toBe('UpperArm');
+    expect(copy.name).toBe('UpperArm.001');
     expect(copy.children).toHaveLength(1);
+    expect(copy.children[0].name).toBe('Wrist');
     expect(copy.children[0].id).not.toBe('wrist');
     expect(copy.keys).toEqual(editor.node('upper')!.keys);
     expect(childIds(editor, 'arm')).toEqual(['upper', copies[0], 'lamp']);
@@ -159,6 +160,36 @@ describe('duplicateNodes', () => {
     expect(editor.node(copies[0])).toBeUndefined();
     editor.redo();
     expect(editor.node(copies[0])!.children[0].name).toBe('Wrist');
+  });
+
+  it('names copies like Blender: the lowest free .NNN among the siblings, from the base name', () => {
+    const { editor } = makeEditor();
+    const [first] = editor.duplicateNodes(['upper']);
+    const [second] = editor.duplicateNodes(['upper']);
+    expect(editor.node(first)!.name).toBe('UpperArm.001');
+    expect(editor.node(second)!.name).toBe('UpperArm.002');
+    // A copy of a copy continues the numbering instead of stacking suffixes.
+    const [third] = editor.duplicateNodes([first]);
+    expect(editor.node(third)!.name).toBe('UpperArm.003');
+    // A freed number is reused, as in Blender.
+    editor.removeNodes([first]);
+    const [fourth] = editor.duplicateNodes([second]);
+    expect(editor.node(fourth)!.name).toBe('UpperArm.001');
+  });
+
+  it('counts only siblings: the same name under another parent does not bump the number', () => {
+    const { editor } = makeEditor();
+    const [copy] = editor.duplicateNodes(['wrist']);
+    expect(editor.node(copy)!.name).toBe('Wrist.001');
+    const [other] = editor.duplicateNodes(['box']);
+    expect(editor.node(other)!.name).toBe(`${editor.node('box')!.name}.001`);
+  });
+
+  it('duplicating several siblings at once gives each a distinct name', () => {
+    const { editor } = makeEditor();
+    const copies = editor.duplicateNodes(['upper', 'lamp']);
+    const names = copies.map((id) => editor.node(id)!.name);
+    expect(names).toEqual(['UpperArm.001', `${editor.node('lamp')!.name}.001`]);
   });
 });
 
