@@ -39,7 +39,13 @@ import type { PrimitivePatch } from './commands/validate.ts';
 import { DocumentStore } from './document.ts';
 import { StateEditing } from './editing.ts';
 import { Emitter } from './events.ts';
-import { type LoadedFile, loadSceneFile, sceneFileName, warningSummary } from './files.ts';
+import {
+  jsonFileName,
+  type LoadedFile,
+  loadSceneFile,
+  sceneFileName,
+  warningSummary,
+} from './files.ts';
 import { History } from './history.ts';
 import { type KeyDrag, KeyEditing } from './key-editing.ts';
 import type { KeyQuery, KeyRef } from './key-refs.ts';
@@ -88,7 +94,8 @@ export class Editor {
   readonly #keys: KeyEditing;
   #prefs: Readonly<EditorPrefs>;
   #frame = 0;
-  #sourceName: string;
+  /** The file the document was opened from or last saved as; null for a new scene never saved. */
+  #sourceName: string | null;
   /** The open batch (outermost level), or null. */
   #batch: BatchRecorder | null = null;
   /** The last `file` event's content, so it is only emitted on a change. */
@@ -100,9 +107,9 @@ export class Editor {
     this.#history = new History<Edit[]>({ limit: options.historyLimit, merge: mergeEdits });
     this.#sampler = new DisplaySampler(this.#store, this.#overlay);
     this.#prefs = patchPrefs(DEFAULT_PREFS, options.prefs ?? {}).prefs;
-    this.#sourceName = options.fileName ?? this.fileName;
+    this.#sourceName = options.fileName ?? null;
     if (options.unsaved === true) this.#history.markUnsaved();
-    this.#lastFile = { name: this.fileName, dirty: this.dirty };
+    this.#lastFile = { name: this.sourceName, dirty: this.dirty };
     this.#playback = new Playback(this.#clock, {
       fps: () => this.scene.fps,
       endFrame: () => this.scene.endFrame,
@@ -524,6 +531,7 @@ export class Editor {
   // ------------------------------------------------------------ files
 
   newScene(): void {
+    this.#sourceName = null;
     this.#replaceDocument(createScene(), 'New scene');
   }
 
@@ -538,17 +546,25 @@ export class Editor {
    * changes only when the file is good.
    */
   openLoaded(name: string, loaded: LoadedFile): void {
-    this.#replaceDocument(structuredClone(loaded.scene), `Open ${name}`);
+    // Named before the document event, so listeners see the new file name with the new scene.
     this.#sourceName = name;
+    this.#replaceDocument(structuredClone(loaded.scene), `Open ${name}`);
     const summary = warningSummary(name, loaded.warnings);
     if (summary !== null) this.#notice('warning', summary);
   }
 
-  save(): { fileName: string; text: string } {
+  /**
+   * Serializes the document and marks it saved under `fileName` (Save As), or
+   * else under the file it came from (a legacy `.txt` becomes `.json`), or for
+   * a scene never saved, under `<scene name>.json`.
+   */
+  save(fileName?: string): { fileName: string; text: string } {
     const text = serializeScene(this.scene);
+    const name = jsonFileName(fileName ?? this.#sourceName ?? this.fileName);
+    this.#sourceName = name;
     this.#history.markSaved();
     this.#emitFile();
-    return { fileName: this.fileName, text };
+    return { fileName: name, text };
   }
 
   /**
@@ -573,9 +589,9 @@ export class Editor {
     return sceneFileName(this.scene.name);
   }
 
-  /** The name of the file last opened (or given to the constructor), for display. */
+  /** The file last opened or saved (or given to the constructor); fileName for a new scene never saved. */
   get sourceName(): string {
-    return this.#sourceName;
+    return this.#sourceName ?? this.fileName;
   }
 
   get dirty(): boolean {
@@ -752,7 +768,7 @@ export class Editor {
   }
 
   #emitFile(): void {
-    const file = { name: this.fileName, dirty: this.dirty };
+    const file = { name: this.sourceName, dirty: this.dirty };
     if (file.name === this.#lastFile.name && file.dirty === this.#lastFile.dirty) return;
     this.#lastFile = file;
     this.#emitter.emit('file', file);

@@ -64,3 +64,9 @@ export function sceneFileName(sceneName: string): string {
   const name = cleaned.replace(/^\.+/, '').trim();
   return `${name === '' ? 'Untitled' : name}.json`;
 }
+
+/** The `.json` name a document read from or saved as `name` is saved under ('house.txt' → 'house.json'). */
+export function jsonFileName(name: string): string {
+  const file = name.split(/[\\/]/).pop() ?? name;
+  return sceneFileName(file.replace(/\.(json|txt|ya?ml)$/i, ''));
+}

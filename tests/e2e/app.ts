@@ -73,7 +73,7 @@ export async function openText(page: Page, fileName: string, text: string): Prom
 
 export async function openScene(page: Page, scene: Scene): Promise<void> {
   await openText(page, `${scene.name}.json`, serializeScene(scene));
-  await expect(page).toHaveTitle(`${scene.name} — Keyframe Editor`);
+  await expect(page).toHaveTitle(`${scene.name}.json — Keyframe Editor`);
 }
 
 function place(node: SceneNode, x: number, y: number, z: number): SceneNode {

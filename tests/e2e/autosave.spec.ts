@@ -126,7 +126,7 @@ test('an edit is autosaved within a second and restored after a reload, with a n
   await treeItem(page, 'Crate').click();
   await expect(field(page, 'Translation X')).toHaveValue('4.500');
   // Restored work is in no file: still marked unsaved.
-  await expect(page).toHaveTitle('• Test scene — Keyframe Editor');
+  await expect(page).toHaveTitle('• Test scene.json — Keyframe Editor');
   // The notice can be dismissed.
   await restoredNotice(page).getByRole('button', { name: 'Dismiss' }).click();
   await expect(restoredNotice(page)).toHaveCount(0);
@@ -137,7 +137,7 @@ test('a clean document comes back without the notice', async ({ page }) => {
   await waitForAutosave(page, (s) => !s.dirty && 'Crate' in s.nodes);
   await reload(page);
   await expect(treeItem(page, 'Crate')).toBeVisible();
-  await expect(page).toHaveTitle('Test scene — Keyframe Editor');
+  await expect(page).toHaveTitle('Test scene.json — Keyframe Editor');
   await expect(restoredNotice(page)).toHaveCount(0);
 });
 
@@ -150,7 +150,7 @@ test('Start fresh opens the default scene; the restored work is kept until the n
   await expect(treeItem(page, 'Turret')).toBeVisible();
   await expect(treeItem(page, 'Crate')).toHaveCount(0);
   await expect(page.getByRole('status').filter({ hasText: 'Started fresh' })).toBeVisible();
-  await expect(page).toHaveTitle('Robot arm — Keyframe Editor');
+  await expect(page).toHaveTitle('robot-arm.json — Keyframe Editor');
 
   // Not autosaved by itself: a reload still offers the restored work.
   await reload(page);
@@ -162,7 +162,7 @@ test('Start fresh opens the default scene; the restored work is kept until the n
   await expect(treeItem(page, 'Turret')).toBeVisible();
   await menu(page, 'Edit', 'Undo Open robot-arm.json');
   await expect(treeItem(page, 'Crate')).toBeVisible();
-  await expect(page).toHaveTitle('• Test scene — Keyframe Editor');
+  await expect(page).toHaveTitle('• Test scene.json — Keyframe Editor');
   await menu(page, 'Edit', 'Redo Open robot-arm.json');
   await expect(treeItem(page, 'Turret')).toBeVisible();
 
@@ -224,7 +224,7 @@ test('closing, New and Open over unsaved changes ask first, also for restored wo
   await expect(dialog).toContainText('unsaved changes');
   await dialog.getByRole('button', { name: 'Cancel' }).click();
   await expect(dialog).toHaveCount(0);
-  await expect(page).toHaveTitle('• Test scene — Keyframe Editor');
+  await expect(page).toHaveTitle('• Test scene.json — Keyframe Editor');
 
   const asked: string[] = [];
   page.on('dialog', async (d) => {

@@ -89,7 +89,8 @@ test.beforeEach(async ({ page }) => {
 
 test('the robot arm sample is open at start-up, clean', async ({ page }) => {
   const robot = parseScene(readFileSync(join(SCENES_DIR, 'robot-arm.json'), 'utf8'));
-  await expect(page).toHaveTitle(`${robot.name} — Keyframe Editor`);
+  await expect(page).toHaveTitle('robot-arm.json — Keyframe Editor');
+  await expect(page.getByTitle(`Scene “${robot.name}” in robot-arm.json`)).toHaveText(robot.name);
   await expectTreeShows(page, robot);
   await menu(page, 'Edit');
   await expect(page.getByRole('menuitem', { name: 'Undo', exact: true })).toHaveAttribute(
@@ -105,7 +106,7 @@ for (const file of samples) {
     const label = stem.charAt(0).toUpperCase() + stem.slice(1);
     await openScene(page, testScene()); // start from something else
     await menu(page, 'File', 'Open sample', label);
-    await expect(page).toHaveTitle(`${scene.name} — Keyframe Editor`);
+    await expect(page).toHaveTitle(`${file} — Keyframe Editor`);
     await expectTreeShows(page, scene);
   });
 }
@@ -115,7 +116,7 @@ for (const file of legacyFixtures) {
     const text = readFileSync(join(LEGACY_DIR, file), 'utf8');
     const scene = importLegacyScene(text, { name: basename(file, extname(file)) });
     await openText(page, file, text);
-    await expect(page).toHaveTitle(`${scene.name} — Keyframe Editor`);
+    await expect(page).toHaveTitle(`${file} — Keyframe Editor`);
     await expectTreeShows(page, scene);
   });
 }
@@ -125,7 +126,7 @@ for (const path of realFixtures) {
     const text = readFileSync(path, 'utf8');
     const scene = importLegacyScene(text, { name: basename(path, '.txt') });
     await openText(page, basename(path), text);
-    await expect(page).toHaveTitle(`${scene.name} — Keyframe Editor`);
+    await expect(page).toHaveTitle(`${basename(path)} — Keyframe Editor`);
     await expectTreeShows(page, scene);
     await expect(page.getByRole('alert')).toHaveCount(0);
   });
@@ -143,7 +144,7 @@ test('Open… and Ctrl+O show the file picker for scene files', async ({ page })
     mimeType: 'application/json',
     buffer: Buffer.from(serializeScene(testScene('Picked'))),
   });
-  await expect(page).toHaveTitle('Picked — Keyframe Editor');
+  await expect(page).toHaveTitle('Picked.json — Keyframe Editor');
   chooser = page.waitForEvent('filechooser');
   await page.keyboard.press('Control+o');
   expect((await chooser).isMultiple()).toBe(false);
@@ -161,7 +162,7 @@ test('dropping a file on the window opens it', async ({ page }) => {
   await page.dispatchEvent('main', 'dragover', { dataTransfer: data });
   await page.dispatchEvent('main', 'drop', { dataTransfer: data });
   await expect(page.getByText('Drop to open')).toBeHidden();
-  await expect(page).toHaveTitle('Dropped — Keyframe Editor');
+  await expect(page).toHaveTitle('Dropped.json — Keyframe Editor');
   await expect(treeItem(page, 'Crate')).toBeVisible();
 });
 
@@ -171,7 +172,7 @@ test('Save As… renames, downloads <name>.json, and opening it gives the same s
   await openScene(page, testScene());
   await treeItem(page, 'Crate').click();
   await menu(page, 'Add', 'Torus');
-  await expect(page).toHaveTitle('• Test scene — Keyframe Editor');
+  await expect(page).toHaveTitle('• Test scene.json — Keyframe Editor');
 
   await menu(page, 'File', 'Save As…');
   const dialog = page.getByRole('dialog', { name: 'Save As' });
@@ -183,13 +184,13 @@ test('Save As… renames, downloads <name>.json, and opening it gives the same s
   const download = await downloading;
   expect(download.suggestedFilename()).toBe('Round trip.json');
   const saved = readFileSync(await download.path(), 'utf8');
-  await expect(page).toHaveTitle('Round trip — Keyframe Editor');
+  await expect(page).toHaveTitle('Round trip.json — Keyframe Editor');
   const before = await treeNames(page);
 
   await menu(page, 'File', 'Open sample', 'Robot arm');
   await expect(treeItem(page, 'Crate')).toHaveCount(0);
   await page.getByLabel('Open scene file').setInputFiles(await download.path());
-  await expect(page).toHaveTitle('Round trip — Keyframe Editor');
+  await expect(page).toHaveTitle('Round trip.json — Keyframe Editor');
   expect(await treeNames(page)).toEqual(before);
   // Saving the reopened scene writes the same file.
   const again = page.waitForEvent('download');
@@ -206,7 +207,7 @@ test('Save As… can be cancelled, and refuses an empty name', async ({ page }) 
   await expect(dialog).toContainText('Enter a name.');
   await dialog.getByRole('button', { name: 'Cancel' }).click();
   await expect(dialog).toHaveCount(0);
-  await expect(page).toHaveTitle('Test scene — Keyframe Editor');
+  await expect(page).toHaveTitle('Test scene.json — Keyframe Editor');
 });
 
 test('New asks before discarding unsaved changes', async ({ page }) => {
@@ -215,7 +216,7 @@ test('New asks before discarding unsaved changes', async ({ page }) => {
   await menu(page, 'File', 'New');
   await expect(page.getByRole('dialog')).toHaveCount(0);
   await expect(tree(page).getByRole('treeitem')).toHaveCount(0);
-  await expect(page).toHaveTitle('Untitled — Keyframe Editor');
+  await expect(page).toHaveTitle('Untitled.json — Keyframe Editor');
   await expect(tree(page)).toContainText('Empty scene');
 
   await menu(page, 'Add', 'Box');
@@ -228,7 +229,7 @@ test('New asks before discarding unsaved changes', async ({ page }) => {
   await menu(page, 'File', 'New');
   await page.getByRole('dialog').getByRole('button', { name: 'Discard changes' }).click();
   await expect(treeItem(page, 'Box')).toHaveCount(0);
-  await expect(page).toHaveTitle('Untitled — Keyframe Editor');
+  await expect(page).toHaveTitle('Untitled.json — Keyframe Editor');
 });
 
 test('Open asks before discarding unsaved changes, and only for a good file', async ({ page }) => {

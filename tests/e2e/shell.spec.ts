@@ -73,18 +73,18 @@ test('a splitter resizes the outliner with the keyboard', async ({ page }) => {
 test('the title shows the scene name, and a marker while there are unsaved changes', async ({
   page,
 }) => {
-  await expect(page).toHaveTitle('Test scene — Keyframe Editor');
+  await expect(page).toHaveTitle('Test scene.json — Keyframe Editor');
   await treeItem(page, 'Crate').click();
   await menu(page, 'Add', 'Box');
-  await expect(page).toHaveTitle('• Test scene — Keyframe Editor');
+  await expect(page).toHaveTitle('• Test scene.json — Keyframe Editor');
   await page.keyboard.press('Control+z');
-  await expect(page).toHaveTitle('Test scene — Keyframe Editor');
+  await expect(page).toHaveTitle('Test scene.json — Keyframe Editor');
   await page.keyboard.press('Control+Shift+z');
-  await expect(page).toHaveTitle('• Test scene — Keyframe Editor');
+  await expect(page).toHaveTitle('• Test scene.json — Keyframe Editor');
   const download = page.waitForEvent('download');
   await page.keyboard.press('Control+s');
   expect((await download).suggestedFilename()).toBe('Test scene.json');
-  await expect(page).toHaveTitle('Test scene — Keyframe Editor');
+  await expect(page).toHaveTitle('Test scene.json — Keyframe Editor');
 });
 
 test('menus open by click, switch on hover, and close with Escape or a click outside', async ({

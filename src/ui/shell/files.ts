@@ -171,10 +171,10 @@ export class SceneFiles {
     await this.openText(sample.fileName, text);
   }
 
-  /** File ▸ Save: downloads the document as `<scene name>.json` and marks it saved. */
-  save(): void {
-    const { fileName, text } = this.#editor.save();
-    download(fileName, text);
+  /** File ▸ Save: downloads the document under its file's name (`<scene name>.json` if it has none) and marks it saved. */
+  save(fileName?: string): void {
+    const saved = this.#editor.save(fileName);
+    download(saved.fileName, saved.text);
   }
 
   /** File ▸ Save As…: asks for the scene name (renaming the scene if it changed), then saves. */
@@ -191,7 +191,7 @@ export class SceneFiles {
     });
     if (name === null) return;
     if (name !== current) this.#editor.setSceneName(name);
-    this.save();
+    this.save(name);
   }
 
   dispose(): void {

@@ -1,19 +1,20 @@
-// The window title follows the document: `<scene name> — Keyframe Editor`,
-// with a leading "• " while there are unsaved changes.
+// The window title names the document's file, as desktop tools do
+// (`saved1.json — Keyframe Editor`, a leading "• " while there are unsaved
+// changes); the header shows the scene's own name, which a file may not share.
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
 
 export const APP_NAME = 'Keyframe Editor';
 
-/** The title for a scene name and dirty state. */
-export function documentTitle(sceneName: string, dirty: boolean): string {
-  return `${dirty ? '• ' : ''}${sceneName} — ${APP_NAME}`;
+/** The title for a file name and dirty state. */
+export function documentTitle(fileName: string, dirty: boolean): string {
+  return `${dirty ? '• ' : ''}${fileName} — ${APP_NAME}`;
 }
 
 /** Keeps `document.title` current; returns the unsubscribe. */
 export function bindDocumentTitle(editor: Editor): Unsubscribe {
   const update = () => {
-    document.title = documentTitle(editor.scene.name, editor.dirty);
+    document.title = documentTitle(editor.sourceName, editor.dirty);
   };
   update();
   const offs = [editor.on('file', update), editor.on('document', update)];
@@ -22,7 +23,7 @@ export function bindDocumentTitle(editor: Editor): Unsubscribe {
   };
 }
 
-/** The scene name in the header, with a dot while there are unsaved changes. */
+/** The scene's own name in the header (its file in the tooltip), with a dot while there are unsaved changes. */
 export class SceneTitle {
   readonly dom: HTMLElement;
   readonly #editor: Editor;
@@ -47,10 +48,12 @@ export class SceneTitle {
   }
 
   update(): void {
-    const { dirty, fileName } = this.#editor;
-    this.#name.textContent = fileName;
+    const { dirty, sourceName } = this.#editor;
+    const sceneName = this.#editor.scene.name;
+    this.#name.textContent = sceneName;
     this.dom.classList.toggle('is-dirty', dirty);
-    this.dom.title = dirty ? `${fileName} — unsaved changes` : fileName;
+    const about = `Scene “${sceneName}” in ${sourceName}`;
+    this.dom.title = dirty ? `${about} — unsaved changes` : about;
   }
 
   dispose(): void {

@@ -75,7 +75,7 @@ describe('openFile', () => {
     expect(editor.frame).toBe(0);
     expect(editor.pendingIds).toEqual([]);
     expect(events.of('document')).toEqual([{ reason: 'Open teapots.json' }]);
-    expect(events.of('file')).toEqual([{ name: 'Teapots.json', dirty: false }]);
+    expect(events.of('file')).toEqual([{ name: 'teapots.json', dirty: false }]);
     expect(events.of('notice')).toEqual([]);
 
     editor.undo();
@@ -152,6 +152,38 @@ describe('save', () => {
     expect(parseScene(text)).toStrictEqual(editor.scene);
     expect(editor.dirty).toBe(false);
     expect(events.of('file')).toEqual([{ name: 'Arm- v2-final-.json', dirty: false }]);
+  });
+});
+
+describe('the document file (sourceName)', () => {
+  it('is the file opened, whatever the scene inside is called, and Save keeps it', () => {
+    const { editor, events } = makeEditor();
+    const scene = parseScene(otherSceneText());
+    scene.name = 'Untitled';
+    editor.openFile('saved1.json', serializeScene(scene));
+    expect(editor.sourceName).toBe('saved1.json');
+    expect(editor.fileName).toBe('Untitled.json');
+    events.clear();
+    editor.renameNode(editor.scene.root.children[0].id, 'Renamed');
+    expect(editor.save().fileName).toBe('saved1.json');
+    expect(events.of('file').at(-1)).toEqual({ name: 'saved1.json', dirty: false });
+  });
+
+  it('Save As names it; a legacy file saves as .json; a new scene is named after itself until saved', () => {
+    const { editor } = makeEditor();
+    editor.openFile('house.txt', LEGACY_TEXT);
+    expect(editor.sourceName).toBe('house.txt');
+    expect(editor.save().fileName).toBe('house.json');
+    expect(editor.sourceName).toBe('house.json');
+    expect(editor.save('Crane v1.2').fileName).toBe('Crane v1.2.json');
+    expect(editor.sourceName).toBe('Crane v1.2.json');
+    editor.newScene();
+    expect(editor.sourceName).toBe('Untitled.json');
+    editor.setSceneName('Walk cycle');
+    expect(editor.sourceName).toBe('Walk cycle.json');
+    expect(editor.save().fileName).toBe('Walk cycle.json');
+    editor.setSceneName('Run cycle');
+    expect(editor.save().fileName).toBe('Walk cycle.json');
   });
 });
 

@@ -178,7 +178,7 @@ describe('parseStoredPrefs', () => {
 
 describe('documentTitle', () => {
   it('names the scene and marks unsaved changes', () => {
-    expect(documentTitle('Robot arm', false)).toBe('Robot arm — Keyframe Editor');
-    expect(documentTitle('Robot arm', true)).toBe('• Robot arm — Keyframe Editor');
+    expect(documentTitle('robot-arm.json', false)).toBe('robot-arm.json — Keyframe Editor');
+    expect(documentTitle('robot-arm.json', true)).toBe('• robot-arm.json — Keyframe Editor');
   });
 });
