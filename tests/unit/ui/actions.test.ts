@@ -65,7 +65,7 @@ function describeMenu(entries: MenuEntry[]): string[] {
         return `${e.label} ▸${e.enabled === false ? ' (disabled)' : ''}`;
       case 'check':
         return `${e.checked ? '✓ ' : ''}${e.label}`;
-      case 'item':
+      default: // 'item'
         return `${e.label}${e.hint ? ` [${e.hint} | ${e.keys}]` : ''}${e.enabled === false ? ' (disabled)' : ''}`;
     }
   });
