@@ -424,3 +424,126 @@ test('the key context menu: Delete keys, Copy / Paste, Select all keys on this f
   await page.keyboard.press('Control+z');
   expect(await channelFrames(page, 'Arm', 'translation')).toEqual([0, 10, 20]);
 });
+
+/** The value of `channel` in the key at `frame` of the node named `name`. */
+async function keyValue(
+  page: Page,
+  name: string,
+  frame: number,
+  channel: string,
+): Promise<unknown> {
+  return page.evaluate(
+    ([n, f, c]) => {
+      const ed = window.keyframeEditor;
+      const ref = ed.keyRefs().find((r) => ed.node(r.nodeId)?.name === n);
+      const node = ref === undefined ? undefined : ed.node(ref.nodeId);
+      const key = node?.keys.find((k) => k.frame === f) as Record<string, unknown> | undefined;
+      return key?.[c as string];
+    },
+    [name, frame, channel] as const,
+  );
+}
+
+async function goToFrame(page: Page, frame: number): Promise<void> {
+  const box = page.getByLabel('Current frame');
+  await box.fill(String(frame));
+  await box.press('Enter');
+  await expect(slider(page)).toHaveAttribute('aria-valuenow', String(frame));
+}
+
+test('K keys the selected nodes; the inspector channel key buttons key / unkey one channel', async ({
+  page,
+}) => {
+  await openDopeScene(page);
+  await treeItem(page, 'Crate').click();
+  await goToFrame(page, 25);
+  await slider(page).focus();
+  await page.keyboard.press('k');
+  expect(await undoLabel(page)).toBe('Key Crate');
+  for (const channel of ['translation', 'rotation', 'scale']) {
+    expect(await channelFrames(page, 'Crate', channel)).toContain(25);
+  }
+  await page.keyboard.press('Control+z');
+  expect(await channelFrames(page, 'Crate', 'rotation')).toEqual([0]);
+
+  const keyRotation = page.getByRole('button', { name: 'Key Rotation', exact: true });
+  await expect(keyRotation).toHaveAttribute('aria-pressed', 'false');
+  await keyRotation.click();
+  await expect(keyRotation).toHaveAttribute('aria-pressed', 'true');
+  expect(await channelFrames(page, 'Crate', 'rotation')).toEqual([0, 25]);
+  expect(await channelFrames(page, 'Crate', 'translation')).toEqual([0, 10, 40]);
+  expect(await undoLabel(page)).toBe('Key Crate Rotation');
+  await keyRotation.click();
+  await expect(keyRotation).toHaveAttribute('aria-pressed', 'false');
+  expect(await channelFrames(page, 'Crate', 'rotation')).toEqual([0]);
+  expect(await undoLabel(page)).toBe('Unkey Crate Rotation');
+  await page.keyboard.press('Control+z');
+  await expect(keyRotation).toHaveAttribute('aria-pressed', 'true');
+});
+
+test('Animation ▸ Change frame rate… (keep timing or frames), Scale time…, Reverse selected keys', async ({
+  page,
+}) => {
+  await openDopeScene(page);
+  const fps = await page.evaluate(() => window.keyframeEditor.scene.fps);
+
+  await menu(page, 'Animation', 'Change frame rate…');
+  const dialog = page.getByRole('dialog', { name: 'Change frame rate' });
+  await dialog.getByLabel('Frames per second').fill(String(fps * 2));
+  await expect(
+    dialog.getByRole('radio', { name: 'Keep timing (rescale key frames)' }),
+  ).toBeChecked();
+  await dialog.getByRole('button', { name: 'Change' }).click();
+  await expect(dialog).toBeHidden();
+  expect(await page.evaluate(() => window.keyframeEditor.scene.fps)).toBe(fps * 2);
+  expect(await channelFrames(page, 'Crate', 'translation')).toEqual([0, 20, 80]);
+  await page.keyboard.press('Control+z');
+  expect(await channelFrames(page, 'Crate', 'translation')).toEqual([0, 10, 40]);
+
+  await menu(page, 'Animation', 'Change frame rate…');
+  await dialog.getByLabel('Frames per second').fill(String(fps * 2));
+  await dialog.getByRole('radio', { name: 'Keep frames (play faster or slower)' }).check();
+  await dialog.getByRole('button', { name: 'Change' }).click();
+  expect(await page.evaluate(() => window.keyframeEditor.scene.fps)).toBe(fps * 2);
+  expect(await channelFrames(page, 'Crate', 'translation')).toEqual([0, 10, 40]);
+
+  await menu(page, 'Animation', 'Scale time…');
+  const scale = page.getByRole('dialog', { name: 'Scale time' });
+  await scale.getByLabel('Factor').fill('0.5');
+  await scale.getByLabel('Factor').press('Enter');
+  expect(await channelFrames(page, 'Crate', 'translation')).toEqual([0, 5, 20]);
+  await page.keyboard.press('Control+z');
+  expect(await channelFrames(page, 'Crate', 'translation')).toEqual([0, 10, 40]);
+
+  await showChannels(page, 'Crate');
+  await clickKey(page, 'Crate Translation', 10);
+  await clickKey(page, 'Crate Translation', 40, ['Shift']);
+  await menu(page, 'Animation', 'Reverse selected keys');
+  expect(await keyValue(page, 'Crate', 10, 'translation')).toEqual([0, 2, 0]);
+  expect(await keyValue(page, 'Crate', 40, 'translation')).toEqual([0, 1, 0]);
+  expect(await undoLabel(page)).toBe('Reverse 2 keys');
+});
+
+test('screenshot: the dope sheet expanded to channel rows with some keys selected', async ({
+  page,
+}) => {
+  await openDopeScene(page);
+  await showChannels(page, 'Arm');
+  await tree(page)
+    .getByRole('treeitem', { name: 'Crate' })
+    .click({ modifiers: ['Control'] });
+  await expect(header(page, 'Crate')).toBeVisible();
+  // Frame 20 across Arm's rows and Crate's key at 40.
+  const a = await keyPoint(page, 'Arm', 17);
+  const b = await keyPoint(page, 'Arm Rotation', 23);
+  await page.mouse.move(a.x, a.y - 6);
+  await page.mouse.down();
+  await page.mouse.move(b.x, b.y + 6, { steps: 4 });
+  await page.mouse.up();
+  await clickKey(page, 'Crate', 40, ['Shift']);
+  await expect(status(page)).toHaveText('3 keys selected');
+  await goToFrame(page, 30);
+  await page.getByRole('img', { name: 'Viewport' }).hover({ position: { x: 5, y: 5 } });
+  await page.getByLabel('Current frame').blur();
+  await expect(page.getByRole('region', { name: 'Animation' })).toHaveScreenshot('dope-sheet.png');
+});

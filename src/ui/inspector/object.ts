@@ -16,8 +16,8 @@ import type {
   PrimitiveKind,
 } from '../../scene/index.ts';
 import { h, hexToLinear, linearToHex, NumberField } from '../kit/index.ts';
-import { channelKeyState, type InspectorPart, intensityRow } from './channels.ts';
-import { keyDiamond, row, section, setKeyState } from './property-rows.ts';
+import { channelKeyButton, channelKeyState, type InspectorPart, intensityRow } from './channels.ts';
+import { row, section, setKeyState } from './property-rows.ts';
 
 /** Visible (and accessible) names of the primitive parameters. */
 const PARAM_LABELS: Record<string, string> = {
@@ -189,7 +189,7 @@ export function lightSection(editor: Editor, id: string): InspectorPart {
   const type = select('Light type', LIGHT_KINDS, (value) => {
     if (light()?.light.kind !== value) setParams({ kind: value });
   });
-  const colorDiamond = keyDiamond();
+  const colorDiamond = channelKeyButton(editor, id, 'color');
   const color = colorInput('Color', (c) => editor.editState(id, { color: c }, `Color ${name()}`));
   const intensity = intensityRow(editor, id);
   const rows: HTMLElement[] = [

@@ -45,9 +45,14 @@ export function row(
   return h('div', 'ins-row', {}, [head, h('div', 'ins-row-controls', {}, controls)]);
 }
 
-/** A small key-state diamond for a channel row: filled on a key, hollow when animated elsewhere. */
-export function keyDiamond(): HTMLElement {
-  const el = h('span', 'ins-diamond', { 'aria-hidden': 'true' });
+/**
+ * A channel row's key button (Blender's decorator diamond): filled on a key,
+ * hollow when animated elsewhere; pressed = keyed at this frame. `label` is
+ * its accessible name ("Key Translation"); a click runs `onClick`.
+ */
+export function keyDiamond(label: string, onClick: () => void): HTMLButtonElement {
+  const el = h('button', 'ins-diamond ins-key-button', { type: 'button', 'aria-label': label });
+  el.addEventListener('click', onClick);
   setKeyState(el, 'static');
   return el;
 }
@@ -55,10 +60,11 @@ export function keyDiamond(): HTMLElement {
 export function setKeyState(el: HTMLElement, state: KeyState): void {
   if (el.dataset.state === state) return;
   el.dataset.state = state;
+  el.setAttribute('aria-pressed', String(state === 'keyed'));
   el.title =
     state === 'keyed'
-      ? 'Keyed at this frame'
+      ? 'Keyed at this frame: click to unkey this channel here'
       : state === 'animated'
-        ? 'Animated (not keyed at this frame)'
-        : 'Not animated';
+        ? 'Animated (not keyed at this frame): click to key this channel here'
+        : 'Not animated: click to key this channel here';
 }

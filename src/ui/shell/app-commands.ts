@@ -52,6 +52,12 @@ export class AppCommands {
     this.editor.addNode(kind);
   }
 
+  /** "Key selected" (K): keys every channel of the selected nodes at the current frame, one step. */
+  keySelected(): void {
+    const ids = this.editable;
+    if (ids.length > 0) this.editor.keyNodes(ids);
+  }
+
   deleteSelected(): void {
     const ids = this.editable;
     if (ids.length > 0) this.editor.removeNodes(ids);

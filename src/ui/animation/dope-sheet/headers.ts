@@ -53,11 +53,10 @@ export class RowHeaders {
       key: (i) => this.#rows[i].key,
       create: () => createHeader(),
       update: (el, i) => this.#update(el, this.#rows[i]),
+      pinned: () => [this.#focusKey === null ? undefined : this.#indexOf.get(this.#focusKey)],
     });
-    this.dom.addEventListener('scroll', () => {
-      this.#render();
-      this.#actions.scrolled();
-    });
+    // VirtualRows renders the rows on scroll itself; the track follows.
+    this.dom.addEventListener('scroll', () => this.#actions.scrolled(), { passive: true });
     this.dom.addEventListener('pointerdown', this.#onPointerDown);
     this.dom.addEventListener('dblclick', this.#onDoubleClick);
     this.dom.addEventListener('keydown', this.#onKeyDown);
@@ -98,8 +97,7 @@ export class RowHeaders {
   }
 
   #render(reveal?: number): void {
-    const focus = this.#focusKey === null ? undefined : this.#indexOf.get(this.#focusKey);
-    this.#list.render({ pinned: [focus], reveal });
+    this.#list.render(reveal);
   }
 
   #update(el: HTMLElement, row: DopeRow): void {

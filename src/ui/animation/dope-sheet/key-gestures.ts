@@ -1,7 +1,8 @@
 // What the mouse and the keyboard do to keys in the dope sheet. Each edit is
-// ONE editor command, so one undo step: a drag is the core's key drag
-// (beginKeyDrag / previewKeyDrag / commitKeyDrag, whole frames), a scale is
-// one scaleKeys at the end, Delete one deleteKeys, a paste one pasteKeys.
+// ONE editor command, so one undo step: a move, duplicate or scale is the
+// core's key drag (beginKeyDrag, previewKeyDrag / previewKeyScale, then
+// commitKeyDrag or cancelKeyDrag; the keys are drawn where keyDragFrame puts
+// them), Delete one deleteKeys, a paste one pasteKeys.
 //
 //   click a diamond            select what it stands for (Shift / Ctrl: toggle)
 //   drag on empty space        box select (Shift: add, Ctrl: toggle)
@@ -19,12 +20,12 @@
 // the grab / scale modes are modal like Blender's, listening on `document`
 // only while they last.
 
-import { type Editor, type KeyRef, scaledKeyFrame } from '../../../editor/index.ts';
+import type { Editor, KeyRef } from '../../../editor/index.ts';
 import { beginPointerDrag, h, hasCommandModifier, isTextEntry } from '../../kit/index.ts';
 import { openActionMenu } from '../keyframe-menu.ts';
 import { frameToX } from '../timeline-draw.ts';
 import type { DiamondHit, DopeSheet } from './dope-sheet.ts';
-import type { KeyMarks } from './key-marks.ts';
+import type { KeyMarks, KeyPreview } from './key-marks.ts';
 import { rowKeyRefs } from './rows.ts';
 
 /** The smallest scale factor a drag gives (0 would stack every key on the pivot). */
@@ -34,22 +35,14 @@ const FACTOR_STEP = 0.1;
 /** Pixels of travel per 1.0 of factor when a scale starts at the pivot itself. */
 const PX_PER_FACTOR = 100;
 
-interface Scaling {
-  kind: 'scale';
-  refs: readonly KeyRef[];
-  pivot: number;
-  /** Viewport x where the scale started (null: the first pointer move sets it). */
+/** A G / S / Shift+D mode: the core's key drag follows the mouse and Left / Right until confirmed. */
+interface Modal {
+  kind: 'grab' | 'scale';
+  /** Viewport x where the pointer run started (null: the next pointer move sets it). */
   originX: number | null;
-  factor: number;
+  /** The drag's offset or factor when that run started. */
+  start: number;
 }
-
-interface Grabbing {
-  kind: 'grab';
-  /** Viewport x where the grab started (null: the first pointer move sets it). */
-  originX: number | null;
-}
-
-type Modal = Scaling | Grabbing;
 
 function plural(n: number, word: string): string {
   return `${n} ${word}${n === 1 ? '' : 's'}`;
@@ -61,9 +54,8 @@ export class KeyGestures {
   readonly #marks: KeyMarks;
   readonly #label: HTMLElement;
   readonly #box: HTMLElement;
-  /** A G / S / Shift+D mode, or a mouse scale (Alt+drag) while it lasts. */
+  /** A G / S / Shift+D mode while it lasts. */
   #modal: Modal | null = null;
-  #pointerScale: Scaling | null = null;
   /** The frame the playhead follows during a drag that began on a key at the current frame. */
   #followFrom: number | null = null;
   /** The nodes the copied keys came from (pasting elsewhere needs other nodes selected). */
@@ -89,26 +81,31 @@ export class KeyGestures {
     return this.#followFrom === null || drag === null ? null : this.#followFrom + drag.deltaFrames;
   }
 
-  /** The editor's key drag began, moved or ended: preview it. */
+  /** The editor's key drag began, moved or ended: draw it (and end a G / S mode it ended). */
   dragChanged(): void {
-    const drag = this.#editor.keyDrag;
+    const editor = this.#editor;
+    const drag = editor.keyDrag;
     if (drag === null) {
-      if (this.#scaling() === null) this.#showPreview(null, '');
-      if (this.#modal?.kind === 'grab') this.#stopModal();
+      this.#showPreview(null, '');
+      if (this.#modal !== null) this.#stopModal();
       return;
     }
     const delta = drag.deltaFrames;
+    const text =
+      drag.mode === 'scale'
+        ? `×${drag.factor.toFixed(2)}`
+        : delta > 0
+          ? `+${delta}`
+          : delta < 0
+            ? `−${-delta}`
+            : '0';
     this.#showPreview(
-      delta === 0 && !drag.duplicate
-        ? null
-        : {
-            refs: drag.refs,
-            // Frame-0 keys stay where they are (the core keeps them there).
-            target: (frame) => (frame === 0 ? 0 : frame + delta),
-            duplicate: drag.duplicate,
-          },
-      delta > 0 ? `+${delta}` : delta < 0 ? `−${-delta}` : '0',
-      drag.refs,
+      {
+        refs: drag.refs,
+        target: (f) => editor.keyDragFrame(f),
+        duplicate: drag.mode === 'duplicate',
+      },
+      text,
     );
   }
 
@@ -218,15 +215,16 @@ export class KeyGestures {
   }
 
   #beginPointerScale(e: PointerEvent): void {
-    const scaling = this.#newScaling(e.clientX);
-    this.#pointerScale = scaling;
+    const editor = this.#editor;
+    editor.beginKeyDrag(editor.keySelection, { mode: 'scale' });
+    if (editor.keyDrag === null) return;
     beginPointerDrag(
       e,
       {
-        onMove: (ev) => this.#scaleTo(scaling, ev.clientX),
+        onMove: (ev) => this.#scaleTo(e.clientX, 1, ev.clientX),
         onEnd: (commit, dragged) => {
-          this.#pointerScale = null;
-          this.#finishScale(scaling, commit && dragged);
+          if (commit && dragged) editor.commitKeyDrag();
+          else editor.cancelKeyDrag();
         },
       },
       { threshold: 'x', capture: this.#sheet.timeline.dom },
@@ -314,8 +312,7 @@ export class KeyGestures {
     }
     if (e.shiftKey) {
       if (key !== 'd' || !some) return false;
-      editor.beginKeyDrag(selection, { duplicate: true });
-      this.#startModal({ kind: 'grab', originX: null });
+      this.#startModal('grab', 'duplicate');
       return true;
     }
     switch (key) {
@@ -325,12 +322,11 @@ export class KeyGestures {
         return true;
       case 'g':
         if (!some) return false;
-        editor.beginKeyDrag(selection);
-        this.#startModal({ kind: 'grab', originX: null });
+        this.#startModal('grab', 'move');
         return true;
       case 's':
         if (!some) return false;
-        this.#startModal(this.#newScaling(null));
+        this.#startModal('scale', 'scale');
         return true;
       case 'Delete':
       case 'Backspace':
@@ -361,15 +357,12 @@ export class KeyGestures {
       case 'ArrowLeft':
       case 'ArrowRight': {
         const step = e.key === 'ArrowLeft' ? -1 : 1;
-        if (modal.kind === 'grab') {
-          const drag = this.#editor.keyDrag;
-          if (drag !== null) this.#editor.previewKeyDrag(drag.deltaFrames + step);
-          // The keyboard moved it: the mouse starts again from where it is.
-          modal.originX = null;
-        } else {
-          this.#setFactor(modal, Math.round((modal.factor + step * FACTOR_STEP) * 100) / 100);
-          modal.originX = null;
-        }
+        const drag = this.#editor.keyDrag;
+        if (drag === null) return true;
+        if (modal.kind === 'grab') this.#editor.previewKeyDrag(drag.deltaFrames + step);
+        else this.#setFactor(drag.factor + step * FACTOR_STEP);
+        // The keyboard moved it: the mouse goes on from here.
+        modal.originX = null;
         return true;
       }
       default:
@@ -380,25 +373,24 @@ export class KeyGestures {
 
   // ---------------------------------------------------------------- modal grab / scale
 
-  #startModal(modal: Modal): void {
-    this.#modal = modal;
+  #startModal(kind: Modal['kind'], mode: 'move' | 'duplicate' | 'scale'): void {
+    const editor = this.#editor;
+    editor.beginKeyDrag(editor.keySelection, { mode });
+    if (editor.keyDrag === null) return;
+    this.#modal = { kind, originX: null, start: kind === 'scale' ? 1 : 0 };
     document.addEventListener('pointermove', this.#onModalMove);
     document.addEventListener('pointerdown', this.#onModalDown, true);
     this.#sheet.dom.classList.add('ds-modal');
-    if (modal.kind === 'scale') this.#setFactor(modal, 1);
+    // Show the mode at once (Shift+D's copies sit on the originals until moved).
+    this.dragChanged();
   }
 
-  /** Ends a G / S mode: commit or cancel. */
+  /** Ends a G / S mode: commit or cancel the drag. */
   #endModal(commit: boolean): void {
-    const modal = this.#modal;
-    if (modal === null) return;
+    if (this.#modal === null) return;
     this.#stopModal();
-    if (modal.kind === 'grab') {
-      if (commit) this.#editor.commitKeyDrag();
-      else this.#editor.cancelKeyDrag();
-    } else {
-      this.#finishScale(modal, commit);
-    }
+    if (commit) this.#editor.commitKeyDrag();
+    else this.#editor.cancelKeyDrag();
   }
 
   #stopModal(): void {
@@ -410,32 +402,21 @@ export class KeyGestures {
 
   readonly #onModalMove = (e: PointerEvent): void => {
     const modal = this.#modal;
-    if (modal === null) return;
-    if (modal.kind === 'scale') {
-      if (modal.originX === null) {
-        modal.originX = e.clientX;
-        // Keep a factor set with the arrow keys: continue from it.
-        this.#scaleStart = modal.factor;
-        return;
-      }
-      this.#scaleTo(modal, e.clientX);
-      return;
-    }
     const drag = this.#editor.keyDrag;
-    if (drag === null) return;
+    if (modal === null || drag === null) return;
     if (modal.originX === null) {
       modal.originX = e.clientX;
-      this.#grabStart = drag.deltaFrames;
+      modal.start = modal.kind === 'scale' ? drag.factor : drag.deltaFrames;
+      return;
+    }
+    if (modal.kind === 'scale') {
+      this.#scaleTo(modal.originX, modal.start, e.clientX);
       return;
     }
     const timeline = this.#sheet.timeline;
     const moved = timeline.frameAtClientX(e.clientX) - timeline.frameAtClientX(modal.originX);
-    this.#editor.previewKeyDrag(this.#grabStart + moved);
+    this.#editor.previewKeyDrag(modal.start + moved);
   };
-
-  /** The offsets the current pointer run of a modal started from. */
-  #grabStart = 0;
-  #scaleStart = 1;
 
   readonly #onModalDown = (e: PointerEvent): void => {
     e.preventDefault();
@@ -443,59 +424,27 @@ export class KeyGestures {
     this.#endModal(e.button === 0);
   };
 
-  // ---------------------------------------------------------------- scaling
-
-  #scaling(): Scaling | null {
-    return this.#pointerScale ?? (this.#modal?.kind === 'scale' ? this.#modal : null);
-  }
-
-  #newScaling(originX: number | null): Scaling {
-    this.#scaleStart = 1;
-    return {
-      kind: 'scale',
-      refs: this.#editor.keySelection,
-      pivot: this.#editor.displayFrame,
-      originX,
-      factor: 1,
-    };
-  }
-
-  /** Sets the factor from the pointer: the ratio of its distance to the playhead now and at the start. */
-  #scaleTo(scaling: Scaling, clientX: number): void {
-    if (scaling.originX === null) return;
+  /**
+   * Scales from the pointer: `startFactor` times the ratio of the pointer's
+   * distance to the pivot now and at `originX` (a start on the pivot itself
+   * goes by travel instead).
+   */
+  #scaleTo(originX: number, startFactor: number, clientX: number): void {
+    const drag = this.#editor.keyDrag;
+    if (drag === null) return;
     const rect = this.#sheet.timeline.dom.getBoundingClientRect();
-    const pivotX = rect.left + frameToX(this.#sheet.timeline.frameScale, scaling.pivot);
-    const start = scaling.originX - pivotX;
+    const pivotX = rect.left + frameToX(this.#sheet.timeline.frameScale, drag.pivotFrame);
+    const start = originX - pivotX;
     const ratio =
-      Math.abs(start) < 4
-        ? 1 + (clientX - scaling.originX) / PX_PER_FACTOR
-        : (clientX - pivotX) / start;
-    this.#setFactor(scaling, Math.round(this.#scaleStart * ratio * 100) / 100);
+      Math.abs(start) < 4 ? 1 + (clientX - originX) / PX_PER_FACTOR : (clientX - pivotX) / start;
+    this.#setFactor(startFactor * ratio);
   }
 
-  #setFactor(scaling: Scaling, factor: number): void {
-    const sign = factor < 0 ? -1 : 1;
-    scaling.factor = Math.abs(factor) < MIN_FACTOR ? sign * MIN_FACTOR : factor;
-    const { pivot } = scaling;
-    const f = scaling.factor;
-    this.#showPreview(
-      {
-        refs: scaling.refs,
-        // Frame-0 keys stay where they are (the core keeps them there).
-        target: (frame) => (frame === 0 ? 0 : scaledKeyFrame(frame, f, pivot)),
-        duplicate: false,
-      },
-      `×${f.toFixed(2)}`,
-      scaling.refs,
-    );
-  }
-
-  #finishScale(scaling: Scaling, commit: boolean): void {
-    this.#showPreview(null, '');
-    if (commit && scaling.factor !== 1) {
-      this.#editor.scaleKeys(scaling.refs, scaling.factor, scaling.pivot);
-    }
-    this.#sheet.timeline.requestPaint();
+  /** Previews `factor` rounded to hundredths and kept away from 0. */
+  #setFactor(factor: number): void {
+    const rounded = Math.round(factor * 100) / 100;
+    const sign = rounded < 0 ? -1 : 1;
+    this.#editor.previewKeyScale(Math.abs(rounded) < MIN_FACTOR ? sign * MIN_FACTOR : rounded);
   }
 
   // ---------------------------------------------------------------- commands
@@ -523,19 +472,15 @@ export class KeyGestures {
 
   // ---------------------------------------------------------------- drawing
 
-  /** Draws `preview` (null: the keys as they are) with `text` at the moved keys' earliest new place. */
-  #showPreview(
-    preview: Parameters<KeyMarks['setPreview']>[0],
-    text: string,
-    refs: readonly KeyRef[] = [],
-  ): void {
+  /** Draws `preview` (null: the keys as they are) with `text` over the moved keys' earliest new place. */
+  #showPreview(preview: KeyPreview | null, text: string): void {
     this.#marks.setPreview(preview);
     const label = this.#label;
-    if (preview === null || refs.length === 0) {
+    if (preview === null || preview.refs.length === 0) {
       label.hidden = true;
     } else {
       let lowest = Number.POSITIVE_INFINITY;
-      for (const ref of refs) if (ref.frame !== 0) lowest = Math.min(lowest, ref.frame);
+      for (const ref of preview.refs) if (ref.frame !== 0) lowest = Math.min(lowest, ref.frame);
       if (!Number.isFinite(lowest)) lowest = 0;
       const x = frameToX(this.#sheet.timeline.frameScale, preview.target(lowest));
       label.hidden = false;
