@@ -49,6 +49,8 @@ const HEADER_WIDTH = HEADER_WIDTH_PX;
 const PAD_RIGHT = 12;
 const PAD_LEFT = 12;
 const MIN_VISIBLE_FRAMES = 10;
+/** User Timing measure of a full repaint of the track's rows and ruler (bench/browser/dope-sheet.bench.ts). */
+export const TRACK_PAINT_MEASURE = 'track-paint';
 
 /** What the track's host (the dope sheet) provides: the rows and what happens on them. */
 export interface TimelineHost {
@@ -287,6 +289,7 @@ export class Timeline {
     const scale = this.#scale();
     const layer = this.#layer;
     if (this.#layerStale) {
+      const startedAt = performance.now();
       if (layer.width !== this.#canvas.width) layer.width = this.#canvas.width;
       if (layer.height !== this.#canvas.height) layer.height = this.#canvas.height;
       const layerCtx = layer.getContext('2d');
@@ -295,6 +298,7 @@ export class Timeline {
       this.#layerRows = this.#host.trackRows(this.#height);
       drawTrack(layerCtx, layout, scale, this.#layerRows, this.#colors);
       this.#layerStale = false;
+      performance.measure(TRACK_PAINT_MEASURE, { start: startedAt });
     }
     // A 1:1 copy in device pixels: the same pixels as painting the track here.
     ctx.setTransform(1, 0, 0, 1, 0, 0);
