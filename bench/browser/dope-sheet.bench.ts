@@ -77,7 +77,7 @@ test('the dope sheet on 1000 nodes × 100 keys, Only selected off', async ({ pag
     mimeType: 'application/json',
     buffer: Buffer.from(text),
   });
-  await expect(page).toHaveTitle(new RegExp(`^${name} — `), { timeout: 120_000 });
+  await expect(page).toHaveTitle(new RegExp(`^${name}(\\.json)? — `), { timeout: 120_000 });
   const dope = page.getByRole('region', { name: 'Dope sheet' });
   await dope.getByRole('checkbox', { name: 'Only selected' }).uncheck();
   await expect(dope.getByRole('rowheader', { name: 'Group 0', exact: true })).toBeVisible();

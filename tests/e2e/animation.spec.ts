@@ -85,9 +85,9 @@ test('going to in-between frames (frame box, slider drag, arrow keys) shows the 
   await expect(frameBox(page)).toHaveValue(String(between));
   await expectTransform(page, poseAt(sample, node.id, between));
 
-  // Dragging on the slider.
+  // Dragging on the slider's ruler (the 22 px strip on top; below it are the dope sheet's rows).
   const box = (await slider(page).boundingBox())!;
-  const y = box.y + box.height / 2;
+  const y = box.y + 11;
   await page.mouse.move(box.x + box.width * 0.3, y);
   await page.mouse.down();
   await page.mouse.move(box.x + box.width * 0.4, y, { steps: 4 });

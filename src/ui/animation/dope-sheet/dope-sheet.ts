@@ -125,6 +125,7 @@ export class DopeSheet implements TimelineHost {
     for (const off of this.#offs) off();
     this.#offs.length = 0;
     this.#gestures.dispose();
+    this.#headers.dispose();
     this.timeline.dispose();
     this.dom.remove();
   }
@@ -180,15 +181,22 @@ export class DopeSheet implements TimelineHost {
     return best === undefined || bestDx > HIT_RADIUS_PX ? undefined : { row, frame: best };
   }
 
-  /** The keys drawn inside the viewport rectangle (rows it touches, frames it spans). */
+  /** The keys drawn inside the viewport rectangle: the rows it touches, the frames it spans. */
   refsInBox(x0: number, y0: number, x1: number, y1: number) {
     const top = Math.min(y0, y1);
     const bottom = Math.max(y0, y1);
-    const first = this.#rowIndexAt(top, true) ?? 0;
-    const last = this.#rowIndexAt(bottom, true) ?? this.#rows.length - 1;
+    const n = this.#rows.length;
+    const rect = this.timeline.dom.getBoundingClientRect();
+    const rowAt = (clientY: number) =>
+      Math.floor(
+        (Math.max(0, clientY - rect.top - RULER_HEIGHT_PX) + this.#headers.scrollTop) /
+          ROW_HEIGHT_PX,
+      );
+    const first = rowAt(top);
+    const last = Math.min(n - 1, rowAt(bottom));
     const from = Math.ceil(this.timeline.frameAtClientX(Math.min(x0, x1)));
     const to = Math.floor(this.timeline.frameAtClientX(Math.max(x0, x1)));
-    if (to < from) return [];
+    if (to < from || first > last) return [];
     return this.#rows
       .slice(first, last + 1)
       .flatMap((row) => rowKeyRefs(this.#editor, row, from, to));
@@ -234,18 +242,13 @@ export class DopeSheet implements TimelineHost {
 
   // ---------------------------------------------------------------- internals
 
-  /** Index of the row under `clientY`; `clamp` maps points above / below the rows to the nearest row. */
-  #rowIndexAt(clientY: number, clamp = false): number | undefined {
-    const n = this.#rows.length;
+  /** Index of the row under `clientY`, if any. */
+  #rowIndexAt(clientY: number): number | undefined {
     const rect = this.timeline.dom.getBoundingClientRect();
-    let y = clientY - rect.top - RULER_HEIGHT_PX;
-    if (y < 0) {
-      if (!clamp) return undefined;
-      y = 0;
-    }
-    let index = Math.floor((y + this.#headers.scrollTop) / ROW_HEIGHT_PX);
-    if (clamp) index = Math.min(n - 1, Math.max(0, index));
-    return index >= 0 && index < n ? index : undefined;
+    const y = clientY - rect.top - RULER_HEIGHT_PX;
+    if (y < 0) return undefined;
+    const index = Math.floor((y + this.#headers.scrollTop) / ROW_HEIGHT_PX);
+    return index < this.#rows.length ? index : undefined;
   }
 
   #lines(): readonly NodeLine[] {

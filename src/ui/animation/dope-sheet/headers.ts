@@ -66,6 +66,10 @@ export class RowHeaders {
     });
   }
 
+  dispose(): void {
+    this.#list.dispose();
+  }
+
   /** Shows `rows`; `selectedNodes` are drawn as selected. */
   setRows(rows: readonly DopeRow[], selectedNodes: ReadonlySet<string>): void {
     this.#rows = rows;
@@ -81,10 +85,11 @@ export class RowHeaders {
     return this.dom.scrollTop;
   }
 
+  /** Scrolls the rows by `dy` CSS px; false when they all fit (nothing to scroll: the wheel zooms instead). */
   scrollBy(dy: number): boolean {
-    const before = this.dom.scrollTop;
-    this.dom.scrollTop = before + dy;
-    return this.dom.scrollTop !== before;
+    if (this.dom.scrollHeight <= this.dom.clientHeight) return false;
+    this.dom.scrollTop += dy;
+    return true;
   }
 
   /** Puts keyboard focus on the row with `key` (scrolled into view). */
