@@ -43,9 +43,17 @@ export function checkMode(mode: InterpolationMode, stride: number, who: string):
   }
 }
 
-/** Numbers `prepareSegment` writes for a segment of `stride` numbers in `mode`. */
+/**
+ * Numbers `prepareSegment` writes for a segment of `stride` numbers in
+ * `mode`; throws as `checkMode` does for a bad mode or stride (cheaply enough
+ * to run once per sample).
+ */
 export function preparedLength(mode: InterpolationMode, stride: number): number {
-  return mode === 'slerp' ? (stride >> 2) * SLERP_PREPARED_LENGTH : 0;
+  if (mode === 'linear' || mode === 'catmull-rom') return 0;
+  if (mode === 'slerp' && (stride & 3) === 0 && stride !== 0)
+    return (stride >> 2) * SLERP_PREPARED_LENGTH;
+  checkMode(mode, stride, 'sampleTrack');
+  return 0; // not reached: checkMode threw
 }
 
 /**
@@ -99,15 +107,33 @@ export function interpolateSegment(
       catmullRomSegment(out, o, src, o0, o1, o2, o3, stride, t);
       return;
     case 'slerp':
-      for (let k = 0, p = at; k < stride; k += 4, p += SLERP_PREPARED_LENGTH) {
-        slerpApply(out, o + k, prepared, p, src, o1 + k, src, o2 + k, t);
-      }
+      slerpSegments(out, o, src, o1, o2, stride, prepared, at, t);
       return;
   }
 }
 
-/** out[o + k] = lerp of src[o1 + k] → src[o2 + k] at t, for k < n. */
-function lerpSegment(
+/**
+ * Slerp kernel: slerpApply on each group of 4 of the stride, with the
+ * constants `prepareSegment` wrote at prepared[at …] (3 per group).
+ */
+export function slerpSegments(
+  out: NumberBuffer,
+  o: number,
+  src: Float64Array,
+  o1: number,
+  o2: number,
+  stride: number,
+  prepared: Float64Array,
+  at: number,
+  t: number,
+): void {
+  for (let k = 0, p = at; k < stride; k += 4, p += SLERP_PREPARED_LENGTH) {
+    slerpApply(out, o + k, prepared, p, src, o1 + k, src, o2 + k, t);
+  }
+}
+
+/** Linear kernel: out[o + k] = lerp of src[o1 + k] → src[o2 + k] at t, for k < n. */
+export function lerpSegment(
   out: NumberBuffer,
   o: number,
   src: Float64Array,

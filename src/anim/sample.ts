@@ -19,7 +19,14 @@
 // kernel (interpolant.ts) on the key values, the end keys duplicated as
 // Catmull-Rom's missing neighbours.
 
-import { checkMode, interpolateSegment, preparedLength, prepareSegment } from './interpolant.ts';
+import { catmullRomSegment } from './catmull-rom.ts';
+import {
+  checkMode,
+  lerpSegment,
+  preparedLength,
+  prepareSegment,
+  slerpSegments,
+} from './interpolant.ts';
 import { seekRegion } from './interval.ts';
 import type { Track } from './track.ts';
 import type { InterpolationMode, NumberBuffer } from './types.ts';
@@ -39,8 +46,76 @@ export function sampleTrack<T extends NumberBuffer>(
   out: T,
   outOffset = 0,
 ): T {
+  // One entry per mode, so that each keeps its own (monomorphic) type
+  // feedback however callers mix the modes (measured: one body serving all
+  // three modes samples 1.3–2× slower).
+  switch (mode) {
+    case 'linear':
+      return sampleLinear(track, time, out, outOffset);
+    case 'catmull-rom':
+      return sampleCatmullRom(track, time, out, outOffset);
+    case 'slerp':
+      return sampleSlerp(track, time, out, outOffset);
+  }
+  checkMode(mode, track.stride, 'sampleTrack');
+  return out; // not reached: checkMode threw
+}
+
+/** `sampleTrack(track, time, 'linear', out, outOffset)`. */
+export function sampleLinear<T extends NumberBuffer>(
+  track: Track,
+  time: number,
+  out: T,
+  outOffset = 0,
+): T {
+  const i = intervalAt(track, time);
+  if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
   const stride = track.stride;
-  checkMode(mode, stride, 'sampleTrack');
+  const o1 = i * stride;
+  lerpSegment(out, outOffset, track.values, o1, o1 + stride, stride, progress(track, i, time));
+  return out;
+}
+
+/** `sampleTrack(track, time, 'catmull-rom', out, outOffset)`. */
+export function sampleCatmullRom<T extends NumberBuffer>(
+  track: Track,
+  time: number,
+  out: T,
+  outOffset = 0,
+): T {
+  const i = intervalAt(track, time);
+  if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
+  const stride = track.stride;
+  const o1 = i * stride;
+  const o2 = o1 + stride;
+  // Duplicated end keys stand in for the missing outer neighbours.
+  const o0 = i === 0 ? o1 : o1 - stride;
+  const o3 = i + 2 === track.times.length ? o2 : o2 + stride;
+  catmullRomSegment(out, outOffset, track.values, o0, o1, o2, o3, stride, progress(track, i, time));
+  return out;
+}
+
+/** `sampleTrack(track, time, 'slerp', out, outOffset)`. */
+export function sampleSlerp<T extends NumberBuffer>(
+  track: Track,
+  time: number,
+  out: T,
+  outOffset = 0,
+): T {
+  const stride = track.stride;
+  const length = preparedLength('slerp', stride); // throws for a stride that is not 4k
+  const i = intervalAt(track, time);
+  if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
+  const o1 = i * stride;
+  const o2 = o1 + stride;
+  const at = intervalEntry(track, 'slerp', MODE_TAG.slerp, i, o1, o2, length);
+  const cache = track.intervalCache as Float64Array;
+  slerpSegments(out, outOffset, track.values, o1, o2, stride, cache, at, progress(track, i, time));
+  return out;
+}
+
+/** The region of `time` (interval.ts), from the track's cursor, which it updates. */
+function intervalAt(track: Track, time: number): number {
   const times = track.times;
   let i = track.cursor as number;
   // Still inside the cursor's interval? (A stale cursor reads undefined: no.)
@@ -48,44 +123,21 @@ export function sampleTrack<T extends NumberBuffer>(
     i = seekRegion(times, track.index, i, time);
     track.cursor = i;
   }
-  const last = times.length - 1;
-  if (i < 0 || i >= last) return holdKey(track, i < 0 ? 0 : last, out, outOffset);
+  return i;
+}
+
+/** Whether region i at `time` is a key's value: before the first key, after the last, or on key i. */
+function holdsKey(track: Track, i: number, time: number): boolean {
+  const times = track.times;
+  return i < 0 || i >= times.length - 1 || time === times[i];
+}
+
+/** t = (time − f1) / (f2 − f1) on interval i. */
+function progress(track: Track, i: number, time: number): number {
+  const times = track.times;
   const t0 = times[i];
-  if (time === t0) return holdKey(track, i, out, outOffset);
-  const o1 = i * stride;
-  const o2 = o1 + stride;
-  const values = track.values;
-  const length = preparedLength(mode, stride);
-  const at = length === 0 ? 0 : intervalEntry(track, mode, i, o1, o2, length);
-  interpolateSegment(
-    mode,
-    (time - t0) / (times[i + 1] - t0),
-    values,
-    i === 0 ? o1 : o1 - stride,
-    o1,
-    o2,
-    i + 1 === last ? o2 : o2 + stride,
-    stride,
-    length === 0 ? values : (track.intervalCache as Float64Array),
-    at,
-    out,
-    outOffset,
-  );
-  return out;
+  return (time - t0) / (times[i + 1] - t0);
 }
-
-/** `sampleTrack` with its mode fixed, for callers that name the mode once. */
-function samplerFor(mode: InterpolationMode) {
-  return <T extends NumberBuffer>(track: Track, time: number, out: T, outOffset = 0): T =>
-    sampleTrack(track, time, mode, out, outOffset);
-}
-
-/** `sampleTrack(track, time, 'linear', out, outOffset)`. */
-export const sampleLinear = samplerFor('linear');
-/** `sampleTrack(track, time, 'catmull-rom', out, outOffset)`. */
-export const sampleCatmullRom = samplerFor('catmull-rom');
-/** `sampleTrack(track, time, 'slerp', out, outOffset)`. */
-export const sampleSlerp = samplerFor('slerp');
 
 /**
  * Forgets everything sampling memoised on `track` (its cursor and interval
@@ -97,11 +149,11 @@ export function resetTrackCaches(track: Track): void {
   track.intervalCache = null;
 }
 
-/** Copies key `index` to out, bit for bit. */
-function holdKey<T extends NumberBuffer>(track: Track, index: number, out: T, o: number): T {
+/** Copies the key that region i holds (i itself, or the first / last key) to out, bit for bit. */
+function holdKey<T extends NumberBuffer>(track: Track, i: number, out: T, o: number): T {
   const stride = track.stride;
   const values = track.values;
-  const from = index * stride;
+  const from = Math.max(i, 0) * stride; // region −1 holds key 0; no region is past the last key
   for (let k = 0; k < stride; k++) out[o + k] = values[from + k];
   return out;
 }
@@ -116,7 +168,7 @@ const SLOT_KEY = 0;
 const SLOT_MODE = 1;
 const SLOT_HEADER = 2;
 /** Mode tags stored in a slot (a number, so the cache stays one Float64Array). */
-const MODE_TAG: Record<InterpolationMode, number> = { linear: 1, 'catmull-rom': 2, slerp: 3 };
+const MODE_TAG = { slerp: 1 } as const satisfies Partial<Record<InterpolationMode, number>>;
 
 /** Slot count for a track of `intervals` key intervals: the next power of two, capped. */
 function slotCount(intervals: number): number {
@@ -131,6 +183,7 @@ function slotCount(intervals: number): number {
 function intervalEntry(
   track: Track,
   mode: InterpolationMode,
+  tag: number,
   i: number,
   o1: number,
   o2: number,
@@ -145,7 +198,6 @@ function intervalEntry(
     track.intervalCache = cache;
   }
   const slot = (i & (slots - 1)) * width;
-  const tag = MODE_TAG[mode];
   if (cache[slot + SLOT_KEY] !== i || cache[slot + SLOT_MODE] !== tag) {
     cache[slot + SLOT_KEY] = i;
     cache[slot + SLOT_MODE] = tag;
