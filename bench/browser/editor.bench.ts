@@ -44,6 +44,18 @@ const SMALL_KEYS_PER_NODE = 10;
 const GL_RESOURCE_CALLS = /^(create|delete|bufferData|bufferSubData|tex|compile|link)/;
 
 const FRAME_BUDGET_MS = 16;
+/** ArrowDown presses in the outliner: its median is a target (ARROW_MEDIAN_MS). */
+const ARROW_STEPS = 30;
+
+/** The parts of a timed step, as the tables show them. */
+const STEP_PARTS: [keyof StepCost, string][] = [
+  ['handlerMs', 'keydown handler'],
+  ['frameMs', 'the frame (rAF callbacks → painted)'],
+  ['renderMs', '  of which viewport-render (three.js → WebGL)'],
+  ['readbackMs', '  of which waiting for SwiftShader (readback)'],
+  ['applyMs', '  of which anim-apply'],
+  ['outsideRenderMs', 'outside WebGL: handler + frame − render − wait'],
+];
 /** A discrete action (a click) should not be a long task. */
 const CLICK_BUDGET_MS = 50;
 
@@ -331,16 +343,8 @@ test('the editor on a 1000-node, 1000-keyframe scene', async ({ page, browser })
       .getByRole('slider', { name: 'Frame' })
       .getAttribute('aria-valuenow');
     expect(frameReached, 'frame after scrubbing').toBe(String(SCRUB_STEPS));
-    const stepParts: [keyof StepCost, string][] = [
-      ['handlerMs', 'keydown handler'],
-      ['frameMs', 'the frame (rAF callbacks → painted)'],
-      ['renderMs', '  of which viewport-render (three.js → WebGL)'],
-      ['readbackMs', '  of which waiting for SwiftShader (readback)'],
-      ['applyMs', '  of which anim-apply'],
-      ['outsideRenderMs', 'outside WebGL: handler + frame − render − wait'],
-    ];
     console.log(
-      formatTable(['per step', 'median ms', 'p95 ms', 'max ms'], stepRows(scrub.steps, stepParts)),
+      formatTable(['per step', 'median ms', 'p95 ms', 'max ms'], stepRows(scrub.steps, STEP_PARTS)),
     );
     const outside = stats(scrub.steps.map((s) => s.outsideRenderMs));
     const over = scrub.steps.filter((s) => s.outsideRenderMs > FRAME_BUDGET_MS).length;
@@ -406,12 +410,7 @@ test('the editor on a 1000-node, 1000-keyframe scene', async ({ page, browser })
     );
     progress('outliner keyboard');
     await page.getByRole('treeitem', { name: 'Group 0', exact: true }).click();
-    const arrows = await keySteps(
-      page,
-      `${TREE} [role="treeitem"]`,
-      ['ArrowDown'],
-      OUTLINER_ROUNDS,
-    );
+    const arrows = await keySteps(page, `${TREE} [role="treeitem"]`, ['ArrowDown'], ARROW_STEPS);
     console.log(
       formatTable(
         ['keyboard', 'steps', 'median ms', 'p95 ms', 'max ms', 'target', 'met?'],
@@ -421,7 +420,13 @@ test('the editor on a 1000-node, 1000-keyframe scene', async ({ page, browser })
         ],
       ),
     );
-    console.log('Times per step: outside WebGL rendering, as in section 3.');
+    console.log('Times per step: outside WebGL rendering, as in section 3.\n');
+    console.log(
+      formatTable(
+        ['ArrowDown per step', 'median ms', 'p95 ms', 'max ms'],
+        stepRows(arrows.steps, STEP_PARTS),
+      ),
+    );
   }
 
   // ------------------------------------------------------------ 5. keyframe list

@@ -79,9 +79,19 @@ function childIndex(editor: Editor, parentId: string, id: string): number {
 /**
  * Moves `ids` (in order) to `target`: each goes right after the previous one,
  * so a multi-selection keeps its order. Indices passed to moveNode are
- * counted after the node left its old place (the core's convention).
+ * counted after the node left its old place (the core's convention). One
+ * drop is one undo step, however many nodes it moves (editor.batch).
  */
 export function applyDrop(editor: Editor, ids: readonly string[], target: DropTarget): void {
+  if (ids.length <= 1) {
+    moveAll(editor, ids, target);
+    return;
+  }
+  const parent = editor.node(target.parentId)?.name ?? '';
+  editor.batch(`Move ${ids.length} objects into ${parent}`, () => moveAll(editor, ids, target));
+}
+
+function moveAll(editor: Editor, ids: readonly string[], target: DropTarget): void {
   const { parentId } = target;
   let previous: string | null = null;
   for (const id of ids) {

@@ -137,6 +137,18 @@ describe('applyDrop', () => {
     expect(childIds(editor, ROOT_ID)).toEqual(['c', 'g', 'd']);
   });
 
+  it('moves several nodes as one undo step', () => {
+    const editor = makeEditor();
+    const steps = editor.undoDepth;
+    applyDrop(editor, ['c', 'd'], { mode: 'into', parentId: 'a', rowIndex: 1 });
+    expect(childIds(editor, 'a')).toEqual(['c', 'd']);
+    expect(editor.undoDepth).toBe(steps + 1);
+    expect(editor.undoLabel).toBe('Move 2 objects into A');
+    editor.undo();
+    expect(childIds(editor, ROOT_ID)).toEqual(['g', 'c', 'd']);
+    expect(childIds(editor, 'a')).toEqual([]);
+  });
+
   it('keeps the order of several nodes, and leaves a no-op drop without an undo step', () => {
     const editor = makeEditor();
     applyDrop(editor, ['c', 'd'], { mode: 'first', parentId: 'g', rowIndex: 0 });
