@@ -33,12 +33,20 @@ import {
   drawTrack,
   type FrameScale,
   frameToX,
-  lowerBound,
   type TrackColors,
   type TrackLayout,
   type TrackRow,
   xToFrame,
 } from './timeline-draw.ts';
+import {
+  type FrameView,
+  followFrame,
+  keyframeNear,
+  MIN_VISIBLE_FRAMES,
+  movedFrames,
+  sliderKeyFrame,
+  wheelView,
+} from './timeline-view.ts';
 
 const RULER_HEIGHT = ROW_HEIGHT_PX;
 const HEADER_WIDTH = 104;
@@ -47,7 +55,6 @@ const PAD_RIGHT = 12;
 const PAD_LEFT = 12;
 /** How close (CSS px) a press must be to a diamond to grab it. */
 const HIT_RADIUS = 6;
-const MIN_VISIBLE_FRAMES = 10;
 /** Rows of selected nodes shown under the summary (more would not fit the panel). */
 const MAX_NODE_ROWS = 6;
 
@@ -62,8 +69,7 @@ export class Timeline {
   readonly #resizeObserver: ResizeObserver;
   #width = 0;
   #height = 0;
-  /** Visible frame range; null = the whole timeline. */
-  #view: { start: number; end: number } | null = null;
+  #view: FrameView = null;
   #colors: TrackColors | null = null;
   #paintHandle = 0;
   /** The track without the current frame's rims, in device pixels (see the header). */
@@ -165,14 +171,11 @@ export class Timeline {
     return Math.min(this.#editor.scene.endFrame, Math.max(0, frame));
   }
 
-  /** Keeps the (fractional) frame in a zoomed view, paging like a DAW when it runs off the edge. */
+  /** Keeps the (fractional) frame in a zoomed view. */
   #followPlayhead(frame: number): void {
-    if (this.#view === null) return;
-    const span = this.#view.end - this.#view.start;
-    if (frame >= this.#view.start && frame <= this.#view.end) return;
-    const endFrame = this.#editor.scene.endFrame;
-    const start = Math.min(Math.max(0, frame - span * 0.1), Math.max(0, endFrame - span));
-    this.#view = { start, end: start + span };
+    const view = followFrame(this.#view, frame, this.#editor.scene.endFrame);
+    if (view === this.#view) return;
+    this.#view = view;
     this.#requestPaint();
   }
 
@@ -306,21 +309,7 @@ export class Timeline {
     const rect = this.dom.getBoundingClientRect();
     const y = clientY - rect.top;
     if (y < RULER_HEIGHT || y > RULER_HEIGHT + ROW_HEIGHT_PX) return undefined;
-    const scale = this.#scale();
-    const frames = this.#editor.keyframes();
-    const frame = xToFrame(scale, clientX - rect.left);
-    const i = lowerBound(frames, frame);
-    let best: number | undefined;
-    let bestDx = HIT_RADIUS + 1;
-    for (const j of [i - 1, i]) {
-      if (j < 0 || j >= frames.length) continue;
-      const dx = Math.abs(frameToX(scale, frames[j]) - (clientX - rect.left));
-      if (dx < bestDx) {
-        bestDx = dx;
-        best = frames[j];
-      }
-    }
-    return bestDx <= HIT_RADIUS ? best : undefined;
+    return keyframeNear(this.#editor.keyframes(), this.#scale(), clientX - rect.left, HIT_RADIUS);
   }
 
   readonly #onPointerDown = (e: PointerEvent): void => {
@@ -424,61 +413,24 @@ export class Timeline {
   readonly #onKeyDown = (e: KeyboardEvent): void => {
     if (e.altKey || e.ctrlKey || e.metaKey) return;
     const editor = this.#editor;
-    const frame = editor.displayFrame;
-    const endFrame = editor.scene.endFrame;
-    let target: number;
-    switch (e.key) {
-      case 'ArrowLeft':
-      case 'ArrowDown':
-        target = frame - 1;
-        break;
-      case 'ArrowRight':
-      case 'ArrowUp':
-        target = frame + 1;
-        break;
-      case 'PageDown':
-        target = frame - 10;
-        break;
-      case 'PageUp':
-        target = frame + 10;
-        break;
-      case 'Home':
-        target = 0;
-        break;
-      case 'End':
-        target = endFrame;
-        break;
-      default:
-        return;
-    }
+    const target = sliderKeyFrame(e.key, editor.displayFrame, editor.scene.endFrame);
+    if (target === undefined) return;
     e.preventDefault();
     e.stopPropagation();
-    editor.goToFrame(Math.min(endFrame, Math.max(0, target)));
+    editor.goToFrame(target);
   };
 
   readonly #onWheel = (e: WheelEvent): void => {
     const endFrame = this.#editor.scene.endFrame;
     if (endFrame <= MIN_VISIBLE_FRAMES) return;
     e.preventDefault();
-    const s = this.#scale();
-    const span = s.end - s.start;
     const rect = this.dom.getBoundingClientRect();
-    const horizontal = e.shiftKey || Math.abs(e.deltaX) > Math.abs(e.deltaY);
-    let start: number;
-    let end: number;
-    if (horizontal) {
-      const delta = ((e.shiftKey ? e.deltaY : e.deltaX) / Math.max(1, s.x1 - s.x0)) * span;
-      start = Math.min(Math.max(0, s.start + delta), endFrame - span);
-      end = start + span;
-    } else {
-      const pivot = xToFrame(s, e.clientX - rect.left);
-      const zoom = Math.exp(e.deltaY * 0.0015);
-      const newSpan = Math.min(endFrame, Math.max(MIN_VISIBLE_FRAMES, span * zoom));
-      const t = span > 0 ? (pivot - s.start) / span : 0;
-      start = Math.min(Math.max(0, pivot - t * newSpan), endFrame - newSpan);
-      end = start + newSpan;
-    }
-    this.#view = start <= 0 && end >= endFrame ? null : { start, end };
+    this.#view = wheelView(this.#scale(), endFrame, {
+      deltaX: e.deltaX,
+      deltaY: e.deltaY,
+      shiftKey: e.shiftKey,
+      x: e.clientX - rect.left,
+    });
     this.#placePlayhead();
     this.#requestPaint();
   };
@@ -490,11 +442,4 @@ export class Timeline {
     this.#placePlayhead();
     this.#requestPaint();
   };
-}
-
-/** The keyframe list as it would be with `from` moved to `to` (for drawing a drag). */
-function movedFrames(frames: readonly number[], drag: { from: number; to: number }): number[] {
-  const out = frames.filter((f) => f !== drag.from && f !== drag.to);
-  out.splice(lowerBound(out, drag.to), 0, drag.to);
-  return out;
 }
