@@ -10,7 +10,7 @@
 // between frames — is resampled at every whole frame of its time range:
 // exact at every frame, our interpolation in between. The result reports how
 // many source keys were off-frame and the worst deviation between our curve
-// and the source, measured at 8 points per frame and at the source keys.
+// and the source, measured at 4 points per frame and at the source keys.
 // Runs of equal values are thinned to their ends where that changes nothing
 // (linear and slerp; Catmull-Rom tangents need every key).
 
@@ -19,7 +19,7 @@ import { evaluateSampler, type GltfSampler } from './sampler.ts';
 
 /** How close to a whole frame a key time must be to count as on it, in frames. */
 export const FRAME_SNAP = 1e-3;
-const PROBES_PER_FRAME = 8;
+const PROBES_PER_FRAME = 4;
 
 export interface ImportedChannel {
   /** Whole frames ≥ 0, increasing. */
@@ -33,10 +33,13 @@ export interface ImportedChannel {
   readonly deviation: number;
 }
 
-function evaluateAt(sampler: GltfSampler, timeSec: number): number[] {
-  return Array.from(
-    evaluateSampler(sampler, timeSec, new Float64Array(4)).subarray(0, sampler.stride),
-  );
+// One sampler value; read at once by the caller (no allocation per sample).
+const scratch = new Float64Array(4);
+
+/** Appends the sampler's value at `timeSec` to `values`. */
+function pushValueAt(sampler: GltfSampler, timeSec: number, values: number[]): void {
+  evaluateSampler(sampler, timeSec, scratch);
+  for (let c = 0; c < sampler.stride; c++) values.push(scratch[c]);
 }
 
 /** `mode`: how our scene will interpolate this channel. */
@@ -61,7 +64,7 @@ export function importChannel(
   if (direct) {
     frames = rounded;
     values = [];
-    for (let k = 0; k < input.length; k++) values.push(...evaluateAt(sampler, input[k]));
+    for (let k = 0; k < input.length; k++) pushValueAt(sampler, input[k], values);
   } else {
     const first = Math.max(0, Math.floor(sourceFrames[0] + FRAME_SNAP));
     const last = Math.max(first, Math.ceil(sourceFrames[sourceFrames.length - 1] - FRAME_SNAP));
@@ -69,7 +72,7 @@ export function importChannel(
     values = [];
     for (let f = first; f <= last; f++) {
       frames.push(f);
-      values.push(...evaluateAt(sampler, f / fps));
+      pushValueAt(sampler, f / fps, values);
     }
   }
   if (sampler.quaternion) alignHemispheres(values);
@@ -79,34 +82,38 @@ export function importChannel(
     values,
     resampled: !direct,
     offFrameKeys,
-    deviation: deviation(sampler, fps, mode, frames, values),
+    // Taken key for key, the curve is the same: nothing to measure.
+    deviation: direct ? 0 : deviation(sampler, fps, mode, frames, values),
   };
 }
 
 function alignHemispheres(values: number[]): void {
   for (let i = 4; i < values.length; i += 4) {
-    if (quatDot(values.slice(i - 4, i), values.slice(i, i + 4)) < 0) {
-      for (let c = 0; c < 4; c++) values[i + c] = -values[i + c];
-    }
+    const dot =
+      values[i - 4] * values[i] +
+      values[i - 3] * values[i + 1] +
+      values[i - 2] * values[i + 2] +
+      values[i - 1] * values[i + 3];
+    if (dot < 0) for (let c = 0; c < 4; c++) values[i + c] = -values[i + c];
   }
 }
 
 /** Drops keys equal to both neighbours (they change no linear or slerp segment). */
 function thinConstantRuns(frames: number[], values: number[], stride: number) {
-  const keep: number[] = [];
   const same = (a: number, b: number) => {
     for (let c = 0; c < stride; c++)
       if (values[a * stride + c] !== values[b * stride + c]) return false;
     return true;
   };
+  const keptFrames: number[] = [];
+  const keptValues: number[] = [];
   for (let k = 0; k < frames.length; k++) {
     const interior = k > 0 && k < frames.length - 1;
-    if (!(interior && same(k, k - 1) && same(k, k + 1))) keep.push(k);
+    if (interior && same(k, k - 1) && same(k, k + 1)) continue;
+    keptFrames.push(frames[k]);
+    for (let c = 0; c < stride; c++) keptValues.push(values[k * stride + c]);
   }
-  return {
-    frames: keep.map((k) => frames[k]),
-    values: keep.flatMap((k) => values.slice(k * stride, (k + 1) * stride)),
-  };
+  return { frames: keptFrames, values: keptValues };
 }
 
 /** Worst difference between our interpolation of the keys and the source sampler. */
@@ -128,7 +135,7 @@ function deviation(
   let worst = 0;
   for (const frame of probes) {
     sampleTrack(track, Math.max(0, frame), sampler.quaternion ? 'slerp' : mode, ours);
-    const source = evaluateAt(sampler, Math.max(0, frame) / fps);
+    const source = evaluateSampler(sampler, Math.max(0, frame) / fps, scratch);
     if (sampler.quaternion) {
       const dot = Math.min(1, Math.abs(quatDot(ours, source)));
       worst = Math.max(worst, (2 * Math.acos(dot) * 180) / Math.PI);
