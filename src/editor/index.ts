@@ -1,20 +1,10 @@
 // Public face of the headless editor core (src/editor): see CONTRACT.md.
-export {
-  Autosave,
-  type AutosaveManifest,
-  type AutosaveOptions,
-  type AutosaveProblem,
-  type AutosaveStart,
-  type AutosaveStore,
-  type AutosaveTimers,
-  type RestoredWork,
-  restoreCandidates,
-  startAutosave,
-  type TabPresence,
-} from './autosave.ts';
 export { ManualClock, systemClock } from './clock.ts';
+export type { PrimitivePatch } from './commands/validate.ts';
 export { Editor, type EditorOptions } from './editor.ts';
 export { type LoadedFile, loadSceneFile } from './files.ts';
+export type { KeyDrag, KeyDragMode } from './key-drag.ts';
+export { CHANNEL_NAMES, KEY_CHANNELS, type KeyQuery, type KeyRef, keyRefId } from './key-refs.ts';
 export type { SelectMode } from './selection.ts';
 export {
   type Clock,

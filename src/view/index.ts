@@ -13,7 +13,7 @@
 // deselects; light icons are clickable too), the gizmo sits on the primary
 // selection (the root included) and follows editor.prefs.gizmoMode /
 // gizmoSpace, turning a drag into beginDrag / previewDrag / commitDrag
-// (Escape cancels). The selection is outlined in --accent (selection.ts).
+// (Escape cancels). The selection is outlined in --accent (selection-outline.ts).
 //
 // Rendering is on demand: nothing is drawn while the editor is idle; editor
 // events (document, selection, frame, pose, pending, prefs), camera moves and
@@ -26,8 +26,9 @@
 //
 // For tests and tools: the canvas has role "img" and the name "Viewport"; the
 // orientation widget's buttons are named "Front view", "Top view", …; every
-// pose apply leaves an `anim-apply` User Timing measure and every drawn frame
-// a `viewport-render` one (see perf.ts).
+// pose apply leaves an `anim-apply` User Timing measure, every drawn frame
+// a `viewport-render` one and every world-matrix update a `scene-matrices`
+// one (see perf.ts).
 //
 // Lighting: the document's lights only (intensity × π, no distance decay;
 // directional and spot lights shine along the node's local −Z; see
@@ -35,5 +36,14 @@
 // document has no light at all. Material ambient × the lights' ambient terms
 // is added as emissive (see materials.ts).
 export type { CameraView } from './camera.ts';
-export { APPLY_MEASURE, MAX_MEASURES, RENDER_MEASURE } from './perf.ts';
+export {
+  type ExportOutcome,
+  type ExportProgress,
+  type OfferedFormat,
+  QUALITY_PRESETS,
+  RenderOut,
+  VIDEO_FORMATS,
+} from './export/index.ts';
+export { APPLY_MEASURE, MATRICES_MEASURE, MAX_MEASURES, RENDER_MEASURE } from './perf.ts';
+export { FrameRenderer, maxRenderSize, type RenderCamera } from './render-out.ts';
 export { Viewport } from './Viewport.ts';

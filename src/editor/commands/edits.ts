@@ -32,7 +32,7 @@ export interface NodeFields {
 }
 
 /** Scene-wide settings. */
-export type SceneFields = Pick<Scene, 'name' | 'fps' | 'endFrame' | 'interpolation'>;
+export type SceneFields = Pick<Scene, 'name' | 'fps' | 'endFrame' | 'interpolation' | 'lighting'>;
 
 export interface Place {
   parentId: string;
@@ -150,6 +150,18 @@ export class Transaction {
     mutate(scratch);
     if (sameKeys(node.keys, scratch.keys)) return false;
     this.#do({ kind: 'keys', id: node.id, before: node.keys, after: scratch.keys });
+    return true;
+  }
+
+  /**
+   * Installs a key list built elsewhere (sorted, valid, never mutated
+   * afterwards); for edits of many nodes where editKeys' deep copy and
+   * comparison would cost more than the edit. Returns whether it changed.
+   */
+  replaceKeys(node: SceneNode, keys: Key[]): boolean {
+    const before = node.keys;
+    if (keys.length === before.length && keys.every((key, i) => key === before[i])) return false;
+    this.#do({ kind: 'keys', id: node.id, before, after: keys });
     return true;
   }
 

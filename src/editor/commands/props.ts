@@ -1,13 +1,13 @@
 // Field commands: a mesh's primitive and material, a light's parameters, and
-// the scene settings (name, fps, end frame, interpolation). Each replaces the
+// the scene settings (name, fps, end frame, interpolation, lighting). Each replaces the
 // field with a new value object (never edits it in place), and carries a
 // merge key so dragging a number field or a colour picker is one undo step.
 
 import type {
   Interpolation,
+  Lighting,
   LightParams,
   Material,
-  Primitive,
   Scene,
   SceneNode,
 } from '../../scene/index.ts';
@@ -16,7 +16,13 @@ import type { Transaction } from './edits.ts';
 import { requireNode } from './nodes.ts';
 import { refuse } from './refusal.ts';
 import type { CommandInfo } from './types.ts';
-import { checkMaterial, checkPrimitive, isFiniteNumber, patchLightParams } from './validate.ts';
+import {
+  checkMaterial,
+  isFiniteNumber,
+  type PrimitivePatch,
+  patchLightParams,
+  patchPrimitive,
+} from './validate.ts';
 
 /** Highest frame rate accepted; beyond it frames are shorter than any display refresh. */
 
@@ -28,10 +34,11 @@ function sameJson(a: unknown, b: unknown): boolean {
   return JSON.stringify(a) === JSON.stringify(b);
 }
 
-export function setPrimitive(tx: Transaction, id: string, primitive: Primitive): CommandInfo {
+/** A kind change starts from that kind's defaults (patchPrimitive); same kind: the given fields change. */
+export function setPrimitive(tx: Transaction, id: string, patch: PrimitivePatch): CommandInfo {
   const node = requireNode(tx, id);
   if (node.type !== 'mesh') refuse(`${node.name} is not a mesh`);
-  checkPrimitive(primitive);
+  const primitive = patchPrimitive(node.primitive, patch);
   if (!sameJson(node.primitive, primitive)) tx.setNodeFields(node, { primitive });
   return { label: `Change ${node.name} shape`, mergeKey: `primitive:${id}` };
 }
@@ -61,6 +68,14 @@ export function setInterpolation(tx: Transaction, mode: Interpolation): CommandI
   if (mode !== 'linear' && mode !== 'catmull-rom') refuse(`Unknown interpolation '${mode}'`);
   if (mode !== tx.scene.interpolation) tx.setSceneFields({ interpolation: mode });
   return { label: 'Set interpolation' };
+}
+
+export function setLighting(tx: Transaction, mode: Lighting): CommandInfo {
+  if (mode !== 'classic' && mode !== 'physical') {
+    refuse(`Unknown lighting '${String(mode)}': expected 'classic' or 'physical'`);
+  }
+  if (mode !== (tx.scene.lighting ?? 'physical')) tx.setSceneFields({ lighting: mode });
+  return { label: `Set lighting to ${mode === 'classic' ? 'Classic' : 'Physical'}` };
 }
 
 export function setFps(tx: Transaction, fps: number): CommandInfo {

@@ -16,9 +16,9 @@ import {
   dropTargetAt,
   isValidDrop,
   type TreeRow,
-} from '../../../src/ui/outliner-drop.ts';
-import { parseStoredPrefs } from '../../../src/ui/prefs.ts';
-import { documentTitle } from '../../../src/ui/title.ts';
+} from '../../../src/ui/outliner/drop.ts';
+import { parseStoredPrefs } from '../../../src/ui/shell/prefs.ts';
+import { documentTitle } from '../../../src/ui/shell/title.ts';
 
 /** Root ▸ [g ▸ [a, b], c, d] with readable ids. */
 function makeEditor(): Editor {
@@ -178,7 +178,7 @@ describe('parseStoredPrefs', () => {
 
 describe('documentTitle', () => {
   it('names the scene and marks unsaved changes', () => {
-    expect(documentTitle('Robot arm', false)).toBe('Robot arm — Keyframe Editor');
-    expect(documentTitle('Robot arm', true)).toBe('• Robot arm — Keyframe Editor');
+    expect(documentTitle('robot-arm.json', false)).toBe('robot-arm.json — Keyframe Editor');
+    expect(documentTitle('robot-arm.json', true)).toBe('• robot-arm.json — Keyframe Editor');
   });
 });

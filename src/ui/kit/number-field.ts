@@ -1,0 +1,325 @@
+// A numeric field: type a value (Enter or blur commits, Escape reverts),
+// step it with Up/Down, or drag its label sideways to scrub it (Blender-style).
+//
+// The input is `type="text"` with role="spinbutton" rather than
+// `type="number"`: number inputs reject "1+2", reformat as you type, and
+// change value on a stray mouse wheel. aria-valuenow carries the number.
+//
+// The owner pushes model values in with setValue(); a field the user is
+// typing into ("dirty") is never overwritten, so playback or an event from
+// elsewhere cannot eat half-typed input.
+
+import './number-field.css';
+import { formatFixed, parseNumberExpression } from './parse-number.ts';
+import { beginPointerDrag, type PointerDrag } from './pointer-drag.ts';
+
+export interface ScrubHandlers {
+  /** The scrub starts (first real movement after pointerdown). */
+  begin(): void;
+  /** Called with each new value during the scrub. */
+  preview(value: number): void;
+  /** The scrub ends: commit (pointer released) or cancel (Escape / pointer cancelled). */
+  end(commit: boolean): void;
+}
+
+export interface NumberFieldOptions {
+  /** Accessible name, e.g. "Translation X". */
+  label: string;
+  /** Short visible label inside the field, which is also a scrub handle, e.g. "X". */
+  text?: string;
+  /** Colours the field like Blender's axis fields. */
+  axis?: 'x' | 'y' | 'z';
+  /** Value change per pixel of scrubbing and per Up/Down press. Default 0.01. */
+  step?: number;
+  /** Decimals shown; values are rounded to them when scrubbed. Default 3. */
+  decimals?: number;
+  /** Custom display text (e.g. trimmed zeros); defaults to exactly `decimals` decimals. */
+  format?: (value: number) => string;
+  /** Unit drawn after the value, not part of it (e.g. "°"). */
+  suffix?: string;
+  min?: number;
+  max?: number;
+  /** Called with a new value that differs from the shown one. */
+  onCommit(value: number): void;
+  /** Live scrubbing. Without it a scrub previews in the field and commits once at the end. */
+  scrub?: ScrubHandlers;
+  /** Tooltip. */
+  title?: string;
+}
+
+const FINE = 0.1;
+const COARSE = 10;
+
+export class NumberField {
+  readonly dom: HTMLElement;
+  readonly input: HTMLInputElement;
+  readonly #options: NumberFieldOptions;
+  readonly #decimals: number;
+  readonly #step: number;
+  /** The last value pushed by the owner (or committed). */
+  #modelValue = 0;
+  /** The text that shows modelValue; anything else in the input is the user's edit. */
+  #shownText = '';
+  #dirty = false;
+  #disabled = false;
+  /** The scrub in progress (from the press on a handle to its release). */
+  #scrub: PointerDrag | null = null;
+  #flashTimer = 0;
+
+  constructor(options: NumberFieldOptions) {
+    this.#options = options;
+    this.#decimals = options.decimals ?? 3;
+    this.#step = options.step ?? 0.01;
+
+    this.dom = document.createElement('div');
+    this.dom.className = 'nf';
+    if (options.axis) this.dom.classList.add(`nf-${options.axis}`);
+    if (options.title) this.dom.title = options.title;
+
+    if (options.text !== undefined) {
+      const handle = document.createElement('span');
+      handle.className = 'nf-handle';
+      handle.textContent = options.text;
+      handle.setAttribute('aria-hidden', 'true');
+      this.dom.append(handle);
+      this.addScrubHandle(handle);
+    }
+
+    this.input = document.createElement('input');
+    this.input.type = 'text';
+    this.input.inputMode = 'decimal';
+    this.input.autocomplete = 'off';
+    this.input.spellcheck = false;
+    this.input.className = 'nf-input';
+    this.input.setAttribute('role', 'spinbutton');
+    this.input.setAttribute('aria-label', options.label);
+    if (options.min !== undefined) this.input.setAttribute('aria-valuemin', String(options.min));
+    if (options.max !== undefined) this.input.setAttribute('aria-valuemax', String(options.max));
+    this.dom.append(this.input);
+
+    if (options.suffix) {
+      const suffix = document.createElement('span');
+      suffix.className = 'nf-suffix';
+      suffix.textContent = options.suffix;
+      suffix.setAttribute('aria-hidden', 'true');
+      this.dom.append(suffix);
+    }
+
+    this.input.addEventListener('input', this.#onInput);
+    this.input.addEventListener('keydown', this.#onKeyDown);
+    this.input.addEventListener('blur', this.#onBlur);
+    this.input.addEventListener('focus', this.#onFocus);
+    this.setValue(0);
+  }
+
+  /** The value the field shows (the model's, not half-typed text). */
+  get value(): number {
+    return this.#modelValue;
+  }
+
+  /** Shows `value` unless the user is typing into the field; writes the DOM only when the text changes. */
+  setValue(value: number): void {
+    this.#modelValue = value;
+    if (this.#dirty || this.#scrub !== null) return;
+    this.#show(value);
+  }
+
+  /** Changes the upper bound (clamping typed and scrubbed values; aria-valuemax). */
+  setMax(max: number): void {
+    if (this.#options.max === max) return;
+    this.#options.max = max;
+    this.input.setAttribute('aria-valuemax', String(max));
+  }
+
+  setDisabled(disabled: boolean): void {
+    if (disabled === this.#disabled) return;
+    this.#disabled = disabled;
+    this.input.disabled = disabled;
+    this.dom.classList.toggle('nf-disabled', disabled);
+  }
+
+  /** Makes `el` (e.g. a row label) a scrub handle for this field: drag sideways to change the value. */
+  addScrubHandle(el: HTMLElement): void {
+    el.classList.add('nf-scrub');
+    el.addEventListener('pointerdown', (e) => this.#onHandleDown(e, el));
+  }
+
+  dispose(): void {
+    this.#scrub?.cancel();
+    window.clearTimeout(this.#flashTimer);
+    this.dom.remove();
+  }
+
+  #format(value: number): string {
+    return this.#options.format ? this.#options.format(value) : formatFixed(value, this.#decimals);
+  }
+
+  #show(value: number): void {
+    const text = this.#format(value);
+    this.#shownText = text;
+    if (this.input.value !== text) this.input.value = text;
+    const now = String(value);
+    if (this.input.getAttribute('aria-valuenow') !== now) {
+      this.input.setAttribute('aria-valuenow', now);
+    }
+  }
+
+  #clamp(value: number): number {
+    const { min, max } = this.#options;
+    if (min !== undefined && value < min) return min;
+    if (max !== undefined && value > max) return max;
+    return value;
+  }
+
+  #round(value: number): number {
+    const f = 10 ** this.#decimals;
+    return Math.round(value * f) / f;
+  }
+
+  readonly #onFocus = (): void => {
+    // Select everything so typing replaces the value, as in every DCC tool.
+    this.input.select();
+  };
+
+  readonly #onInput = (): void => {
+    this.#dirty = this.input.value !== this.#shownText;
+    this.dom.classList.remove('nf-invalid');
+  };
+
+  readonly #onBlur = (): void => {
+    if (this.#dirty) this.#commitText();
+  };
+
+  readonly #onKeyDown = (e: KeyboardEvent): void => {
+    switch (e.key) {
+      case 'Enter':
+        e.preventDefault();
+        if (this.#dirty) this.#commitText();
+        this.input.select();
+        break;
+      case 'Escape':
+        if (!this.#dirty) return; // let the app use Escape (e.g. to blur or deselect)
+        e.preventDefault();
+        e.stopPropagation();
+        this.#revert();
+        this.input.select();
+        break;
+      case 'ArrowUp':
+      case 'ArrowDown': {
+        // Up/Down steps the value (spinbutton semantics) and must not reach the
+        // app's Up/Down (previous / next keyframe) shortcut.
+        e.preventDefault();
+        e.stopPropagation();
+        const base = this.#dirty ? parseNumberExpression(this.input.value) : this.#modelValue;
+        if (!Number.isFinite(base)) {
+          this.#reject();
+          return;
+        }
+        const factor = e.shiftKey ? FINE : e.ctrlKey || e.metaKey ? COARSE : 1;
+        const sign = e.key === 'ArrowUp' ? 1 : -1;
+        this.#dirty = false;
+        this.#commitValue(this.#clamp(this.#round(base + sign * this.#step * factor)));
+        this.input.select();
+        break;
+      }
+      default:
+        break;
+    }
+  };
+
+  /** Parses the typed text; commits a changed value, or flashes and reverts on invalid input. */
+  #commitText(): void {
+    const text = this.input.value;
+    this.#dirty = false;
+    if (text === this.#shownText) return;
+    const parsed = parseNumberExpression(text);
+    if (!Number.isFinite(parsed)) {
+      this.#reject();
+      return;
+    }
+    this.#commitValue(this.#clamp(parsed));
+  }
+
+  #commitValue(value: number): void {
+    if (value === this.#modelValue) {
+      this.#show(this.#modelValue);
+      return;
+    }
+    // Show the new value at once; the owner's next setValue() corrects it if
+    // the model refused or adjusted it (clamping, rounding, a notice).
+    this.#modelValue = value;
+    this.#show(value);
+    this.#options.onCommit(value);
+  }
+
+  #revert(): void {
+    this.#dirty = false;
+    this.#show(this.#modelValue);
+  }
+
+  /** Invalid input: back to the model value, with a short red flash. */
+  #reject(): void {
+    this.#revert();
+    this.dom.classList.remove('nf-invalid');
+    // Restart the animation even when rejecting twice in a row.
+    void this.dom.offsetWidth;
+    this.dom.classList.add('nf-invalid');
+    window.clearTimeout(this.#flashTimer);
+    this.#flashTimer = window.setTimeout(() => this.dom.classList.remove('nf-invalid'), 700);
+  }
+
+  #onHandleDown(e: PointerEvent, handle: HTMLElement): void {
+    if (e.button !== 0 || this.#disabled || this.#scrub !== null) return;
+    e.preventDefault();
+    if (this.#dirty) this.#commitText();
+    // A scrub is not typing: a text field still focused (this one or another,
+    // e.g. after Enter in the frame box) lets go, so Ctrl+Z etc. reach the app.
+    const active = document.activeElement;
+    if (active instanceof HTMLInputElement || active instanceof HTMLTextAreaElement) active.blur();
+    const startValue = this.#modelValue;
+    let value = startValue;
+    // Integrate movement so that switching Shift/Ctrl mid-drag does not jump.
+    let accumulated = 0;
+    let lastX = e.clientX;
+    this.dom.classList.add('nf-scrubbing');
+
+    this.#scrub = beginPointerDrag(
+      e,
+      {
+        onStart: () => this.#options.scrub?.begin(),
+        onMove: (ev) => {
+          const dx = ev.clientX - lastX;
+          lastX = ev.clientX;
+          const factor = ev.shiftKey ? FINE : ev.ctrlKey || ev.metaKey ? COARSE : 1;
+          accumulated += dx * this.#step * factor;
+          const next = this.#clamp(this.#round(startValue + accumulated));
+          if (next === value) return;
+          value = next;
+          // Show the scrubbed value directly (setValue is held off while scrubbing).
+          this.#show(value);
+          this.#options.scrub?.preview(value);
+        },
+        onEnd: (commit, scrubbed) => {
+          this.dom.classList.remove('nf-scrubbing');
+          this.#scrub = null;
+          if (!scrubbed) {
+            // A click on the label edits the field.
+            if (commit) this.input.focus();
+            return;
+          }
+          const scrub = this.#options.scrub;
+          if (scrub) {
+            scrub.end(commit);
+            if (!commit) this.#show(this.#modelValue);
+          } else if (commit && value !== startValue) {
+            this.#modelValue = startValue;
+            this.#commitValue(value);
+          } else {
+            this.#show(this.#modelValue);
+          }
+        },
+      },
+      { threshold: 'x', capture: handle },
+    );
+  }
+}

@@ -1,0 +1,2 @@
+// Public face of src/ui/outliner: the scene tree panel.
+export { Outliner } from './outliner.ts';
