@@ -2,6 +2,7 @@
 // and wires them together. Wiring only — behaviour lives in the modules.
 
 import { Editor } from './editor/index.ts';
+import { exportGlb } from './gltf/index.ts';
 import { bindAutosave, openAutosaveSession } from './persist/index.ts';
 import {
   addNode,
@@ -21,6 +22,7 @@ import {
   bindDocumentTitle,
   downloadBlob,
   type ExportKind,
+  GltfFiles,
   Inspector,
   installShortcuts,
   loadStoredPrefs,
@@ -132,7 +134,12 @@ const openExport = (kind: ExportKind) =>
     },
     kind,
   );
-const app = new AppCommands(editor, files, outliner, view, openExport);
+// File ▸ Export glTF (.glb)… (src/gltf).
+const gltf = new GltfFiles(editor, alerts, {
+  exportGlb: (s) => exportGlb(s),
+  download: downloadBlob,
+});
+const app = new AppCommands(editor, files, outliner, view, openExport, gltf);
 layout.menubar.append(new MenuBar(appMenus(app)).dom);
 layout.title.append(new SceneTitle(editor).dom);
 bindDocumentTitle(editor);

@@ -30,6 +30,7 @@ export {
   AppLayout,
   appMenus,
   bindDocumentTitle,
+  GltfFiles,
   installShortcuts,
   loadStoredPrefs,
   MenuBar,

@@ -172,6 +172,14 @@ export const APP_ACTIONS: readonly AppAction[] = [
       run: (app) => app.exportFile?.(kind),
     }),
   ),
+  {
+    id: 'file.export-glb',
+    menu: 'File',
+    group: 'export',
+    label: 'Export glTF (.glb)…',
+    visible: (app) => app.gltf !== undefined,
+    run: (app) => void app.gltf?.exportGlb(),
+  },
 
   // ---- Edit
   {

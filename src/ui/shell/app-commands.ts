@@ -7,6 +7,7 @@ import type { Editor, NewNodeKind } from '../../editor/index.ts';
 import type { ExportKind } from '../export/index.ts';
 import type { Outliner } from '../outliner/index.ts';
 import type { SceneFiles } from './files.ts';
+import type { GltfFiles } from './gltf-files.ts';
 
 /** What the viewport offers the shell (wired in main.ts). Optional parts appear in the View menu only when present. */
 export interface ViewControls {
@@ -23,6 +24,8 @@ export class AppCommands {
   readonly view: ViewControls;
   /** Opens an export dialog (File ▸ Export…; main.ts wires src/view's renderer in); the items appear only when given. */
   readonly exportFile: ((kind: ExportKind) => void) | undefined;
+  /** File ▸ glTF export / import (main.ts wires src/gltf in); the items appear only when given. */
+  readonly gltf: GltfFiles | undefined;
 
   constructor(
     editor: Editor,
@@ -30,12 +33,14 @@ export class AppCommands {
     outliner: Outliner,
     view: ViewControls,
     exportFile?: (kind: ExportKind) => void,
+    gltf?: GltfFiles,
   ) {
     this.editor = editor;
     this.files = files;
     this.outliner = outliner;
     this.view = view;
     this.exportFile = exportFile;
+    this.gltf = gltf;
   }
 
   /** The selected nodes that editing commands act on (the root is never deleted, grouped or duplicated). */
