@@ -115,6 +115,12 @@ const view: ViewControls = {
     },
     setVisible: (visible) => void viewport.toggleGrid(visible),
   },
+  fourViews: {
+    get on() {
+      return viewport.layout === 'quad';
+    },
+    set: (on) => viewport.setLayout(on ? 'quad' : 'single'),
+  },
 };
 const app = new AppCommands(editor, files, outliner, view);
 layout.menubar.append(new MenuBar(appMenus(app)).dom);

@@ -109,7 +109,7 @@ export class QuadView {
       return pane;
     });
     this.#active = this.panes[3];
-    this.#active.dom.classList.add('kf-quad-active');
+    this.#mark(this.#active, true);
   }
 
   get active(): QuadPane {
@@ -118,9 +118,9 @@ export class QuadView {
 
   activate(pane: QuadPane): void {
     if (pane === this.#active) return;
-    this.#active.dom.classList.remove('kf-quad-active');
+    this.#mark(this.#active, false);
     this.#active = pane;
-    pane.dom.classList.add('kf-quad-active');
+    this.#mark(pane, true);
     this.#host.onActivate(pane);
   }
 
@@ -198,6 +198,13 @@ export class QuadView {
   dispose(): void {
     for (const pane of this.panes) pane.orbit.dispose();
     this.dom.remove();
+  }
+
+  /** The active pane is outlined, and says so to assistive technology (aria-current). */
+  #mark(pane: QuadPane, active: boolean): void {
+    pane.dom.classList.toggle('kf-quad-active', active);
+    if (active) pane.dom.setAttribute('aria-current', 'true');
+    else pane.dom.removeAttribute('aria-current');
   }
 
   #onPointerDown(pane: QuadPane, event: PointerEvent): void {

@@ -59,6 +59,8 @@ export class AnimationPanel {
   private readonly timeLabel: HTMLElement;
   private readonly pending: HTMLElement;
   private readonly cubic: ReturnType<typeof toggleChip>;
+  /** The scene's Lighting setting (Classic = the 2013 modeler's look, Physical = three.js's). */
+  private readonly lighting: HTMLSelectElement;
   private readonly loop: ReturnType<typeof toggleChip>;
   private readonly autoKey: ReturnType<typeof toggleChip>;
   private shownPlaying: boolean | null = null;
@@ -177,6 +179,23 @@ export class AnimationPanel {
         this.update();
       },
     });
+    this.lighting = h(
+      'select',
+      'ap-select',
+      {
+        'aria-label': 'Lighting',
+        title:
+          'Lighting: Classic draws as the 2013 CS 4621 modeler did (Blinn-Phong, black background); Physical is three.js shading. Saved with the scene.',
+      },
+      [
+        h('option', '', { value: 'physical' }, ['Physical']),
+        h('option', '', { value: 'classic' }, ['Classic']),
+      ],
+    );
+    this.lighting.addEventListener('change', () => {
+      editor.setLighting(this.lighting.value === 'classic' ? 'classic' : 'physical');
+      this.update();
+    });
     const fpsLabel = h('span', 'ap-field-label', {}, ['FPS']);
     const endLabel = h('span', 'ap-field-label', {}, ['End']);
     this.fpsField.addScrubHandle(fpsLabel);
@@ -187,6 +206,7 @@ export class AnimationPanel {
       this.autoKey.el,
     ]);
     const settings = h('div', 'ap-group ap-settings', {}, [
+      this.lighting,
       fpsLabel,
       this.fpsField.dom,
       endLabel,
@@ -248,6 +268,8 @@ export class AnimationPanel {
 
     this.pending.hidden = editor.pendingIds.length === 0;
     this.cubic.set(scene.interpolation === 'catmull-rom');
+    const lighting = scene.lighting ?? 'physical';
+    if (this.lighting.value !== lighting) this.lighting.value = lighting;
     this.loop.set(editor.prefs.loop);
     this.autoKey.set(editor.prefs.autoKey);
   }

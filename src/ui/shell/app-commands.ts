@@ -13,6 +13,8 @@ export interface ViewControls {
   frameSelection(): void;
   cameraViews?: readonly { label: string; hint?: string; run(): void }[];
   grid?: { readonly visible: boolean; setVisible(visible: boolean): void };
+  /** Four views (Top, Front, Right, Perspective) instead of the one free view. */
+  fourViews?: { readonly on: boolean; set(on: boolean): void };
 }
 
 export class AppCommands {
@@ -60,6 +62,12 @@ export class AppCommands {
   renameSelected(): void {
     const id = this.editable.at(-1);
     if (id !== undefined) this.outliner.startRename(id);
+  }
+
+  /** View ▸ Four views / Ctrl+Alt+Q, as Blender's quad view. */
+  toggleFourViews(): void {
+    const fourViews = this.view.fourViews;
+    if (fourViews) fourViews.set(!fourViews.on);
   }
 
   undo(): void {

@@ -177,6 +177,15 @@ export class SceneFiles {
     download(fileName, text);
   }
 
+  /**
+   * File ▸ Export as CS 4621 scene (.txt)…: downloads the document in the
+   * 2013 modeler's format; the editor's notice says what the format dropped.
+   */
+  exportLegacy(): void {
+    const { fileName, text } = this.#editor.exportLegacy();
+    download(fileName, text, 'text/plain');
+  }
+
   /** File ▸ Save As…: asks for the scene name (renaming the scene if it changed), then saves. */
   async saveAs(): Promise<void> {
     const current = this.#editor.scene.name;
@@ -251,8 +260,8 @@ function hasFiles(e: DragEvent): boolean {
 }
 
 /** Hands `text` to the browser as a download named `fileName`. */
-function download(fileName: string, text: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
+function download(fileName: string, text: string, type = 'application/json'): void {
+  const url = URL.createObjectURL(new Blob([text], { type }));
   const a = h('a', '', { href: url, download: fileName });
   document.body.append(a);
   a.click();

@@ -58,6 +58,12 @@ export function appMenus(app: AppCommands): MenuSpec[] {
           keys: 'Control+Shift+S',
           run: () => void files.saveAs(),
         },
+        SEPARATOR,
+        {
+          kind: 'item',
+          label: 'Export as CS 4621 scene (.txt)…',
+          run: () => files.exportLegacy(),
+        },
       ],
     },
     {
@@ -170,6 +176,16 @@ export function appMenus(app: AppCommands): MenuSpec[] {
                 hint: v.hint,
                 run: () => v.run(),
               })),
+          });
+        }
+        const fourViews = view.fourViews;
+        if (fourViews) {
+          entries.push(SEPARATOR, {
+            kind: 'check',
+            label: 'Four views',
+            checked: fourViews.on,
+            hint: 'Ctrl+Alt+Q',
+            run: () => app.toggleFourViews(),
           });
         }
         const grid = view.grid;

@@ -43,6 +43,13 @@ export function installShortcuts(app: AppCommands, scopes: ShortcutScopes): () =
     const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
     const mod = e.ctrlKey || e.metaKey;
 
+    if (mod && e.altKey && !e.shiftKey && e.code === 'KeyQ') {
+      // Ctrl+Alt+Q: Four views (Blender's quad view); by code, as Alt changes e.key on some layouts.
+      e.preventDefault();
+      if (!e.repeat) app.toggleFourViews();
+      return;
+    }
+
     if (mod && !e.altKey) {
       let run: (() => void) | null = null;
       switch (key) {
