@@ -5,6 +5,8 @@
 //   viewport.frameSelection();           // fit the selection (key F on the canvas)
 //   viewport.setCameraView('front');     // 'perspective' | 'front' | 'back' | 'left' | 'right' | 'top' | 'bottom'
 //   viewport.toggleGrid();               // show / hide the floor grid, returns the new state
+//   viewport.setLayout('quad');          // Four views: Top / Front / Right (ortho) + Perspective, the
+//                                        // original modeler's default cameras (quad-view.ts); 'single' back
 //   viewport.resize();                   // follows its element by itself (ResizeObserver)
 //   viewport.dispose();
 //
@@ -33,7 +35,13 @@
 // directional and spot lights shine along the node's local −Z; see
 // lights.ts), plus a faint sky light and a camera headlight only while the
 // document has no light at all. Material ambient × the lights' ambient terms
-// is added as emissive (see materials.ts).
+// is added as emissive (see materials.ts). With scene.lighting 'classic' the
+// meshes use the 2013 modeler's Blinn-Phong instead (classic-material.ts) on
+// a black background.
+//
+// Four views: each view is a region named "Top view", "Front view", "Right
+// view", "Perspective view" over its quarter of the canvas; the active one
+// has aria-current="true" and an accent outline.
 export type { CameraView } from './camera.ts';
 export { APPLY_MEASURE, MAX_MEASURES, RENDER_MEASURE } from './perf.ts';
 export { Viewport } from './Viewport.ts';
