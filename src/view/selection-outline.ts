@@ -204,7 +204,9 @@ export class SelectionOutline {
   /** Draws the outline over what `renderer` just rendered to the screen (which needs a stencil buffer). */
   render(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera): void {
     if (!this.active) return;
-    const size = renderer.getDrawingBufferSize(scratchSize);
+    // The viewport being drawn (one quarter in Four views), in drawing-buffer pixels.
+    const viewport = renderer.getCurrentViewport(scratchViewport);
+    const size = scratchSize.set(viewport.z, viewport.w);
     const width = WIDTH_PX * renderer.getPixelRatio();
     for (const shell of [this.#shell, this.#primaryShell]) {
       shell.uniforms.resolution.value.copy(size);
@@ -247,3 +249,4 @@ export class SelectionOutline {
 }
 
 const scratchSize = new THREE.Vector2();
+const scratchViewport = new THREE.Vector4();
