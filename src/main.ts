@@ -120,6 +120,12 @@ const view: ViewControls = {
     },
     setVisible: (visible) => void viewport.toggleGrid(visible),
   },
+  fourViews: {
+    get on() {
+      return viewport.layout === 'quad';
+    },
+    set: (on) => viewport.setLayout(on ? 'quad' : 'single'),
+  },
 };
 // File ▸ Export video… / PNG sequence… / frame as PNG (src/ui/export over src/view/export).
 const renderOut = new RenderOut(editor, () => viewport.renderCamera);

@@ -180,6 +180,13 @@ export const APP_ACTIONS: readonly AppAction[] = [
     visible: (app) => app.gltf !== undefined,
     run: (app) => void app.gltf?.exportGlb(),
   },
+  {
+    id: 'file.export-cs4621',
+    menu: 'File',
+    group: 'export',
+    label: 'Export as CS 4621 scene (.txt)…',
+    run: (app) => app.files.exportLegacy(),
+  },
 
   // ---- Edit
   {
@@ -277,6 +284,16 @@ export const APP_ACTIONS: readonly AppAction[] = [
         hint: v.hint,
         run: () => v.run(),
       })),
+  },
+  {
+    id: 'view.four-views',
+    menu: 'View',
+    group: 'layout',
+    label: 'Four views',
+    visible: (app) => app.view.fourViews !== undefined,
+    checked: (app) => app.view.fourViews?.on ?? false,
+    keys: ['Mod+Alt+Q'],
+    run: (app) => app.toggleFourViews(),
   },
   {
     id: 'view.grid',
