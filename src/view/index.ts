@@ -34,6 +34,12 @@
 // lights.ts), plus a faint sky light and a camera headlight only while the
 // document has no light at all. Material ambient × the lights' ambient terms
 // is added as emissive (see materials.ts).
+//
+// Exports (render-out.ts, export/): a FrameRenderer draws the document at
+// exactly frame f, offscreen at any size, with the viewport's graph, materials
+// and lights but none of its overlays; RenderOut turns ranges of frames into
+// MP4 / WebM (WebCodecs + mediabunny), PNG-sequence zips and stills, holding
+// document edits while it runs. viewport.renderCamera hands it the current view.
 export type { CameraView } from './camera.ts';
 export {
   type ExportOutcome,

@@ -206,7 +206,7 @@ function maxSizeOf(gl: WebGL2RenderingContext | WebGLRenderingContext): number {
  * lights.ts) holds the light, its target, and unlit meshes / lines drawn as
  * its icon or pick proxy. Hides the latter; the lights keep shining.
  */
-function hideLightIcons(root: THREE.Object3D): void {
+export function hideLightIcons(root: THREE.Object3D): void {
   root.traverse((object) => {
     if (object.name !== 'light-content') return;
     for (const child of object.children) {

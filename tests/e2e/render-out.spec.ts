@@ -136,6 +136,9 @@ test('Cancel mid-export: nothing downloaded, no error, edits wait meanwhile, the
   await dialog.getByRole('button', { name: 'Export', exact: true }).click();
   const bar = dialog.getByRole('progressbar');
   await expect(bar).toBeVisible();
+  // A compact panel while it runs: the settings make way for the progress.
+  await expect(numberField(dialog, 'Width')).toBeHidden();
+  await expect(dialog.getByRole('button', { name: 'Export', exact: true })).toBeHidden();
   await expect(dialog.getByText(/document edits wait until the export ends/)).toBeVisible();
   await expect(
     dialog.getByText(
@@ -218,6 +221,7 @@ test('without WebCodecs the video dialog says so and offers the PNG sequence', a
   await expect(
     dialog.getByText(/cannot encode video: it has no WebCodecs video encoder/),
   ).toBeVisible();
+  await expect(dialog.getByRole('button', { name: 'Export', exact: true })).toBeHidden();
   await dialog.getByRole('button', { name: 'Export PNG sequence…' }).click();
   const sequence = page.getByRole('dialog', { name: 'Export PNG sequence' });
   await setFields(sequence, { 'Start frame': 0, 'End frame': 2, Width: 64, Height: 36 });
