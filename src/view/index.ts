@@ -43,6 +43,12 @@
 // Four views: each view is a region named "Top view", "Front view", "Right
 // view", "Perspective view" over its quarter of the canvas; the active one
 // has aria-current="true" and an accent outline.
+//
+// Exports (render-out.ts, export/): a FrameRenderer draws the document at
+// exactly frame f, offscreen at any size, with the viewport's graph, materials
+// and lights but none of its overlays; RenderOut turns ranges of frames into
+// MP4 / WebM (WebCodecs + mediabunny), PNG-sequence zips and stills, holding
+// document edits while it runs. viewport.renderCamera hands it the current view.
 export type { CameraView } from './camera.ts';
 export {
   type ExportOutcome,
