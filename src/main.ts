@@ -19,11 +19,14 @@ import {
   AppLayout,
   appMenus,
   bindDocumentTitle,
+  downloadBlob,
+  type ExportKind,
   Inspector,
   installShortcuts,
   loadStoredPrefs,
   MenuBar,
   Outliner,
+  openExportDialog,
   RestoreBanner,
   SceneFiles,
   SceneTitle,
@@ -32,7 +35,7 @@ import {
   type ViewControls,
   ViewportToolbar,
 } from './ui/index.ts';
-import { type CameraView, Viewport } from './view/index.ts';
+import { type CameraView, RenderOut, Viewport } from './view/index.ts';
 
 declare global {
   /** The running editor (README "Scripting", src/editor/CONTRACT.md): script it from the console. */
@@ -122,7 +125,20 @@ const view: ViewControls = {
     set: (on) => viewport.setLayout(on ? 'quad' : 'single'),
   },
 };
-const app = new AppCommands(editor, files, outliner, view);
+// File ▸ Export video… / PNG sequence… / frame as PNG (src/ui/export over src/view/export).
+const renderOut = new RenderOut(editor, () => viewport.renderCamera);
+const openExport = (kind: ExportKind) =>
+  void openExportDialog(
+    {
+      editor,
+      service: renderOut,
+      viewportAspect: () => layout.viewport.clientWidth / Math.max(1, layout.viewport.clientHeight),
+      download: downloadBlob,
+      reportError: (title, message) => alerts.error(title, message),
+    },
+    kind,
+  );
+const app = new AppCommands(editor, files, outliner, view, openExport);
 layout.menubar.append(new MenuBar(appMenus(app)).dom);
 layout.title.append(new SceneTitle(editor).dom);
 bindDocumentTitle(editor);

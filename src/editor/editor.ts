@@ -39,9 +39,16 @@ import type { PrimitivePatch } from './commands/validate.ts';
 import { DocumentStore } from './document.ts';
 import { StateEditing } from './editing.ts';
 import { Emitter } from './events.ts';
-import { type LoadedFile, loadSceneFile, sceneFileName, warningSummary } from './files.ts';
+import {
+  jsonFileName,
+  type LoadedFile,
+  loadSceneFile,
+  sceneFileName,
+  warningSummary,
+} from './files.ts';
 import { History } from './history.ts';
-import { type KeyDrag, KeyEditing } from './key-editing.ts';
+import type { KeyDrag, KeyDragMode } from './key-drag.ts';
+import { KeyEditing } from './key-editing.ts';
 import type { KeyQuery, KeyRef } from './key-refs.ts';
 import { Playback } from './playback.ts';
 import { DisplaySampler, overlayPose, PoseOverlay } from './pose.ts';
@@ -80,6 +87,7 @@ export class Editor {
   readonly #store: DocumentStore;
   readonly #history: History<Edit[]>;
   readonly #selection = new Selection();
+  readonly #holds: { reason: string }[] = [];
   readonly #overlay = new PoseOverlay();
   readonly #sampler: DisplaySampler;
   readonly #playback: Playback;
@@ -87,7 +95,8 @@ export class Editor {
   readonly #keys: KeyEditing;
   #prefs: Readonly<EditorPrefs>;
   #frame = 0;
-  #sourceName: string;
+  /** The file the document was opened from or last saved as; null for a new scene never saved. */
+  #sourceName: string | null;
   /** The open batch (outermost level), or null. */
   #batch: BatchRecorder | null = null;
   /** The last `file` event's content, so it is only emitted on a change. */
@@ -99,9 +108,9 @@ export class Editor {
     this.#history = new History<Edit[]>({ limit: options.historyLimit, merge: mergeEdits });
     this.#sampler = new DisplaySampler(this.#store, this.#overlay);
     this.#prefs = patchPrefs(DEFAULT_PREFS, options.prefs ?? {}).prefs;
-    this.#sourceName = options.fileName ?? this.fileName;
+    this.#sourceName = options.fileName ?? null;
     if (options.unsaved === true) this.#history.markUnsaved();
-    this.#lastFile = { name: this.fileName, dirty: this.dirty };
+    this.#lastFile = { name: this.sourceName, dirty: this.dirty };
     this.#playback = new Playback(this.#clock, {
       fps: () => this.scene.fps,
       endFrame: () => this.scene.endFrame,
@@ -222,10 +231,12 @@ export class Editor {
   // ------------------------------------------------------------ editing node state (editing.ts)
 
   editState(id: string, state: Partial<NodeState>, label?: string): void {
+    if (this.#refusedWhileHeld()) return;
     this.#editing.editState(id, state, label);
   }
 
   beginDrag(id: string, label: string): void {
+    if (this.#refusedWhileHeld()) return;
     this.#editing.beginDrag(id, label);
   }
 
@@ -325,12 +336,25 @@ export class Editor {
     return this.#keys.drag;
   }
 
-  beginKeyDrag(refs: readonly KeyRef[], options?: { duplicate?: boolean }): void {
+  /** mode 'move' (default) | 'duplicate' (Shift+D) | 'scale' (about pivotFrame, default the current frame). */
+  beginKeyDrag(
+    refs: readonly KeyRef[],
+    options?: { mode?: KeyDragMode; pivotFrame?: number },
+  ): void {
     this.#keys.beginDrag(refs, options);
   }
 
   previewKeyDrag(deltaFrames: number): number {
     return this.#keys.previewDrag(deltaFrames);
+  }
+
+  previewKeyScale(factor: number): number {
+    return this.#keys.previewScale(factor);
+  }
+
+  /** Where to draw a key that sits at `frame` while the key drag moves it (`frame` when no drag). */
+  keyDragFrame(frame: number): number {
+    return this.#keys.draggedFrame(frame);
   }
 
   commitKeyDrag(): void {
@@ -481,6 +505,7 @@ export class Editor {
   // ------------------------------------------------------------ history
 
   undo(): void {
+    if (this.#refusedWhileHeld()) return;
     if (this.#refuseInBatch('Undo')) return;
     this.cancelDrag();
     const entry = this.#history.undo();
@@ -490,6 +515,7 @@ export class Editor {
   }
 
   redo(): void {
+    if (this.#refusedWhileHeld()) return;
     if (this.#refuseInBatch('Redo')) return;
     this.cancelDrag();
     const entry = this.#history.redo();
@@ -519,6 +545,7 @@ export class Editor {
   // ------------------------------------------------------------ files
 
   newScene(): void {
+    this.#sourceName = null;
     this.#replaceDocument(createScene(), 'New scene');
   }
 
@@ -533,17 +560,25 @@ export class Editor {
    * changes only when the file is good.
    */
   openLoaded(name: string, loaded: LoadedFile): void {
-    this.#replaceDocument(structuredClone(loaded.scene), `Open ${name}`);
+    // Named before the document event, so listeners see the new file name with the new scene.
     this.#sourceName = name;
+    this.#replaceDocument(structuredClone(loaded.scene), `Open ${name}`);
     const summary = warningSummary(name, loaded.warnings);
     if (summary !== null) this.#notice('warning', summary);
   }
 
-  save(): { fileName: string; text: string } {
+  /**
+   * Serializes the document and marks it saved under `fileName` (Save As), or
+   * else under the file it came from (a legacy `.txt` becomes `.json`), or for
+   * a scene never saved, under `<scene name>.json`.
+   */
+  save(fileName?: string): { fileName: string; text: string } {
     const text = serializeScene(this.scene);
+    const name = jsonFileName(fileName ?? this.#sourceName ?? this.fileName);
+    this.#sourceName = name;
     this.#history.markSaved();
     this.#emitFile();
-    return { fileName: this.fileName, text };
+    return { fileName: name, text };
   }
 
   /**
@@ -568,9 +603,9 @@ export class Editor {
     return sceneFileName(this.scene.name);
   }
 
-  /** The name of the file last opened (or given to the constructor), for display. */
+  /** The file last opened or saved (or given to the constructor); fileName for a new scene never saved. */
   get sourceName(): string {
-    return this.#sourceName;
+    return this.#sourceName ?? this.fileName;
   }
 
   get dirty(): boolean {
@@ -635,6 +670,35 @@ export class Editor {
     this.#emitter.emit('prefs', { prefs });
   }
 
+  // ------------------------------------------------------------ holding edits (e.g. during an export)
+
+  /**
+   * Until the returned release is called, every change to the document
+   * (commands, state edits, drags, undo, redo, New, Open) is refused with a
+   * warning notice naming `reason` ("Exporting video"); viewing, selecting,
+   * scrubbing and playback go on. Holds nest; releasing twice is harmless.
+   */
+  holdEdits(reason: string): () => void {
+    const hold = { reason };
+    this.#holds.push(hold);
+    return () => {
+      const index = this.#holds.indexOf(hold);
+      if (index >= 0) this.#holds.splice(index, 1);
+    };
+  }
+
+  /** The reason of the latest hold on edits, or null when edits go through. */
+  get editsHeld(): string | null {
+    return this.#holds.at(-1)?.reason ?? null;
+  }
+
+  #refusedWhileHeld(): boolean {
+    const reason = this.editsHeld;
+    if (reason === null) return false;
+    this.#notice('warning', `${reason}: document edits wait until it ends (or cancel it)`);
+    return true;
+  }
+
   dispose(): void {
     this.#playback.stop();
     this.#emitter.clear();
@@ -648,6 +712,7 @@ export class Editor {
    * leaves no undo step. Returns the builder's info, or null if it failed.
    */
   #run(build: (tx: Transaction) => CommandInfo, options: ChangeOptions = {}): CommandInfo | null {
+    if (this.#refusedWhileHeld()) return null;
     const tx = new Transaction(this.#store);
     let info: CommandInfo;
     try {
@@ -717,7 +782,7 @@ export class Editor {
   }
 
   #emitFile(): void {
-    const file = { name: this.fileName, dirty: this.dirty };
+    const file = { name: this.sourceName, dirty: this.dirty };
     if (file.name === this.#lastFile.name && file.dirty === this.#lastFile.dirty) return;
     this.#lastFile = file;
     this.#emitter.emit('file', file);

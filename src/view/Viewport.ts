@@ -27,24 +27,36 @@ import { SceneGraph } from './graph.ts';
 import { buildGrid, disposeGrid } from './grid.ts';
 import { NODE_ID } from './lights.ts';
 import { AxisNavigator } from './navigator.ts';
-import { APPLY_MEASURE, MeasureTiming, RENDER_MEASURE } from './perf.ts';
+import { APPLY_MEASURE, MATRICES_MEASURE, MeasureTiming, RENDER_MEASURE } from './perf.ts';
 import { type QuadPane, QuadView } from './quad-view.ts';
+import type { RenderCamera } from './render-out.ts';
 import { SelectionOutline } from './selection-outline.ts';
 import './viewport.css';
 
-/** The viewport's clear colour: a shade below the shell's --panel. */
-const CLEAR_COLOR = 0x1b1e25;
+/** The viewport's clear colour (and exports' background): a shade below the shell's --panel. */
+export const CLEAR_COLOR = 0x1b1e25;
 /** Classic lighting draws on black, as the 2013 modeler did. */
 const CLASSIC_CLEAR_COLOR = 0x000000;
 /** A press that moves less than this (CSS px) before release is a click, not an orbit. */
 const CLICK_SLOP_PX = 4;
+
+/** A scene whose world-matrix updates leave a MATRICES_MEASURE each (perf.ts). */
+class MeasuredScene extends THREE.Scene {
+  readonly #timing = new MeasureTiming(MATRICES_MEASURE);
+
+  override updateMatrixWorld(force?: boolean): void {
+    this.#timing.start();
+    super.updateMatrixWorld(force);
+    this.#timing.end();
+  }
+}
 
 export class Viewport {
   /** The root element (fills the container it is put in). */
   readonly dom: HTMLElement;
   readonly #editor: Editor;
   readonly #renderer: THREE.WebGLRenderer;
-  readonly #scene = new THREE.Scene();
+  readonly #scene = new MeasuredScene();
   readonly #camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
   readonly #orbit: OrbitControls;
   readonly #gizmo: Gizmo;
@@ -204,6 +216,13 @@ export class Viewport {
   /** The current standard view, or 'perspective' once the user has orbited away from one. */
   get cameraView(): CameraView {
     return this.#view;
+  }
+
+  /** The current view as plain numbers, for rendering it offscreen at another size (render-out.ts). */
+  get renderCamera(): RenderCamera {
+    const p = this.#camera.position;
+    const t = this.#orbit.target;
+    return { position: [p.x, p.y, p.z], target: [t.x, t.y, t.z], fovDeg: this.#camera.fov };
   }
 
   /** Shows or hides the floor grid; returns whether it is now shown. */

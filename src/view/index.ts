@@ -28,8 +28,9 @@
 //
 // For tests and tools: the canvas has role "img" and the name "Viewport"; the
 // orientation widget's buttons are named "Front view", "Top view", …; every
-// pose apply leaves an `anim-apply` User Timing measure and every drawn frame
-// a `viewport-render` one (see perf.ts).
+// pose apply leaves an `anim-apply` User Timing measure, every drawn frame
+// a `viewport-render` one and every world-matrix update a `scene-matrices`
+// one (see perf.ts).
 //
 // Lighting: the document's lights only (intensity × π, no distance decay;
 // directional and spot lights shine along the node's local −Z; see
@@ -43,5 +44,14 @@
 // view", "Perspective view" over its quarter of the canvas; the active one
 // has aria-current="true" and an accent outline.
 export type { CameraView } from './camera.ts';
-export { APPLY_MEASURE, MAX_MEASURES, RENDER_MEASURE } from './perf.ts';
+export {
+  type ExportOutcome,
+  type ExportProgress,
+  type OfferedFormat,
+  QUALITY_PRESETS,
+  RenderOut,
+  VIDEO_FORMATS,
+} from './export/index.ts';
+export { APPLY_MEASURE, MATRICES_MEASURE, MAX_MEASURES, RENDER_MEASURE } from './perf.ts';
+export { FrameRenderer, maxRenderSize, type RenderCamera } from './render-out.ts';
 export { Viewport } from './Viewport.ts';

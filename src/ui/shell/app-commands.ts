@@ -4,6 +4,7 @@
 // offers (main.ts passes them in — ui never imports view).
 
 import type { Editor, NewNodeKind } from '../../editor/index.ts';
+import type { ExportKind } from '../export/index.ts';
 import type { Outliner } from '../outliner/index.ts';
 import type { SceneFiles } from './files.ts';
 
@@ -22,12 +23,21 @@ export class AppCommands {
   readonly files: SceneFiles;
   readonly outliner: Outliner;
   readonly view: ViewControls;
+  /** Opens an export dialog (File ▸ Export…; main.ts wires src/view's renderer in); the items appear only when given. */
+  readonly exportFile: ((kind: ExportKind) => void) | undefined;
 
-  constructor(editor: Editor, files: SceneFiles, outliner: Outliner, view: ViewControls) {
+  constructor(
+    editor: Editor,
+    files: SceneFiles,
+    outliner: Outliner,
+    view: ViewControls,
+    exportFile?: (kind: ExportKind) => void,
+  ) {
     this.editor = editor;
     this.files = files;
     this.outliner = outliner;
     this.view = view;
+    this.exportFile = exportFile;
   }
 
   /** The selected nodes that editing commands act on (the root is never deleted, grouped or duplicated). */
