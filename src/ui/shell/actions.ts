@@ -292,6 +292,7 @@ export const APP_ACTIONS: readonly AppAction[] = [
     label: 'Four views',
     visible: (app) => app.view.fourViews !== undefined,
     checked: (app) => app.view.fourViews?.on ?? false,
+    // Blender's quad view toggle.
     keys: ['Mod+Alt+Q'],
     run: (app) => app.toggleFourViews(),
   },

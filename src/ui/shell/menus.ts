@@ -40,8 +40,11 @@ function menuEntry(app: AppCommands, action: AppAction): MenuEntry {
     return { kind: 'submenu', label, enabled, items: () => action.submenu(app) };
   }
   const run = () => action.run(app);
-  if (action.checked) return { kind: 'check', label, checked: action.checked(app), enabled, run };
   const key = action.keys?.[0];
+  if (action.checked) {
+    const hint = key === undefined ? undefined : keyLabel(key);
+    return { kind: 'check', label, checked: action.checked(app), enabled, hint, run };
+  }
   return {
     kind: 'item',
     label,

@@ -84,6 +84,8 @@ describe('the action table', () => {
       '—',
       'Save [Ctrl+S | Control+S]',
       'Save As… [Ctrl+Shift+S | Control+Shift+S]',
+      '—',
+      'Export as CS 4621 scene (.txt)…',
     ]);
     expect(edit).toEqual([
       'Undo [Ctrl+Z | Control+Z] (disabled)',
@@ -134,13 +136,14 @@ describe('the action table', () => {
   it('shows File ▸ Export… only when the app can export, behind a separator', () => {
     const asked: string[] = [];
     const file = appMenus(makeApp({ exportFile: (kind) => asked.push(kind) }))[0].items();
-    expect(describeMenu(file).slice(-4)).toEqual([
+    expect(describeMenu(file).slice(-5)).toEqual([
       '—',
       'Export video…',
       'Export PNG sequence…',
       'Export frame as PNG',
+      'Export as CS 4621 scene (.txt)…',
     ]);
-    const video = file.at(-3);
+    const video = file.at(-4);
     if (video?.kind === 'item') video.run();
     expect(asked).toEqual(['video']);
   });
