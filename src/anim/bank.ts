@@ -12,18 +12,21 @@
 // when scrubbing tracks of 64 keys or more. Same cursor, same look-up, same
 // kernels as sampleTrack on the same numbers, so both agree bit for bit.
 
+import { cubicBezierEase } from './easing.ts';
 import { checkMode, interpolateSegment, preparedLength, prepareSegment } from './interpolant.ts';
 import { seekRegion } from './interval.ts';
 import type { Track } from './track.ts';
 import type { InterpolationMode, NumberBuffer } from './types.ts';
 
 // Slot layout per track: the region's bounds t0 ≤ time < t1, whether it holds
-// a key (1: before the first / at or after the last key), then p0 p1 p2 p3
-// (stride numbers each), then the prepared constants.
+// a key (1: before the first / at or after the last key), the interval's
+// easing (x1 y1 x2 y2, x1 = NaN for none), then p0 p1 p2 p3 (stride numbers
+// each), then the prepared constants.
 const T0 = 0;
 const T1 = 1;
 const HELD = 2;
-const P0 = 3;
+const EASE = 3;
+const P0 = 7;
 
 /** Tracks of one stride, sampled at one time into one strided buffer. */
 export class TrackBank {
@@ -85,6 +88,8 @@ export class TrackBank {
       return;
     }
     c[base + HELD] = 0;
+    const easing = track.easing;
+    for (let k = 0; k < 4; k++) c[base + EASE + k] = easing ? easing[r * 4 + k] : Number.NaN;
     const o1 = r * s;
     const o2 = o1 + s;
     copy(c, base + P0, values, r === 0 ? o1 : o1 - s, s);
@@ -126,7 +131,10 @@ export class TrackBank {
       }
       const p2 = p1 + s;
       const p3 = p2 + s;
-      const t = (time - t0) / (c[base + T1] - t0);
+      let t = (time - t0) / (c[base + T1] - t0);
+      const x1 = c[base + EASE];
+      if (!Number.isNaN(x1))
+        t = cubicBezierEase(x1, c[base + EASE + 1], c[base + EASE + 2], c[base + EASE + 3], t);
       interpolateSegment(mode, t, c, p0, p1, p2, p3, s, c, p3 + s, out, o);
     }
   }

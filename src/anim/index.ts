@@ -4,12 +4,20 @@
 export { TrackBank } from './bank.ts';
 export { bracket, type KeyIndex } from './bracket.ts';
 export { catmullRom } from './catmull-rom.ts';
+export {
+  cubicBezierEase,
+  EASING_PRESETS,
+  type Easing,
+  type EasingPreset,
+  setIntervalEasing,
+} from './easing.ts';
 export { eulerToQuat, quatToEuler } from './euler.ts';
 export { locateKey } from './interval.ts';
 export { alignQuatHemispheres, normalizeQuat, quatDot, quatMultiply } from './quat.ts';
 export {
   resetTrackCaches,
   sampleCatmullRom,
+  sampleConstant,
   sampleLinear,
   sampleSlerp,
   sampleTrack,

@@ -19,6 +19,8 @@
 //   catmull-rom: uniform Catmull-Rom per component (catmull-rom.ts)
 //   slerp:       slerpPrepare / slerpApply (slerp.ts) on each group of 4
 //                (x, y, z, w) of the stride: shorter arc, unit result
+//   constant:    v1 (the key leaving the segment holds until the next key)
+// An interval's easing (easing.ts) remaps t before any of them.
 // A new mode (constant, Bezier, an eased progress, a smooth rotation spline)
 // is one more kernel and one more case in each switch below.
 
@@ -36,9 +38,9 @@ export function checkMode(mode: InterpolationMode, stride: number, who: string):
     if ((stride & 3) !== 0 || stride === 0) {
       throw new RangeError(`${who}: 'slerp' needs a stride that is a multiple of 4, got ${stride}`);
     }
-  } else if (mode !== 'linear' && mode !== 'catmull-rom') {
+  } else if (mode !== 'linear' && mode !== 'catmull-rom' && mode !== 'constant') {
     throw new TypeError(
-      `${who}: unknown interpolation mode '${String(mode)}' (expected 'linear', 'catmull-rom' or 'slerp')`,
+      `${who}: unknown interpolation mode '${String(mode)}' (expected 'linear', 'catmull-rom', 'slerp' or 'constant')`,
     );
   }
 }
@@ -49,7 +51,7 @@ export function checkMode(mode: InterpolationMode, stride: number, who: string):
  * to run once per sample).
  */
 export function preparedLength(mode: InterpolationMode, stride: number): number {
-  if (mode === 'linear' || mode === 'catmull-rom') return 0;
+  if (mode === 'linear' || mode === 'catmull-rom' || mode === 'constant') return 0;
   if (mode === 'slerp' && (stride & 3) === 0 && stride !== 0)
     return (stride >> 2) * SLERP_PREPARED_LENGTH;
   checkMode(mode, stride, 'sampleTrack');
@@ -77,6 +79,7 @@ export function prepareSegment(
       return;
     case 'linear':
     case 'catmull-rom':
+    case 'constant':
       return;
   }
 }
@@ -108,6 +111,9 @@ export function interpolateSegment(
       return;
     case 'slerp':
       slerpSegments(out, o, src, o1, o2, stride, prepared, at, t);
+      return;
+    case 'constant':
+      for (let k = 0; k < stride; k++) out[o + k] = src[o1 + k];
       return;
   }
 }

@@ -20,6 +20,7 @@
 // Catmull-Rom's missing neighbours.
 
 import { catmullRomSegment } from './catmull-rom.ts';
+import { easeProgress } from './easing.ts';
 import {
   checkMode,
   lerpSegment,
@@ -52,6 +53,8 @@ export function sampleTrack<T extends NumberBuffer>(
   switch (mode) {
     case 'linear':
       return sampleLinear(track, time, out, outOffset);
+    case 'constant':
+      return sampleConstant(track, time, out, outOffset);
     case 'catmull-rom':
       return sampleCatmullRom(track, time, out, outOffset);
     case 'slerp':
@@ -74,6 +77,16 @@ export function sampleLinear<T extends NumberBuffer>(
   const o1 = i * stride;
   lerpSegment(out, outOffset, track.values, o1, o1 + stride, stride, progress(track, i, time));
   return out;
+}
+
+/** `sampleTrack(track, time, 'constant', out, outOffset)`: each key holds until the next. */
+export function sampleConstant<T extends NumberBuffer>(
+  track: Track,
+  time: number,
+  out: T,
+  outOffset = 0,
+): T {
+  return holdKey(track, intervalAt(track, time), out, outOffset);
 }
 
 /** `sampleTrack(track, time, 'catmull-rom', out, outOffset)`. */
@@ -132,11 +145,13 @@ function holdsKey(track: Track, i: number, time: number): boolean {
   return i < 0 || i >= times.length - 1 || time === times[i];
 }
 
-/** t = (time − f1) / (f2 − f1) on interval i. */
+/** t = (time − f1) / (f2 − f1) on interval i, remapped by the interval's easing if it has one. */
 function progress(track: Track, i: number, time: number): number {
   const times = track.times;
   const t0 = times[i];
-  return (time - t0) / (times[i + 1] - t0);
+  const t = (time - t0) / (times[i + 1] - t0);
+  const easing = track.easing;
+  return easing ? easeProgress(easing, i, t) : t;
 }
 
 /**

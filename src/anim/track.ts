@@ -32,6 +32,10 @@ import { buildKeyIndex, type KeyIndex } from './bracket.ts';
  *   `createTrack` in O(K), read-only afterwards. Any value is safe: an index
  *   that no longer matches `times` (replaced or edited in place) only costs
  *   a binary search.
+ * - `easing` (data, not a cache): per key interval, a cubic-bezier
+ *   (x1, y1, x2, y2; x1 = NaN for none) that remaps the interval's progress
+ *   before its kernel (easing.ts); null when no interval is eased. Set it
+ *   with `setIntervalEasing`.
  * Hence a track object must stay writable (not frozen).
  */
 export type Track = {
@@ -40,6 +44,7 @@ export type Track = {
   stride: number;
   cursor?: number;
   intervalCache?: Float64Array | null;
+  easing?: Float64Array | null;
   index?: KeyIndex | null;
 };
 
@@ -123,6 +128,7 @@ export function createTrack(
     stride,
     cursor: 0,
     intervalCache: null,
+    easing: null,
     index: buildKeyIndex(timesCopy),
   };
 }

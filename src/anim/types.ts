@@ -6,5 +6,9 @@
  */
 export type NumberBuffer = { [index: number]: number; readonly length: number };
 
-/** How `sampleTrack` fills the gap between two keys. */
-export type InterpolationMode = 'linear' | 'catmull-rom' | 'slerp';
+/**
+ * How `sampleTrack` fills the gap between two keys: per component
+ * ('linear', 'catmull-rom'), as quaternions ('slerp'), or not at all
+ * ('constant': the key's value holds until the next key).
+ */
+export type InterpolationMode = 'linear' | 'catmull-rom' | 'slerp' | 'constant';

@@ -8,6 +8,7 @@ import {
   type InterpolationMode,
   resetTrackCaches,
   sampleCatmullRom,
+  sampleConstant,
   sampleLinear,
   sampleSlerp,
   sampleTrack,
@@ -242,7 +243,12 @@ describe('sampleTrack: buffers, caches and validation', () => {
   });
 
   it('has one exported sampler per mode, equal to sampleTrack with that mode', () => {
-    const samplers = { linear: sampleLinear, 'catmull-rom': sampleCatmullRom, slerp: sampleSlerp };
+    const samplers = {
+      linear: sampleLinear,
+      'catmull-rom': sampleCatmullRom,
+      slerp: sampleSlerp,
+      constant: sampleConstant,
+    };
     for (const mode of MODES) {
       for (const time of [-3, 0, 0.6, 1.25, 3.9, 12]) {
         const out = new Float64Array(6);
