@@ -51,7 +51,7 @@ export class TrackBank {
     }
     this.#tracks = tracks;
     this.#stride = stride;
-    this.#preparedMax = (stride & 3) === 0 ? preparedLength('slerp', stride) : 0;
+    this.#preparedMax = (stride & 3) === 0 ? preparedLength('smooth', stride) : 0;
     this.#width = P0 + 4 * stride + this.#preparedMax;
     this.#cache = new Float64Array(tracks.length * this.#width);
     this.#region = new Int32Array(tracks.length);
@@ -96,7 +96,7 @@ export class TrackBank {
     copy(c, p1, values, o1, s);
     copy(c, p1 + s, values, o2, s);
     copy(c, p1 + 2 * s, values, r + 1 === last ? o2 : o2 + s, s);
-    prepareSegment(mode, c, p1, p1 + s, s, c, p1 + 3 * s);
+    prepareSegment(mode, c, base + P0, p1, p1 + s, p1 + 2 * s, s, c, p1 + 3 * s);
   }
 
   /**

@@ -20,6 +20,7 @@ export {
   sampleConstant,
   sampleLinear,
   sampleSlerp,
+  sampleSmooth,
   sampleTrack,
 } from './sample.ts';
 export { slerp, slerpFlat } from './slerp.ts';

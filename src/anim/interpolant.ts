@@ -19,6 +19,7 @@
 //   catmull-rom: uniform Catmull-Rom per component (catmull-rom.ts)
 //   slerp:       slerpPrepare / slerpApply (slerp.ts) on each group of 4
 //                (x, y, z, w) of the stride: shorter arc, unit result
+//   smooth:      SQUAD (squad.ts) on each group of 4: C¹ through the keys
 //   constant:    v1 (the key leaving the segment holds until the next key)
 // An interval's easing (easing.ts) remaps t before any of them.
 // A new mode (constant, Bezier, an eased progress, a smooth rotation spline)
@@ -26,6 +27,7 @@
 
 import { catmullRomSegment } from './catmull-rom.ts';
 import { SLERP_PREPARED_LENGTH, slerpApply, slerpPrepare } from './slerp.ts';
+import { SQUAD_PREPARED_LENGTH, squadApply, squadPrepare } from './squad.ts';
 import type { InterpolationMode, NumberBuffer } from './types.ts';
 
 /**
@@ -34,13 +36,15 @@ import type { InterpolationMode, NumberBuffer } from './types.ts';
  * the caller in the message. Run once per call, before any sampling.
  */
 export function checkMode(mode: InterpolationMode, stride: number, who: string): void {
-  if (mode === 'slerp') {
+  if (mode === 'slerp' || mode === 'smooth') {
     if ((stride & 3) !== 0 || stride === 0) {
-      throw new RangeError(`${who}: 'slerp' needs a stride that is a multiple of 4, got ${stride}`);
+      throw new RangeError(
+        `${who}: '${mode}' needs a stride that is a multiple of 4, got ${stride}`,
+      );
     }
   } else if (mode !== 'linear' && mode !== 'catmull-rom' && mode !== 'constant') {
     throw new TypeError(
-      `${who}: unknown interpolation mode '${String(mode)}' (expected 'linear', 'catmull-rom', 'slerp' or 'constant')`,
+      `${who}: unknown interpolation mode '${String(mode)}' (expected 'linear', 'catmull-rom', 'slerp', 'smooth' or 'constant')`,
     );
   }
 }
@@ -52,8 +56,10 @@ export function checkMode(mode: InterpolationMode, stride: number, who: string):
  */
 export function preparedLength(mode: InterpolationMode, stride: number): number {
   if (mode === 'linear' || mode === 'catmull-rom' || mode === 'constant') return 0;
-  if (mode === 'slerp' && (stride & 3) === 0 && stride !== 0)
-    return (stride >> 2) * SLERP_PREPARED_LENGTH;
+  if ((stride & 3) === 0 && stride !== 0) {
+    if (mode === 'slerp') return (stride >> 2) * SLERP_PREPARED_LENGTH;
+    if (mode === 'smooth') return (stride >> 2) * SQUAD_PREPARED_LENGTH;
+  }
   checkMode(mode, stride, 'sampleTrack');
   return 0; // not reached: checkMode threw
 }
@@ -65,8 +71,10 @@ export function preparedLength(mode: InterpolationMode, stride: number): number 
 export function prepareSegment(
   mode: InterpolationMode,
   src: Float64Array,
+  o0: number,
   o1: number,
   o2: number,
+  o3: number,
   stride: number,
   prepared: Float64Array,
   at: number,
@@ -75,6 +83,11 @@ export function prepareSegment(
     case 'slerp':
       for (let k = 0, p = at; k < stride; k += 4, p += SLERP_PREPARED_LENGTH) {
         slerpPrepare(prepared, p, src, o1 + k, src, o2 + k);
+      }
+      return;
+    case 'smooth':
+      for (let k = 0, p = at; k < stride; k += 4, p += SQUAD_PREPARED_LENGTH) {
+        squadPrepare(prepared, p, src, o0 + k, o1 + k, o2 + k, o3 + k);
       }
       return;
     case 'linear':
@@ -111,6 +124,11 @@ export function interpolateSegment(
       return;
     case 'slerp':
       slerpSegments(out, o, src, o1, o2, stride, prepared, at, t);
+      return;
+    case 'smooth':
+      for (let k = 0, p = at; k < stride; k += 4, p += SQUAD_PREPARED_LENGTH) {
+        squadApply(out, o + k, prepared, p, src, o1 + k, o2 + k, t);
+      }
       return;
     case 'constant':
       for (let k = 0; k < stride; k++) out[o + k] = src[o1 + k];

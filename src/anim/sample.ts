@@ -23,6 +23,7 @@ import { catmullRomSegment } from './catmull-rom.ts';
 import { easeProgress } from './easing.ts';
 import {
   checkMode,
+  interpolateSegment,
   lerpSegment,
   preparedLength,
   prepareSegment,
@@ -59,6 +60,8 @@ export function sampleTrack<T extends NumberBuffer>(
       return sampleCatmullRom(track, time, out, outOffset);
     case 'slerp':
       return sampleSlerp(track, time, out, outOffset);
+    case 'smooth':
+      return sampleSmooth(track, time, out, outOffset);
   }
   checkMode(mode, track.stride, 'sampleTrack');
   return out; // not reached: checkMode threw
@@ -121,9 +124,29 @@ export function sampleSlerp<T extends NumberBuffer>(
   if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
   const o1 = i * stride;
   const o2 = o1 + stride;
-  const at = intervalEntry(track, 'slerp', MODE_TAG.slerp, i, o1, o2, length);
+  const at = intervalEntry(track, 'slerp', MODE_TAG.slerp, i, length);
   const cache = track.intervalCache as Float64Array;
   slerpSegments(out, outOffset, track.values, o1, o2, stride, cache, at, progress(track, i, time));
+  return out;
+}
+
+/** `sampleTrack(track, time, 'smooth', out, outOffset)`: a C¹ SQUAD spline through the quaternion keys. */
+export function sampleSmooth<T extends NumberBuffer>(
+  track: Track,
+  time: number,
+  out: T,
+  outOffset = 0,
+): T {
+  const stride = track.stride;
+  const length = preparedLength('smooth', stride); // throws for a stride that is not 4k
+  const i = intervalAt(track, time);
+  if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
+  const at = intervalEntry(track, 'smooth', MODE_TAG.smooth, i, length);
+  const cache = track.intervalCache as Float64Array;
+  const o1 = i * stride;
+  const o2 = o1 + stride;
+  const t = progress(track, i, time);
+  interpolateSegment('smooth', t, track.values, o1, o1, o2, o2, stride, cache, at, out, outOffset);
   return out;
 }
 
@@ -183,7 +206,9 @@ const SLOT_KEY = 0;
 const SLOT_MODE = 1;
 const SLOT_HEADER = 2;
 /** Mode tags stored in a slot (a number, so the cache stays one Float64Array). */
-const MODE_TAG = { slerp: 1 } as const satisfies Partial<Record<InterpolationMode, number>>;
+const MODE_TAG = { slerp: 1, smooth: 2 } as const satisfies Partial<
+  Record<InterpolationMode, number>
+>;
 
 /** Slot count for a track of `intervals` key intervals: the next power of two, capped. */
 function slotCount(intervals: number): number {
@@ -200,8 +225,6 @@ function intervalEntry(
   mode: InterpolationMode,
   tag: number,
   i: number,
-  o1: number,
-  o2: number,
   length: number,
 ): number {
   const slots = slotCount(track.times.length - 1);
@@ -216,7 +239,13 @@ function intervalEntry(
   if (cache[slot + SLOT_KEY] !== i || cache[slot + SLOT_MODE] !== tag) {
     cache[slot + SLOT_KEY] = i;
     cache[slot + SLOT_MODE] = tag;
-    prepareSegment(mode, track.values, o1, o2, track.stride, cache, slot + SLOT_HEADER);
+    const stride = track.stride;
+    const o1 = i * stride;
+    const o2 = o1 + stride;
+    // Duplicated end keys stand in for the missing outer neighbours.
+    const o0 = i === 0 ? o1 : o1 - stride;
+    const o3 = i + 2 === track.times.length ? o2 : o2 + stride;
+    prepareSegment(mode, track.values, o0, o1, o2, o3, stride, cache, slot + SLOT_HEADER);
   }
   return slot + SLOT_HEADER;
 }

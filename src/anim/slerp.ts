@@ -33,6 +33,8 @@ export const SLERP_PREPARED_LENGTH = 3;
  *       slerp = sin((1 − t)θ)·c0·a + sin(tθ)·c1·b.
  * For exactly parallel a and b (a = ±b) all three are 0 and `slerpApply`
  * returns â. Inputs must be finite and non-zero; not checked (hot path).
+ * `shorterArc = false` keeps b's sign (θ ∈ [0, π], the 4-D great-circle arc
+ * from a to b as given): what SQUAD's inner interpolations need (squad.ts).
  */
 export function slerpPrepare(
   prepared: Float64Array,
@@ -41,6 +43,7 @@ export function slerpPrepare(
   off0: number,
   src1: ArrayLike<number>,
   off1: number,
+  shorterArc = true,
 ): void {
   const ax = src0[off0];
   const ay = src0[off0 + 1];
@@ -69,13 +72,13 @@ export function slerpPrepare(
   // atan(|a∧b| / |a·b|) = atan2(|a∧b|, |a·b|) on this quadrant (θ ≤ π/2, and
   // |a·b| = +0 gives atan(+∞) = π/2), at about half atan2's cost; the
   // division's rounding moves θ by at most one ulp.
-  prepared[at] = Math.atan(wedge / Math.abs(dot));
+  prepared[at] = shorterArc ? Math.atan(wedge / Math.abs(dot)) : Math.atan2(wedge, dot);
   const invWedge = 1 / wedge;
   // Shorter arc: use −b when a·b < 0 (a ∧ (−b) = −(a ∧ b), same length).
   const na = Math.sqrt(ax * ax + ay * ay + az * az + aw * aw);
   const nb = Math.sqrt(bx * bx + by * by + bz * bz + bw * bw);
   prepared[at + 1] = nb * invWedge;
-  prepared[at + 2] = (dot < 0 ? -na : na) * invWedge;
+  prepared[at + 2] = (shorterArc && dot < 0 ? -na : na) * invWedge;
 }
 
 /**
@@ -95,7 +98,7 @@ export function slerpApply<T extends NumberBuffer>(
 ): T {
   const theta = prepared[at];
   if (t === 0 || t === 1 || theta === 0) {
-    return slerpEnd(dst, dstOffset, src0, off0, src1, off1, t === 1);
+    return slerpEnd(dst, dstOffset, src0, off0, src1, off1, t === 1, prepared[at + 2]);
   }
   const s0 = Math.sin((1 - t) * theta) * prepared[at + 1];
   const s1 = Math.sin(t * theta) * prepared[at + 2];
@@ -116,6 +119,8 @@ export function slerpApply<T extends NumberBuffer>(
  * normalizeQuat(±b) with the shorter-arc sign, computed exactly as gl-matrix's
  * normalize does (q · 1/√(q·q), squares summed x, y, z, w), so bit-identical.
  * Kept out of the general formula so that no 0·b or −0 rounding creeps in.
+ * `c1` is slerpPrepare's b weight: its sign is b's (shorter-arc or kept)
+ * sign; when it is 0 (a = ±b) the sign of a·b decides.
  */
 function slerpEnd<T extends NumberBuffer>(
   dst: T,
@@ -125,6 +130,7 @@ function slerpEnd<T extends NumberBuffer>(
   src1: ArrayLike<number>,
   off1: number,
   atB: boolean,
+  c1: number,
 ): T {
   const ax = src0[off0];
   const ay = src0[off0 + 1];
@@ -143,7 +149,7 @@ function slerpEnd<T extends NumberBuffer>(
   const bz = src1[off1 + 2];
   const bw = src1[off1 + 3];
   let k = 1 / Math.sqrt(bx * bx + by * by + bz * bz + bw * bw);
-  if (ax * bx + ay * by + az * bz + aw * bw < 0) k = -k; // (−b)·k = −(b·k) exactly
+  if (c1 !== 0 ? c1 < 0 : ax * bx + ay * by + az * bz + aw * bw < 0) k = -k; // (−b)·k = −(b·k) exactly
   dst[o] = bx * k;
   dst[o + 1] = by * k;
   dst[o + 2] = bz * k;

@@ -8,7 +8,8 @@ export type NumberBuffer = { [index: number]: number; readonly length: number };
 
 /**
  * How `sampleTrack` fills the gap between two keys: per component
- * ('linear', 'catmull-rom'), as quaternions ('slerp'), or not at all
- * ('constant': the key's value holds until the next key).
+ * ('linear', 'catmull-rom'), as quaternions ('slerp'; 'smooth': a C¹ SQUAD
+ * spline through the keys), or not at all ('constant': the key's value holds
+ * until the next key).
  */
-export type InterpolationMode = 'linear' | 'catmull-rom' | 'slerp' | 'constant';
+export type InterpolationMode = 'linear' | 'catmull-rom' | 'slerp' | 'smooth' | 'constant';

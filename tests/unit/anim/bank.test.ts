@@ -65,8 +65,8 @@ function unpack(
 const CASES: { stride: number; modes: InterpolationMode[] }[] = [
   { stride: 1, modes: ['linear', 'catmull-rom'] },
   { stride: 3, modes: ['linear', 'catmull-rom'] },
-  { stride: 4, modes: ['linear', 'catmull-rom', 'slerp'] },
-  { stride: 8, modes: ['slerp'] },
+  { stride: 4, modes: ['linear', 'catmull-rom', 'slerp', 'smooth', 'constant'] },
+  { stride: 8, modes: ['slerp', 'smooth'] },
 ];
 
 describe('TrackBank', () => {
@@ -74,7 +74,10 @@ describe('TrackBank', () => {
     it(`equals sampleTrack bit for bit, playing and scrubbing, modes mixed (stride ${stride})`, () => {
       fc.assert(
         fc.property(
-          fc.array(trackArb(stride, modes.includes('slerp')), { minLength: 1, maxLength: 6 }),
+          fc.array(trackArb(stride, modes.includes('slerp') || modes.includes('smooth')), {
+            minLength: 1,
+            maxLength: 6,
+          }),
           fc.array(fc.tuple(timeArb, fc.constantFrom(...modes)), { minLength: 1, maxLength: 25 }),
           (tracks, samples) => {
             const bank = new TrackBank(tracks, stride);

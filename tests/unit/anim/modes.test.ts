@@ -3,10 +3,12 @@
 
 import { describe, expect, it } from 'vitest';
 import {
+  alignQuatHemispheres,
   createTrack,
   cubicBezierEase,
   EASING_PRESETS,
   eulerToQuat,
+  type InterpolationMode,
   quatDot,
   sampleTrack,
   setIntervalEasing,
@@ -14,11 +16,8 @@ import {
   TrackBank,
 } from '../../../src/anim/index.ts';
 
-const sample = (
-  track: ReturnType<typeof createTrack>,
-  time: number,
-  mode: 'linear' | 'slerp' | 'constant',
-) => Array.from(sampleTrack(track, time, mode, new Float64Array(track.stride)));
+const sample = (track: ReturnType<typeof createTrack>, time: number, mode: InterpolationMode) =>
+  Array.from(sampleTrack(track, time, mode, new Float64Array(track.stride)));
 
 describe("'constant' interpolation", () => {
   const track = () => createTrack([0, 10, 20], [1, 2, 3, 4, 5, 6, 7, 8, 9], 3);
@@ -148,5 +147,97 @@ describe('per-interval easing', () => {
     expect(() => setIntervalEasing(track, 0, [1.2, 0, 0.5, 1])).toThrow(RangeError);
     expect(() => setIntervalEasing(track, 0, [0.2, Number.NaN, 0.5, 1])).toThrow(RangeError);
     expect(track.easing).toBeNull();
+  });
+});
+
+describe("'smooth' rotation (SQUAD)", () => {
+  /** Evenly spaced rotation keys, 10 frames apart, hemisphere-aligned as the scene's tracks are. */
+  function spin() {
+    const eulers = [
+      [0, 0, 0],
+      [80, 20, -10],
+      [170, 60, 40],
+      [200, -30, 120],
+      [330, 10, 200],
+    ];
+    const values: number[] = [];
+    for (const e of eulers) values.push(...eulerToQuat(e));
+    alignQuatHemispheres(values);
+    return createTrack([0, 10, 20, 30, 40], values, 4);
+  }
+
+  /** Angular velocity (rad per frame, 3-vector) at `frame` from a central difference of ±h. */
+  function angularVelocity(
+    track: ReturnType<typeof createTrack>,
+    frame: number,
+    h: number,
+    mode: InterpolationMode = 'smooth',
+  ) {
+    const a = sample(track, frame - h, mode);
+    const b = sample(track, frame + h, mode);
+    // ω ≈ 2·vec(conj(a)·b) / (2h) for small steps.
+    const [ax, ay, az, aw] = [-a[0], -a[1], -a[2], a[3]];
+    const [bx, by, bz, bw] = b;
+    const x = aw * bx + ax * bw + ay * bz - az * by;
+    const y = aw * by - ax * bz + ay * bw + az * bx;
+    const z = aw * bz + ax * by - ay * bx + az * bw;
+    return [x / h, y / h, z / h];
+  }
+
+  const slerpVelocity = (track: ReturnType<typeof createTrack>, frame: number, h: number) =>
+    angularVelocity(track, frame, h, 'slerp');
+
+  it('passes exactly through every key and stays unit length between them', () => {
+    const track = spin();
+    for (let k = 0; k < 5; k++) {
+      expect(sample(track, k * 10, 'smooth')).toEqual(
+        Array.from(track.values.subarray(k * 4, k * 4 + 4)),
+      );
+    }
+    for (let frame = 0.25; frame < 40; frame += 0.5) {
+      expect(Math.abs(Math.hypot(...sample(track, frame, 'smooth')) - 1)).toBeLessThan(1e-14);
+    }
+  });
+
+  it('is C¹: the angular velocity is continuous across the interior keys', () => {
+    const track = spin();
+    const h = 1e-6;
+    for (const key of [10, 20, 30]) {
+      // One-sided differences at the key: from the segment before and after it.
+      const before = angularVelocity(track, key - h / 2, h / 2);
+      const after = angularVelocity(track, key + h / 2, h / 2);
+      const speed = Math.hypot(...before);
+      expect(speed).toBeGreaterThan(0.01);
+      const jump = Math.hypot(...before.map((v, c) => v - after[c]));
+      expect(jump).toBeLessThan(1e-4 * speed);
+      // Plain slerp turns a corner there: the same measure sees it.
+      const slerpBefore = slerpVelocity(track, key - h / 2, h / 2);
+      const slerpAfter = slerpVelocity(track, key + h / 2, h / 2);
+      expect(Math.hypot(...slerpBefore.map((v, c) => v - slerpAfter[c]))).toBeGreaterThan(
+        0.1 * speed,
+      );
+    }
+  });
+
+  it('never flips: consecutive samples stay close on the sphere', () => {
+    const track = spin();
+    let previous = sample(track, 0, 'smooth');
+    for (let frame = 0.1; frame <= 40; frame += 0.1) {
+      const q = sample(track, frame, 'smooth');
+      expect(quatDot(previous, q)).toBeGreaterThan(0.99);
+      previous = q;
+    }
+  });
+
+  it('is bit for bit the same in a TrackBank, and refuses strides that are not quaternions', () => {
+    const bank = new TrackBank([spin()], 4);
+    const out = new Float64Array(4);
+    for (const frame of [-1, 0, 3.3, 10, 17.5, 39.9, 45]) {
+      bank.sampleAll(frame, 'smooth', out, 0, 4);
+      expect([...out]).toEqual(sample(spin(), frame, 'smooth'));
+    }
+    expect(() =>
+      sampleTrack(createTrack([0, 1], [0, 0, 0, 1, 1, 1], 3), 0.5, 'smooth', [0, 0, 0]),
+    ).toThrow(RangeError);
   });
 });

@@ -11,6 +11,7 @@ import {
   sampleConstant,
   sampleLinear,
   sampleSlerp,
+  sampleSmooth,
   sampleTrack,
   slerpFlat,
   type Track,
@@ -248,6 +249,7 @@ describe('sampleTrack: buffers, caches and validation', () => {
       'catmull-rom': sampleCatmullRom,
       slerp: sampleSlerp,
       constant: sampleConstant,
+      smooth: sampleSmooth,
     };
     for (const mode of MODES) {
       for (const time of [-3, 0, 0.6, 1.25, 3.9, 12]) {
