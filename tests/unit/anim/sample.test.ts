@@ -8,8 +8,10 @@ import {
   type InterpolationMode,
   resetTrackCaches,
   sampleCatmullRom,
+  sampleConstant,
   sampleLinear,
   sampleSlerp,
+  sampleSmooth,
   sampleTrack,
   slerpFlat,
   type Track,
@@ -242,7 +244,13 @@ describe('sampleTrack: buffers, caches and validation', () => {
   });
 
   it('has one exported sampler per mode, equal to sampleTrack with that mode', () => {
-    const samplers = { linear: sampleLinear, 'catmull-rom': sampleCatmullRom, slerp: sampleSlerp };
+    const samplers = {
+      linear: sampleLinear,
+      'catmull-rom': sampleCatmullRom,
+      slerp: sampleSlerp,
+      constant: sampleConstant,
+      smooth: sampleSmooth,
+    };
     for (const mode of MODES) {
       for (const time of [-3, 0, 0.6, 1.25, 3.9, 12]) {
         const out = new Float64Array(6);
