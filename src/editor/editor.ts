@@ -22,8 +22,9 @@ import {
   type Material,
   type NodePose,
   type NodeState,
+  type ReadonlyScene,
+  type ReadonlySceneNode,
   type Scene,
-  type SceneNode,
   serializeScene,
 } from '../scene/index.ts';
 import { BatchRecorder, type ChangeOptions } from './batch.ts';
@@ -141,7 +142,8 @@ export class Editor {
 
   // ------------------------------------------------------------ document (read-only views)
 
-  get scene(): Scene {
+  /** Deeply read-only: change the document only through commands (autosave relies on it). */
+  get scene(): ReadonlyScene {
     return this.#store.scene;
   }
 
@@ -149,7 +151,7 @@ export class Editor {
     return this.#store.compiled;
   }
 
-  node(id: string): SceneNode | undefined {
+  node(id: string): ReadonlySceneNode | undefined {
     return this.#store.node(id);
   }
 
@@ -571,7 +573,8 @@ export class Editor {
    * format could not express, or that nothing was lost.
    */
   exportLegacy(): { fileName: string; text: string; dropped: readonly string[] } {
-    const { text, dropped } = exportLegacyScene(this.scene);
+    // The store's scene: exportLegacyScene reads only, but is not typed for a ReadonlyScene yet.
+    const { text, dropped } = exportLegacyScene(this.#store.scene);
     const fileName = this.fileName.replace(/\.json$/, '.txt');
     if (dropped.length === 0) this.#notice('info', `Exported ${fileName} for the CS 4621 modeler`);
     else {
@@ -642,7 +645,7 @@ export class Editor {
 
   // ------------------------------------------------------------ preferences
 
-  get prefs(): EditorPrefs {
+  get prefs(): Readonly<EditorPrefs> {
     return this.#prefs;
   }
 

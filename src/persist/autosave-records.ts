@@ -21,13 +21,16 @@
 // typical save clones one node record plus the small manifest.
 
 import {
+  type DeepReadonly,
   type Interpolation,
-  type Key,
   type Lighting,
   type LightParams,
   type Material,
   type Primitive,
   parseScene,
+  type ReadonlyKey,
+  type ReadonlyScene,
+  type ReadonlySceneNode,
   SCENE_FORMAT,
   SCENE_FORMAT_VERSION,
   type Scene,
@@ -71,10 +74,10 @@ export interface NodeRecord {
   id: string;
   name: string;
   type: SceneNode['type'];
-  primitive?: Primitive;
-  material?: Material;
-  light?: LightParams;
-  keys: Key[];
+  primitive?: DeepReadonly<Primitive>;
+  material?: DeepReadonly<Material>;
+  light?: DeepReadonly<LightParams>;
+  keys: readonly ReadonlyKey[];
 }
 
 export function manifestKey(slot: string): string {
@@ -144,13 +147,13 @@ export function decodeSnapshot(manifest: AutosaveManifest, records: readonly unk
 interface Written {
   record: string;
   name: string;
-  keys: Key[];
+  keys: readonly ReadonlyKey[];
   primitive: unknown;
   material: unknown;
   light: unknown;
 }
 
-function fieldsOf(node: SceneNode): Omit<Written, 'record'> {
+function fieldsOf(node: ReadonlySceneNode): Omit<Written, 'record'> {
   return {
     name: node.name,
     keys: node.keys,
@@ -170,7 +173,7 @@ function sameFields(a: Omit<Written, 'record'>, b: Omit<Written, 'record'>): boo
   );
 }
 
-function recordOf(node: SceneNode): NodeRecord {
+function recordOf(node: ReadonlySceneNode): NodeRecord {
   const record: NodeRecord = { id: node.id, name: node.name, type: node.type, keys: node.keys };
   if (node.type === 'mesh') {
     record.primitive = node.primitive;
@@ -185,7 +188,7 @@ function recordOf(node: SceneNode): NodeRecord {
 export interface PlannedRecord {
   key: string;
   value: NodeRecord;
-  node: SceneNode;
+  node: ReadonlySceneNode;
   fields: Omit<Written, 'record'>;
   /** Rough clone cost: one per key plus one for the record. */
   cost: number;
@@ -214,7 +217,7 @@ export class SnapshotWriter {
   readonly slot: string;
   #rev: number;
   /** The record holding each node's content as last written (valid only while in #stored). */
-  readonly #written = new WeakMap<SceneNode, Written>();
+  readonly #written = new WeakMap<ReadonlySceneNode, Written>();
   /** Record keys of this slot that the store holds. */
   readonly #stored = new Set<string>();
 
@@ -226,17 +229,17 @@ export class SnapshotWriter {
   }
 
   /** Marks `node`'s current content as stored under `record` (used for a restored document). */
-  adopt(node: SceneNode, record: string): void {
+  adopt(node: ReadonlySceneNode, record: string): void {
     if (this.#stored.has(record)) this.#written.set(node, { record, ...fieldsOf(node) });
   }
 
-  plan(scene: Scene, meta: SnapshotMeta): SnapshotPlan {
+  plan(scene: ReadonlyScene, meta: SnapshotMeta): SnapshotPlan {
     const rev = ++this.#rev;
     const ids: string[] = [];
     const parents: number[] = [];
     const keys: string[] = [];
     const records: PlannedRecord[] = [];
-    const visit = (node: SceneNode, parent: number) => {
+    const visit = (node: ReadonlySceneNode, parent: number) => {
       const index = ids.length;
       ids.push(node.id);
       parents.push(parent);

@@ -22,7 +22,7 @@
 // document is untouched; later changes keep trying quietly.
 
 import type { Editor, Unsubscribe } from '../editor/index.ts';
-import type { Scene } from '../scene/index.ts';
+import type { ReadonlySceneNode, Scene } from '../scene/index.ts';
 import {
   type AutosaveManifest,
   decodeSnapshot,
@@ -322,7 +322,7 @@ export class Autosave {
     const recordOf = new Map<string, string>();
     for (let i = 0; i < manifest.ids.length; i++)
       recordOf.set(manifest.ids[i], manifest.records[i]);
-    const visit = (node: Scene['root']) => {
+    const visit = (node: ReadonlySceneNode) => {
       const record = recordOf.get(node.id);
       if (record !== undefined) writer.adopt(node, record);
       for (const child of node.children) visit(child);

@@ -13,7 +13,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { Editor, Unsubscribe } from '../editor/index.ts';
-import { LIGHT_STRIDE, POSE_STRIDE, type Scene } from '../scene/index.ts';
+import { LIGHT_STRIDE, POSE_STRIDE, type ReadonlyScene } from '../scene/index.ts';
 import {
   type CameraView,
   fitClipPlanes,
@@ -71,7 +71,7 @@ export class Viewport {
   #poseDirty = true;
   #selectionDirty = true;
   #frameAllPending = true;
-  #lastScene: Scene | null = null;
+  #lastScene: ReadonlyScene | null = null;
   #down: { x: number; y: number; onGizmo: boolean; id: number } | null = null;
   #disposed = false;
 

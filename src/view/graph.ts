@@ -16,10 +16,12 @@ import * as THREE from 'three';
 import {
   type Color,
   type CompiledScene,
+  type DeepReadonly,
   type LightNode,
   type MeshNode,
   POSE_STRIDE,
-  type Scene,
+  type ReadonlyScene,
+  type ReadonlySceneNode,
   type SceneNode,
 } from '../scene/index.ts';
 import { buildLightRig, type LightRig, lightKey, NODE_ID, PICK_ONLY } from './lights.ts';
@@ -112,14 +114,14 @@ export class SceneGraph {
   }
 
   /** Reconciles the graph with `scene`: adds, removes, reparents and rebuilds changed content. */
-  sync(scene: Scene): void {
+  sync(scene: ReadonlyScene): void {
     const pass = ++this.#pass;
     this.#geometries.mark();
     this.#materials.mark();
     const sceneAmbient = this.#sceneAmbient(scene);
     this.pickables.length = 0;
     // Iterative pre-order walk: deep chains do not overflow the stack.
-    const stack: [SceneNode, THREE.Object3D][] = [[scene.root, this.root]];
+    const stack: [ReadonlySceneNode, THREE.Object3D][] = [[scene.root, this.root]];
     while (stack.length > 0) {
       const [node, parent] = stack.pop()!;
       const entry = this.#syncNode(node, sceneAmbient, pass);
@@ -144,10 +146,10 @@ export class SceneGraph {
   }
 
   /** Sum of the lights' scene-wide ambient terms (the original's global ambient). */
-  #sceneAmbient(scene: Scene): Color {
+  #sceneAmbient(scene: ReadonlyScene): Color {
     const sum: Color = [0, 0, 0];
     let lights = 0;
-    const stack: SceneNode[] = [scene.root];
+    const stack: ReadonlySceneNode[] = [scene.root];
     while (stack.length > 0) {
       const node = stack.pop()!;
       if (node.type === 'light') {
@@ -165,7 +167,7 @@ export class SceneGraph {
     return sum;
   }
 
-  #syncNode(node: SceneNode, sceneAmbient: Color, pass: number): Entry {
+  #syncNode(node: ReadonlySceneNode, sceneAmbient: Color, pass: number): Entry {
     let entry = this.#entries.get(node.id);
     if (entry !== undefined && entry.type !== node.type) {
       entry.group.removeFromParent();
@@ -195,7 +197,7 @@ export class SceneGraph {
     return entry;
   }
 
-  #syncMesh(entry: Entry, node: MeshNode, sceneAmbient: Color): void {
+  #syncMesh(entry: Entry, node: DeepReadonly<MeshNode>, sceneAmbient: Color): void {
     const placeholder = node.primitive.kind === 'placeholder';
     entry.plane = node.primitive.kind === 'plane';
     const geometry = this.#geometries.get(node.primitive);
@@ -228,7 +230,7 @@ export class SceneGraph {
     }
   }
 
-  #syncLight(entry: Entry, node: LightNode): void {
+  #syncLight(entry: Entry, node: DeepReadonly<LightNode>): void {
     if (entry.light !== null && entry.light.key === lightKey(node.light)) return;
     if (entry.light !== null) {
       entry.light.root.removeFromParent();

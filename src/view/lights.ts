@@ -12,7 +12,7 @@
 //   divides by π, the original's (kd · I · N·L) did not.
 
 import * as THREE from 'three';
-import type { LightParams } from '../scene/index.ts';
+import type { DeepReadonly, LightParams } from '../scene/index.ts';
 
 const ICON_RADIUS = 0.07;
 const PICK_RADIUS = 0.22;
@@ -36,7 +36,7 @@ export interface LightRig {
   dispose(): void;
 }
 
-export function lightKey(params: LightParams): string {
+export function lightKey(params: DeepReadonly<LightParams>): string {
   return `${params.kind}|${params.distance ?? 0}|${params.angleDeg ?? 30}|${params.penumbra ?? 0}`;
 }
 
@@ -55,7 +55,7 @@ function circlePoints(radius: number, z: number, segments: number, out: number[]
   }
 }
 
-function iconLines(params: LightParams): number[] {
+function iconLines(params: DeepReadonly<LightParams>): number[] {
   const points: number[] = [];
   switch (params.kind) {
     case 'point': {
@@ -110,7 +110,7 @@ function iconLines(params: LightParams): number[] {
   return points;
 }
 
-function buildLight(params: LightParams, root: THREE.Group): THREE.Light {
+function buildLight(params: DeepReadonly<LightParams>, root: THREE.Group): THREE.Light {
   const distance = Math.max(0, params.distance ?? 0);
   switch (params.kind) {
     case 'point':
@@ -139,7 +139,7 @@ function buildLight(params: LightParams, root: THREE.Group): THREE.Light {
 }
 
 /** Builds a light node's content; `nodeId` tags the pick proxy. */
-export function buildLightRig(params: LightParams, nodeId: string): LightRig {
+export function buildLightRig(params: DeepReadonly<LightParams>, nodeId: string): LightRig {
   const root = new THREE.Group();
   root.name = 'light-content';
   const light = buildLight(params, root);

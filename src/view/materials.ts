@@ -10,27 +10,31 @@
 // colour space: Color.setRGB takes them as they are.
 
 import * as THREE from 'three';
-import type { Color, Material } from '../scene/index.ts';
+import type { Color, DeepReadonly, Material } from '../scene/index.ts';
 
 function clamp01(value: number): number {
   return Number.isFinite(value) ? Math.min(1, Math.max(0, value)) : 0;
 }
 
 /** A string that is equal for material inputs that build the same three.js material. */
-export function materialKey(material: Material, sceneAmbient: Color, doubleSided: boolean): string {
+export function materialKey(
+  material: DeepReadonly<Material>,
+  sceneAmbient: Color,
+  doubleSided: boolean,
+): string {
   const c = material.color;
   const s = material.specular;
   const e = emissiveOf(material, sceneAmbient);
   return `${c[0]},${c[1]},${c[2]}|${s[0]},${s[1]},${s[2]}|${material.shininess}|${material.opacity}|${e[0]},${e[1]},${e[2]}|${doubleSided ? 2 : 1}`;
 }
 
-function emissiveOf(material: Material, sceneAmbient: Color): Color {
+function emissiveOf(material: DeepReadonly<Material>, sceneAmbient: Color): Color {
   const a = material.ambient;
   return [a[0] * sceneAmbient[0], a[1] * sceneAmbient[1], a[2] * sceneAmbient[2]];
 }
 
 export function buildMaterial(
-  material: Material,
+  material: DeepReadonly<Material>,
   sceneAmbient: Color,
   doubleSided: boolean,
 ): THREE.MeshPhongMaterial {
@@ -57,7 +61,11 @@ export class MaterialCache {
   readonly #byKey = new Map<string, THREE.MeshPhongMaterial>();
   readonly #used = new Set<string>();
 
-  get(material: Material, sceneAmbient: Color, doubleSided: boolean): THREE.MeshPhongMaterial {
+  get(
+    material: DeepReadonly<Material>,
+    sceneAmbient: Color,
+    doubleSided: boolean,
+  ): THREE.MeshPhongMaterial {
     const key = materialKey(material, sceneAmbient, doubleSided);
     this.#used.add(key);
     let built = this.#byKey.get(key);

@@ -5,7 +5,7 @@
 // scrub is one drag: beginDrag / previewDrag / commitDrag, one undo step.
 
 import type { Editor } from '../../editor/index.ts';
-import type { NodePose, NodeState, SceneNode, Vec3 } from '../../scene/index.ts';
+import type { NodePose, NodeState, ReadonlySceneNode, Vec3 } from '../../scene/index.ts';
 import { h, NumberField } from '../kit/index.ts';
 import { type KeyState, keyDiamond, row, setKeyState } from './property-rows.ts';
 
@@ -33,7 +33,7 @@ const CHANNEL_UI: Record<
 
 /** Whether `node` has a key carrying `channel` at `frame`, or only elsewhere. */
 export function channelKeyState(
-  node: SceneNode,
+  node: ReadonlySceneNode,
   channel: AnimatedChannel,
   frame: number,
 ): KeyState {

@@ -7,14 +7,14 @@
 // write the DOM only when their text changes (playback calls this per tick).
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
-import type { SceneNode } from '../../scene/index.ts';
+import type { ReadonlySceneNode } from '../../scene/index.ts';
 import { h, icon, nodeIcon } from '../kit/index.ts';
 import './inspector.css';
 import { type InspectorPart, vectorRow } from './channels.ts';
 import { lightSection, meshSections } from './object.ts';
 import { section } from './property-rows.ts';
 
-function typeCaption(node: SceneNode): string {
+function typeCaption(node: ReadonlySceneNode): string {
   switch (node.type) {
     case 'group':
       return 'Group';
@@ -30,7 +30,7 @@ function typeCaption(node: SceneNode): string {
 }
 
 /** Which sections a node needs: a change here means rebuilding them. */
-function structureKey(node: SceneNode): string {
+function structureKey(node: ReadonlySceneNode): string {
   const sub =
     node.type === 'mesh' ? node.primitive.kind : node.type === 'light' ? node.light.kind : '';
   return `${node.id}|${node.type}|${sub}`;
@@ -114,7 +114,7 @@ export class Inspector {
     this.#nameShown = '';
   }
 
-  #build(node: SceneNode | undefined): void {
+  #build(node: ReadonlySceneNode | undefined): void {
     this.#clear();
     if (node === undefined) {
       this.#body.append(
@@ -147,7 +147,7 @@ export class Inspector {
     for (const part of this.#parts.slice(transform.length)) this.#body.append(part.el);
   }
 
-  #buildHeader(node: SceneNode): HTMLElement {
+  #buildHeader(node: ReadonlySceneNode): HTMLElement {
     const iconBox = h('span', 'ins-node-icon', {}, [icon(nodeIcon(node))]);
     const name = h('input', 'ins-name', {
       type: 'text',

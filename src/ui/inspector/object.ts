@@ -7,6 +7,7 @@
 import type { Editor } from '../../editor/index.ts';
 import type {
   Color,
+  DeepReadonly,
   LightKind,
   LightNode,
   LightParams,
@@ -96,7 +97,7 @@ function paramRow(
 }
 
 export function meshSections(editor: Editor, id: string): InspectorPart {
-  const mesh = (): MeshNode | undefined => {
+  const mesh = (): DeepReadonly<MeshNode> | undefined => {
     const node = editor.node(id);
     return node?.type === 'mesh' ? node : undefined;
   };
@@ -177,7 +178,7 @@ export function meshSections(editor: Editor, id: string): InspectorPart {
 }
 
 export function lightSection(editor: Editor, id: string): InspectorPart {
-  const light = (): LightNode | undefined => {
+  const light = (): DeepReadonly<LightNode> | undefined => {
     const node = editor.node(id);
     return node?.type === 'light' ? node : undefined;
   };

@@ -2,7 +2,7 @@
 // they follow the text colour (dim, hover, selected). Always aria-hidden —
 // the element carrying the icon has its own accessible name.
 
-import type { SceneNode } from '../../scene/index.ts';
+import type { ReadonlySceneNode } from '../../scene/index.ts';
 
 const PATHS = {
   // node types
@@ -54,7 +54,7 @@ const PATHS = {
 export type IconName = keyof typeof PATHS;
 
 /** The icon of a scene node in the outliner and the inspector: its kind (group, primitive, light). */
-export function nodeIcon(node: SceneNode): IconName {
+export function nodeIcon(node: ReadonlySceneNode): IconName {
   switch (node.type) {
     case 'group':
       return 'group';

@@ -9,7 +9,7 @@
 
 import './outliner.css';
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
-import type { SceneNode } from '../../scene/index.ts';
+import type { ReadonlySceneNode } from '../../scene/index.ts';
 import { h, hasCommandModifier, VirtualRows } from '../kit/index.ts';
 import { applyDrop, type DropTarget, type TreeRow } from './drop.ts';
 import { treeKeyAction } from './keyboard.ts';
@@ -270,7 +270,7 @@ export class Outliner {
     if (!this.#selected.has(id)) return [id];
     const chosen = this.#selected;
     const ids: string[] = [];
-    const visit = (node: SceneNode) => {
+    const visit = (node: ReadonlySceneNode) => {
       for (const c of node.children) {
         if (chosen.has(c.id)) ids.push(c.id);
         else visit(c);

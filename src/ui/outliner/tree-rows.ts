@@ -3,7 +3,7 @@
 // per visible node. Rows are flat siblings with aria-level / -setsize /
 // -posinset (APG's pattern for trees that don't nest their DOM).
 
-import type { SceneNode } from '../../scene/index.ts';
+import type { ReadonlySceneNode } from '../../scene/index.ts';
 import { h, icon, nodeIcon } from '../kit/index.ts';
 import type { TreeRow } from './drop.ts';
 
@@ -11,9 +11,9 @@ import type { TreeRow } from './drop.ts';
 export const INDENT_PX = 14;
 
 /** The rows shown for `root`'s subtree: children of collapsed nodes are left out. */
-export function flattenTree(root: SceneNode, collapsed: ReadonlySet<string>): TreeRow[] {
+export function flattenTree(root: ReadonlySceneNode, collapsed: ReadonlySet<string>): TreeRow[] {
   const rows: TreeRow[] = [];
-  const visit = (parent: SceneNode, level: number) => {
+  const visit = (parent: ReadonlySceneNode, level: number) => {
     const { children } = parent;
     for (let i = 0; i < children.length; i++) {
       const node = children[i];
@@ -36,9 +36,9 @@ export function flattenTree(root: SceneNode, collapsed: ReadonlySet<string>): Tr
 }
 
 /** The number of nodes below `root` (the root not counted). */
-export function countNodes(root: SceneNode): number {
+export function countNodes(root: ReadonlySceneNode): number {
   let n = 0;
-  const visit = (node: SceneNode) => {
+  const visit = (node: ReadonlySceneNode) => {
     n += node.children.length;
     for (const c of node.children) visit(c);
   };
@@ -72,7 +72,7 @@ export interface RowState {
 export function updateRowElement(
   el: HTMLElement,
   row: TreeRow,
-  node: SceneNode,
+  node: ReadonlySceneNode,
   state: RowState,
 ): void {
   el.style.setProperty('--indent', `${(row.level - 1) * INDENT_PX}px`);

@@ -3,7 +3,7 @@
 
 import { describe, expect, it } from 'vitest';
 import type { KeyRef } from '../../../src/editor/index.ts';
-import type { Channel, Key } from '../../../src/scene/index.ts';
+import type { Channel, ReadonlyKey } from '../../../src/scene/index.ts';
 import { makeEditor, snapshot } from './helpers.ts';
 
 const ref = (nodeId: string, channel: Channel, frame: number): KeyRef => ({
@@ -38,7 +38,11 @@ function framesOf(editor: ReturnType<typeof makeEditor>['editor'], id: string, c
     .map((k) => k.frame);
 }
 
-function keyAt(editor: ReturnType<typeof makeEditor>['editor'], id: string, frame: number): Key {
+function keyAt(
+  editor: ReturnType<typeof makeEditor>['editor'],
+  id: string,
+  frame: number,
+): ReadonlyKey {
   return editor.node(id)!.keys.find((k) => k.frame === frame)!;
 }
 

@@ -7,6 +7,7 @@ import {
   evaluateNode,
   keyNode,
   POSE_STRIDE,
+  type ReadonlyScene,
   type Scene,
 } from '../../../src/scene/index.ts';
 import { makeEditor } from './helpers.ts';
@@ -28,7 +29,7 @@ function manyKeys(): Scene {
 }
 
 /** What poseOf must show without overlays: a fresh evaluation of the current document. */
-function fresh(scene: Scene, id: string, frame: number) {
+function fresh(scene: ReadonlyScene, id: string, frame: number) {
   const node = scene.root.children.find((n) => n.id === id) ?? scene.root;
   return evaluateNode(node, frame, scene.interpolation);
 }
