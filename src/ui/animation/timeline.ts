@@ -33,12 +33,20 @@ import {
   drawTrack,
   type FrameScale,
   frameToX,
-  lowerBound,
   type TrackColors,
   type TrackLayout,
   type TrackRow,
   xToFrame,
 } from './timeline-draw.ts';
+import {
+  type FrameView,
+  followFrame,
+  keyframeNear,
+  MIN_VISIBLE_FRAMES,
+  movedFrames,
+  sliderKeyFrame,
+  wheelView,
+} from './timeline-view.ts';
 
 const RULER_HEIGHT = ROW_HEIGHT_PX;
 const HEADER_WIDTH = 104;
@@ -47,7 +55,6 @@ const PAD_RIGHT = 12;
 const PAD_LEFT = 12;
 /** How close (CSS px) a press must be to a diamond to grab it. */
 const HIT_RADIUS = 6;
-const MIN_VISIBLE_FRAMES = 10;
 /** Rows of selected nodes shown under the summary (more would not fit the panel). */
 const MAX_NODE_ROWS = 6;
 
@@ -62,13 +69,13 @@ export class Timeline {
   readonly #resizeObserver: ResizeObserver;
   #width = 0;
   #height = 0;
-  /** Visible frame range; null = the whole timeline. */
-  #view: { start: number; end: number } | null = null;
+  #view: FrameView = null;
   #colors: TrackColors | null = null;
   #paintHandle = 0;
   /** The track without the current frame's rims, in device pixels (see the header). */
   readonly #layer = document.createElement('canvas');
-  #layerStale = true;
+  /** What of the layer must be painted again: false = nothing (see #requestPaint). */
+  #layerStale: false | 'all' | 'node-rows' = 'all';
   /** The rows the layer was drawn with: the rims go on the same rows. */
   #layerRows: TrackRow[] = [];
   #painted = { frame: -1, endFrame: -1 };
@@ -110,7 +117,9 @@ export class Timeline {
     this.#resizeObserver = new ResizeObserver(() => this.#measure());
     this.#resizeObserver.observe(this.dom);
 
-    const repaint = (): void => this.#requestPaint();
+    // A selection change leaves the summary row (all of the scene's keys) as
+    // it is: only the selected nodes' rows are painted again.
+    const repaint = (): void => this.#requestPaint('node-rows');
     this.#unsubscribes.push(
       editor.on('frame', () => this.update()),
       editor.on('document', () => this.update(true)),
@@ -131,7 +140,7 @@ export class Timeline {
     this.#followPlayhead(editor.frame);
     this.#placePlayhead();
     if (force || endFrame !== this.#painted.endFrame) this.#requestPaint();
-    else if (frame !== this.#painted.frame) this.#requestPaint(false);
+    else if (frame !== this.#painted.frame) this.#requestPaint('current-keys');
   }
 
   dispose(): void {
@@ -162,14 +171,11 @@ export class Timeline {
     return Math.min(this.#editor.scene.endFrame, Math.max(0, frame));
   }
 
-  /** Keeps the (fractional) frame in a zoomed view, paging like a DAW when it runs off the edge. */
+  /** Keeps the (fractional) frame in a zoomed view. */
   #followPlayhead(frame: number): void {
-    if (this.#view === null) return;
-    const span = this.#view.end - this.#view.start;
-    if (frame >= this.#view.start && frame <= this.#view.end) return;
-    const endFrame = this.#editor.scene.endFrame;
-    const start = Math.min(Math.max(0, frame - span * 0.1), Math.max(0, endFrame - span));
-    this.#view = { start, end: start + span };
+    const view = followFrame(this.#view, frame, this.#editor.scene.endFrame);
+    if (view === this.#view) return;
+    this.#view = view;
     this.#requestPaint();
   }
 
@@ -195,13 +201,18 @@ export class Timeline {
     this.#canvas.style.width = `${width}px`;
     this.#canvas.style.height = `${height}px`;
     this.#placePlayhead();
-    this.#layerStale = true;
+    this.#layerStale = 'all';
     this.#paint();
   }
 
-  /** Paints in the next animation frame; `all` = false when only the current frame changed. */
-  #requestPaint(all = true): void {
-    if (all) this.#layerStale = true;
+  /**
+   * Paints in the next animation frame: 'all' of the track, its 'node-rows'
+   * (the selection changed), or only the 'current-keys' rims (the frame changed).
+   */
+  #requestPaint(what: 'all' | 'node-rows' | 'current-keys' = 'all'): void {
+    if (what === 'all' || (what === 'node-rows' && this.#layerStale === false)) {
+      this.#layerStale = what;
+    }
     if (this.#paintHandle !== 0) return;
     this.#paintHandle = requestAnimationFrame(() => {
       this.#paintHandle = 0;
@@ -268,14 +279,19 @@ export class Timeline {
     };
     const scale = this.#scale();
     const layer = this.#layer;
-    if (this.#layerStale) {
-      if (layer.width !== this.#canvas.width) layer.width = this.#canvas.width;
-      if (layer.height !== this.#canvas.height) layer.height = this.#canvas.height;
+    if (this.#layerStale !== false) {
+      if (layer.width !== this.#canvas.width || layer.height !== this.#canvas.height) {
+        // Resizing clears the layer: all of it must be painted.
+        layer.width = this.#canvas.width;
+        layer.height = this.#canvas.height;
+        this.#layerStale = 'all';
+      }
       const layerCtx = layer.getContext('2d');
       if (layerCtx === null) return;
       layerCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
       this.#layerRows = this.#rows();
-      drawTrack(layerCtx, layout, scale, this.#layerRows, this.#colors);
+      const fromRow = this.#layerStale === 'node-rows' ? 1 : 0;
+      drawTrack(layerCtx, layout, scale, this.#layerRows, this.#colors, fromRow);
       this.#layerStale = false;
     }
     // A 1:1 copy in device pixels: the same pixels as painting the track here.
@@ -293,21 +309,7 @@ export class Timeline {
     const rect = this.dom.getBoundingClientRect();
     const y = clientY - rect.top;
     if (y < RULER_HEIGHT || y > RULER_HEIGHT + ROW_HEIGHT_PX) return undefined;
-    const scale = this.#scale();
-    const frames = this.#editor.keyframes();
-    const frame = xToFrame(scale, clientX - rect.left);
-    const i = lowerBound(frames, frame);
-    let best: number | undefined;
-    let bestDx = HIT_RADIUS + 1;
-    for (const j of [i - 1, i]) {
-      if (j < 0 || j >= frames.length) continue;
-      const dx = Math.abs(frameToX(scale, frames[j]) - (clientX - rect.left));
-      if (dx < bestDx) {
-        bestDx = dx;
-        best = frames[j];
-      }
-    }
-    return bestDx <= HIT_RADIUS ? best : undefined;
+    return keyframeNear(this.#editor.keyframes(), this.#scale(), clientX - rect.left, HIT_RADIUS);
   }
 
   readonly #onPointerDown = (e: PointerEvent): void => {
@@ -411,61 +413,24 @@ export class Timeline {
   readonly #onKeyDown = (e: KeyboardEvent): void => {
     if (e.altKey || e.ctrlKey || e.metaKey) return;
     const editor = this.#editor;
-    const frame = editor.displayFrame;
-    const endFrame = editor.scene.endFrame;
-    let target: number;
-    switch (e.key) {
-      case 'ArrowLeft':
-      case 'ArrowDown':
-        target = frame - 1;
-        break;
-      case 'ArrowRight':
-      case 'ArrowUp':
-        target = frame + 1;
-        break;
-      case 'PageDown':
-        target = frame - 10;
-        break;
-      case 'PageUp':
-        target = frame + 10;
-        break;
-      case 'Home':
-        target = 0;
-        break;
-      case 'End':
-        target = endFrame;
-        break;
-      default:
-        return;
-    }
+    const target = sliderKeyFrame(e.key, editor.displayFrame, editor.scene.endFrame);
+    if (target === undefined) return;
     e.preventDefault();
     e.stopPropagation();
-    editor.goToFrame(Math.min(endFrame, Math.max(0, target)));
+    editor.goToFrame(target);
   };
 
   readonly #onWheel = (e: WheelEvent): void => {
     const endFrame = this.#editor.scene.endFrame;
     if (endFrame <= MIN_VISIBLE_FRAMES) return;
     e.preventDefault();
-    const s = this.#scale();
-    const span = s.end - s.start;
     const rect = this.dom.getBoundingClientRect();
-    const horizontal = e.shiftKey || Math.abs(e.deltaX) > Math.abs(e.deltaY);
-    let start: number;
-    let end: number;
-    if (horizontal) {
-      const delta = ((e.shiftKey ? e.deltaY : e.deltaX) / Math.max(1, s.x1 - s.x0)) * span;
-      start = Math.min(Math.max(0, s.start + delta), endFrame - span);
-      end = start + span;
-    } else {
-      const pivot = xToFrame(s, e.clientX - rect.left);
-      const zoom = Math.exp(e.deltaY * 0.0015);
-      const newSpan = Math.min(endFrame, Math.max(MIN_VISIBLE_FRAMES, span * zoom));
-      const t = span > 0 ? (pivot - s.start) / span : 0;
-      start = Math.min(Math.max(0, pivot - t * newSpan), endFrame - newSpan);
-      end = start + newSpan;
-    }
-    this.#view = start <= 0 && end >= endFrame ? null : { start, end };
+    this.#view = wheelView(this.#scale(), endFrame, {
+      deltaX: e.deltaX,
+      deltaY: e.deltaY,
+      shiftKey: e.shiftKey,
+      x: e.clientX - rect.left,
+    });
     this.#placePlayhead();
     this.#requestPaint();
   };
@@ -477,11 +442,4 @@ export class Timeline {
     this.#placePlayhead();
     this.#requestPaint();
   };
-}
-
-/** The keyframe list as it would be with `from` moved to `to` (for drawing a drag). */
-function movedFrames(frames: readonly number[], drag: { from: number; to: number }): number[] {
-  const out = frames.filter((f) => f !== drag.from && f !== drag.to);
-  out.splice(lowerBound(out, drag.to), 0, drag.to);
-  return out;
 }
