@@ -142,7 +142,8 @@ const openExport = (kind: ExportKind) =>
   );
 // File ▸ Export glTF (.glb)… (src/gltf).
 const gltf = new GltfFiles(editor, alerts, {
-  exportGlb: (s) => exportGlb(s),
+  // src/gltf's exporter only reads the scene but is typed for a mutable one (to widen to ReadonlyScene there).
+  exportGlb: (s) => exportGlb(s as Scene),
   download: downloadBlob,
 });
 const app = new AppCommands(editor, files, outliner, view, openExport, gltf);

@@ -16,11 +16,13 @@ import * as THREE from 'three';
 import {
   type Color,
   type CompiledScene,
+  type DeepReadonly,
   type Lighting,
   type LightNode,
   type MeshNode,
   POSE_STRIDE,
-  type Scene,
+  type ReadonlyScene,
+  type ReadonlySceneNode,
   type SceneNode,
 } from '../scene/index.ts';
 import { buildLightRig, type LightRig, lightKey, NODE_ID, PICK_ONLY } from './lights.ts';
@@ -113,7 +115,7 @@ export class SceneGraph {
   }
 
   /** Reconciles the graph with `scene`: adds, removes, reparents and rebuilds changed content. */
-  sync(scene: Scene): void {
+  sync(scene: ReadonlyScene): void {
     const pass = ++this.#pass;
     this.#geometries.mark();
     this.#materials.mark();
@@ -121,7 +123,7 @@ export class SceneGraph {
     const sceneAmbient = this.#sceneAmbient(scene, lighting);
     this.pickables.length = 0;
     // Iterative pre-order walk: deep chains do not overflow the stack.
-    const stack: [SceneNode, THREE.Object3D][] = [[scene.root, this.root]];
+    const stack: [ReadonlySceneNode, THREE.Object3D][] = [[scene.root, this.root]];
     while (stack.length > 0) {
       const [node, parent] = stack.pop()!;
       const entry = this.#syncNode(node, sceneAmbient, lighting, pass);
@@ -150,11 +152,11 @@ export class SceneGraph {
    * per channel the largest (Classic: the original shader took ONE ambient
    * intensity, and all lights of a modeler file carry the same one).
    */
-  #sceneAmbient(scene: Scene, lighting: Lighting): Color {
+  #sceneAmbient(scene: ReadonlyScene, lighting: Lighting): Color {
     const combine = lighting === 'classic' ? Math.max : (x: number, y: number) => x + y;
     const sum: Color = [0, 0, 0];
     let lights = 0;
-    const stack: SceneNode[] = [scene.root];
+    const stack: ReadonlySceneNode[] = [scene.root];
     while (stack.length > 0) {
       const node = stack.pop()!;
       if (node.type === 'light') {
@@ -172,7 +174,7 @@ export class SceneGraph {
     return sum;
   }
 
-  #syncNode(node: SceneNode, sceneAmbient: Color, lighting: Lighting, pass: number): Entry {
+  #syncNode(node: ReadonlySceneNode, sceneAmbient: Color, lighting: Lighting, pass: number): Entry {
     let entry = this.#entries.get(node.id);
     if (entry !== undefined && entry.type !== node.type) {
       entry.group.removeFromParent();
@@ -202,7 +204,12 @@ export class SceneGraph {
     return entry;
   }
 
-  #syncMesh(entry: Entry, node: MeshNode, sceneAmbient: Color, lighting: Lighting): void {
+  #syncMesh(
+    entry: Entry,
+    node: DeepReadonly<MeshNode>,
+    sceneAmbient: Color,
+    lighting: Lighting,
+  ): void {
     const placeholder = node.primitive.kind === 'placeholder';
     entry.plane = node.primitive.kind === 'plane';
     const geometry = this.#geometries.get(node.primitive);
@@ -235,7 +242,7 @@ export class SceneGraph {
     }
   }
 
-  #syncLight(entry: Entry, node: LightNode): void {
+  #syncLight(entry: Entry, node: DeepReadonly<LightNode>): void {
     if (entry.light !== null && entry.light.key === lightKey(node.light)) return;
     if (entry.light !== null) {
       entry.light.root.removeFromParent();

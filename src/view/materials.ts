@@ -10,7 +10,7 @@
 // colour space: Color.setRGB takes them as they are.
 
 import * as THREE from 'three';
-import type { Color, Lighting, Material } from '../scene/index.ts';
+import type { Color, DeepReadonly, Lighting, Material } from '../scene/index.ts';
 import { buildClassicMaterial } from './classic-material.ts';
 
 function clamp01(value: number): number {
@@ -18,20 +18,24 @@ function clamp01(value: number): number {
 }
 
 /** A string that is equal for material inputs that build the same three.js material. */
-export function materialKey(material: Material, sceneAmbient: Color, doubleSided: boolean): string {
+export function materialKey(
+  material: DeepReadonly<Material>,
+  sceneAmbient: Color,
+  doubleSided: boolean,
+): string {
   const c = material.color;
   const s = material.specular;
   const e = emissiveOf(material, sceneAmbient);
   return `${c[0]},${c[1]},${c[2]}|${s[0]},${s[1]},${s[2]}|${material.shininess}|${material.opacity}|${e[0]},${e[1]},${e[2]}|${doubleSided ? 2 : 1}`;
 }
 
-function emissiveOf(material: Material, sceneAmbient: Color): Color {
+function emissiveOf(material: DeepReadonly<Material>, sceneAmbient: Color): Color {
   const a = material.ambient;
   return [a[0] * sceneAmbient[0], a[1] * sceneAmbient[1], a[2] * sceneAmbient[2]];
 }
 
 export function buildMaterial(
-  material: Material,
+  material: DeepReadonly<Material>,
   sceneAmbient: Color,
   doubleSided: boolean,
 ): THREE.MeshPhongMaterial {
@@ -58,15 +62,19 @@ export class MaterialCache {
   readonly #byKey = new Map<string, THREE.Material>();
   readonly #used = new Set<string>();
 
-  get(material: Material, sceneAmbient: Color, doubleSided: boolean): THREE.MeshPhongMaterial;
   get(
-    material: Material,
+    material: DeepReadonly<Material>,
+    sceneAmbient: Color,
+    doubleSided: boolean,
+  ): THREE.MeshPhongMaterial;
+  get(
+    material: DeepReadonly<Material>,
     sceneAmbient: Color,
     doubleSided: boolean,
     lighting: Lighting,
   ): THREE.Material;
   get(
-    material: Material,
+    material: DeepReadonly<Material>,
     sceneAmbient: Color,
     doubleSided: boolean,
     lighting: Lighting = 'physical',

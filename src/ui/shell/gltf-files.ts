@@ -4,13 +4,13 @@
 // download, tell the user what did not carry over.
 
 import type { Editor } from '../../editor/index.ts';
-import type { Scene } from '../../scene/index.ts';
+import type { ReadonlyScene } from '../../scene/index.ts';
 import type { Alerts } from './alerts.ts';
 
 /** What main.ts wires in from src/gltf. */
 export interface GltfServices {
   /** The scene as .glb bytes, with a sentence per thing glTF could not hold. */
-  exportGlb(scene: Scene): Promise<{ bytes: Uint8Array; notes: string[] }>;
+  exportGlb(scene: ReadonlyScene): Promise<{ bytes: Uint8Array; notes: string[] }>;
   download(blob: Blob, fileName: string): void;
 }
 
