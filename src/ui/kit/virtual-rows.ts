@@ -66,6 +66,8 @@ export class VirtualRows<K> {
   #viewHeight = 0;
   /** The animation frame that writes #scrollTop to the viewport, if one is pending. */
   #scrollHandle = 0;
+  /** A row asked to be revealed before the viewport had a height: revealed at the first resize. */
+  #pendingReveal: number | undefined;
 
   constructor(
     viewport: HTMLElement,
@@ -89,7 +91,9 @@ export class VirtualRows<K> {
     );
     this.#resizeObserver = new ResizeObserver(() => {
       this.#viewHeight = viewport.clientHeight;
-      this.render();
+      const reveal = this.#pendingReveal;
+      this.#pendingReveal = undefined;
+      this.render(reveal);
     });
     this.#resizeObserver.observe(viewport);
   }
@@ -141,7 +145,10 @@ export class VirtualRows<K> {
     const source = this.#source;
     const n = source.count();
     const height = this.#viewHeight || UNLAID_VIEW_HEIGHT_PX;
-    if (reveal !== undefined && reveal >= 0 && reveal < n) {
+    if (reveal !== undefined && this.#viewHeight === 0) {
+      // Not laid out yet: how far to scroll is unknown until the first resize.
+      this.#pendingReveal = reveal;
+    } else if (reveal !== undefined && reveal >= 0 && reveal < n) {
       const revealed = scrolledTo(this.#scrollTop, this.#viewHeight, reveal * ROW_HEIGHT_PX);
       if (revealed !== this.#scrollTop) this.#scrollTo(revealed);
     }

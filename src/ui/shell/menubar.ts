@@ -239,7 +239,11 @@ export class MenuBar {
         e.stopPropagation();
         this.#activate(menu, index, 'click');
       });
-      item.addEventListener('pointerenter', () => {
+      // Hover follows the pointer only when it really moves (pointermove, not
+      // pointerenter): a menu opened from the keyboard under a resting mouse
+      // must not have its focus taken by the item that appears under it.
+      item.addEventListener('pointermove', () => {
+        if (document.activeElement === item) return;
         item.focus();
         if (entry.kind === 'submenu' && enabled) this.#openSubmenu(menu, index, false);
         else this.#closeChild(menu);
