@@ -2,6 +2,7 @@
 // and wires them together. Wiring only — behaviour lives in the modules.
 
 import { Editor } from './editor/index.ts';
+import { exportGlb } from './gltf/index.ts';
 import { bindAutosave, openAutosaveSession } from './persist/index.ts';
 import {
   addNode,
@@ -21,6 +22,7 @@ import {
   bindDocumentTitle,
   downloadBlob,
   type ExportKind,
+  GltfFiles,
   Inspector,
   installShortcuts,
   loadStoredPrefs,
@@ -123,6 +125,12 @@ const view: ViewControls = {
     },
     setVisible: (visible) => void viewport.toggleGrid(visible),
   },
+  fourViews: {
+    get on() {
+      return viewport.layout === 'quad';
+    },
+    set: (on) => viewport.setLayout(on ? 'quad' : 'single'),
+  },
 };
 // File ▸ Export video… / PNG sequence… / frame as PNG (src/ui/export over src/view/export).
 const renderOut = new RenderOut(editor, () => viewport.renderCamera);
@@ -137,7 +145,13 @@ const openExport = (kind: ExportKind) =>
     },
     kind,
   );
-const app = new AppCommands(editor, files, outliner, view, openExport);
+// File ▸ Export glTF (.glb)… (src/gltf).
+const gltf = new GltfFiles(editor, alerts, {
+  // src/gltf's exporter only reads the scene but is typed for a mutable one (to widen to ReadonlyScene there).
+  exportGlb: (s) => exportGlb(s as Scene),
+  download: downloadBlob,
+});
+const app = new AppCommands(editor, files, outliner, view, openExport, gltf);
 layout.menubar.append(new MenuBar(appMenus(app)).dom);
 layout.title.append(new SceneTitle(editor).dom);
 bindDocumentTitle(editor);

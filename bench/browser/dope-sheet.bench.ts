@@ -111,11 +111,14 @@ test('the dope sheet on 1000 nodes × 100 keys, Only selected off', async ({ pag
   };
   const summary = (await dope.getByRole('rowheader', { name: 'Summary' }).boundingBox())!;
   const y = summary.y + summary.height / 2;
+  // Every frame has a Summary diamond here: Shift lets the box start on one (and adds to nothing).
   const boxMs = await step(page, async () => {
-    await page.mouse.move(frameX(BOX_FIRST_FRAME - 0.5), y - 8);
+    await page.keyboard.down('Shift');
+    await page.mouse.move(frameX(BOX_FIRST_FRAME - 0.4), y - 8);
     await page.mouse.down();
-    await page.mouse.move(frameX(BOX_FIRST_FRAME + BOX_FRAMES - 0.5), y + 8, { steps: 5 });
+    await page.mouse.move(frameX(BOX_FIRST_FRAME + BOX_FRAMES - 0.6), y + 8, { steps: 5 });
     await page.mouse.up();
+    await page.keyboard.up('Shift');
   });
   const selected = await page.evaluate(() => window.keyframeEditor.keySelection.length);
   expect(selected).toBeGreaterThan(9000);

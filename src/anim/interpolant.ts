@@ -19,11 +19,15 @@
 //   catmull-rom: uniform Catmull-Rom per component (catmull-rom.ts)
 //   slerp:       slerpPrepare / slerpApply (slerp.ts) on each group of 4
 //                (x, y, z, w) of the stride: shorter arc, unit result
+//   smooth:      SQUAD (squad.ts) on each group of 4: C¹ through the keys
+//   constant:    v1 (the key leaving the segment holds until the next key)
+// An interval's easing (easing.ts) remaps t before any of them.
 // A new mode (constant, Bezier, an eased progress, a smooth rotation spline)
 // is one more kernel and one more case in each switch below.
 
 import { catmullRomSegment } from './catmull-rom.ts';
 import { SLERP_PREPARED_LENGTH, slerpApply, slerpPrepare } from './slerp.ts';
+import { SQUAD_PREPARED_LENGTH, squadApply, squadPrepare } from './squad.ts';
 import type { InterpolationMode, NumberBuffer } from './types.ts';
 
 /**
@@ -32,20 +36,32 @@ import type { InterpolationMode, NumberBuffer } from './types.ts';
  * the caller in the message. Run once per call, before any sampling.
  */
 export function checkMode(mode: InterpolationMode, stride: number, who: string): void {
-  if (mode === 'slerp') {
+  if (mode === 'slerp' || mode === 'smooth') {
     if ((stride & 3) !== 0 || stride === 0) {
-      throw new RangeError(`${who}: 'slerp' needs a stride that is a multiple of 4, got ${stride}`);
+      throw new RangeError(
+        `${who}: '${mode}' needs a stride that is a multiple of 4, got ${stride}`,
+      );
     }
-  } else if (mode !== 'linear' && mode !== 'catmull-rom') {
+  } else if (mode !== 'linear' && mode !== 'catmull-rom' && mode !== 'constant') {
     throw new TypeError(
-      `${who}: unknown interpolation mode '${String(mode)}' (expected 'linear', 'catmull-rom' or 'slerp')`,
+      `${who}: unknown interpolation mode '${String(mode)}' (expected 'linear', 'catmull-rom', 'slerp', 'smooth' or 'constant')`,
     );
   }
 }
 
-/** Numbers `prepareSegment` writes for a segment of `stride` numbers in `mode`. */
+/**
+ * Numbers `prepareSegment` writes for a segment of `stride` numbers in
+ * `mode`; throws as `checkMode` does for a bad mode or stride (cheaply enough
+ * to run once per sample).
+ */
 export function preparedLength(mode: InterpolationMode, stride: number): number {
-  return mode === 'slerp' ? (stride >> 2) * SLERP_PREPARED_LENGTH : 0;
+  if (mode === 'linear' || mode === 'catmull-rom' || mode === 'constant') return 0;
+  if ((stride & 3) === 0 && stride !== 0) {
+    if (mode === 'slerp') return (stride >> 2) * SLERP_PREPARED_LENGTH;
+    if (mode === 'smooth') return (stride >> 2) * SQUAD_PREPARED_LENGTH;
+  }
+  checkMode(mode, stride, 'sampleTrack');
+  return 0; // not reached: checkMode threw
 }
 
 /**
@@ -55,8 +71,10 @@ export function preparedLength(mode: InterpolationMode, stride: number): number 
 export function prepareSegment(
   mode: InterpolationMode,
   src: Float64Array,
+  o0: number,
   o1: number,
   o2: number,
+  o3: number,
   stride: number,
   prepared: Float64Array,
   at: number,
@@ -67,8 +85,14 @@ export function prepareSegment(
         slerpPrepare(prepared, p, src, o1 + k, src, o2 + k);
       }
       return;
+    case 'smooth':
+      for (let k = 0, p = at; k < stride; k += 4, p += SQUAD_PREPARED_LENGTH) {
+        squadPrepare(prepared, p, src, o0 + k, o1 + k, o2 + k, o3 + k);
+      }
+      return;
     case 'linear':
     case 'catmull-rom':
+    case 'constant':
       return;
   }
 }
@@ -99,15 +123,41 @@ export function interpolateSegment(
       catmullRomSegment(out, o, src, o0, o1, o2, o3, stride, t);
       return;
     case 'slerp':
-      for (let k = 0, p = at; k < stride; k += 4, p += SLERP_PREPARED_LENGTH) {
-        slerpApply(out, o + k, prepared, p, src, o1 + k, src, o2 + k, t);
+      slerpSegments(out, o, src, o1, o2, stride, prepared, at, t);
+      return;
+    case 'smooth':
+      for (let k = 0, p = at; k < stride; k += 4, p += SQUAD_PREPARED_LENGTH) {
+        squadApply(out, o + k, prepared, p, src, o1 + k, o2 + k, t);
       }
+      return;
+    case 'constant':
+      for (let k = 0; k < stride; k++) out[o + k] = src[o1 + k];
       return;
   }
 }
 
-/** out[o + k] = lerp of src[o1 + k] → src[o2 + k] at t, for k < n. */
-function lerpSegment(
+/**
+ * Slerp kernel: slerpApply on each group of 4 of the stride, with the
+ * constants `prepareSegment` wrote at prepared[at …] (3 per group).
+ */
+export function slerpSegments(
+  out: NumberBuffer,
+  o: number,
+  src: Float64Array,
+  o1: number,
+  o2: number,
+  stride: number,
+  prepared: Float64Array,
+  at: number,
+  t: number,
+): void {
+  for (let k = 0, p = at; k < stride; k += 4, p += SLERP_PREPARED_LENGTH) {
+    slerpApply(out, o + k, prepared, p, src, o1 + k, src, o2 + k, t);
+  }
+}
+
+/** Linear kernel: out[o + k] = lerp of src[o1 + k] → src[o2 + k] at t, for k < n. */
+export function lerpSegment(
   out: NumberBuffer,
   o: number,
   src: Float64Array,

@@ -17,7 +17,7 @@
 // based Lambert term; the formula above has no 1/π, so the shader divides by π.
 
 import * as THREE from 'three';
-import type { Color, Material } from '../scene/index.ts';
+import type { Color, DeepReadonly, Material } from '../scene/index.ts';
 
 const vertexShader = /* glsl */ `
 varying vec3 vNormal;
@@ -87,13 +87,13 @@ function finite(value: number, fallback: number): number {
 
 /** A Classic (2013 Blinn-Phong) material; `sceneAmbient` is the lights' summed ambient term (A). */
 export function buildClassicMaterial(
-  material: Material,
+  material: DeepReadonly<Material>,
   sceneAmbient: Color,
   doubleSided: boolean,
 ): THREE.ShaderMaterial {
   const opacity = Math.min(1, Math.max(0, finite(material.opacity, 1)));
   // Plain vectors, not THREE.Color: the numbers reach the shader exactly as the document holds them.
-  const vec = (c: Color) => new THREE.Vector3(c[0], c[1], c[2]);
+  const vec = (c: Readonly<Color>) => new THREE.Vector3(c[0], c[1], c[2]);
   return new THREE.ShaderMaterial({
     name: 'classic-blinn-phong',
     lights: true,

@@ -39,6 +39,13 @@ import {
   type TrackRows,
   xToFrame,
 } from './timeline-draw.ts';
+import {
+  type FrameView,
+  followFrame,
+  MIN_VISIBLE_FRAMES,
+  sliderKeyFrame,
+  wheelView,
+} from './timeline-view.ts';
 
 export const RULER_HEIGHT_PX = ROW_HEIGHT_PX;
 /** The row-name column at the left of the track (the dope sheet's row headers sit over it). */
@@ -48,7 +55,6 @@ const HEADER_WIDTH = HEADER_WIDTH_PX;
 /** Room right of the last frame so its diamond is not cut in half. */
 const PAD_RIGHT = 12;
 const PAD_LEFT = 12;
-const MIN_VISIBLE_FRAMES = 10;
 /** User Timing measure of a full repaint of the track's rows and ruler (bench/browser/dope-sheet.bench.ts). */
 export const TRACK_PAINT_MEASURE = 'track-paint';
 
@@ -87,12 +93,12 @@ export class Timeline {
   readonly #resizeObserver: ResizeObserver;
   #width = 0;
   #height = 0;
-  /** Visible frame range; null = the whole timeline. */
-  #view: { start: number; end: number } | null = null;
+  #view: FrameView = null;
   #colors: TrackColors | null = null;
   #paintHandle = 0;
   /** The track without the current frame's rims, in device pixels (see the header). */
   readonly #layer = document.createElement('canvas');
+  /** Whether the layer must be painted again (see #requestPaint). */
   #layerStale = true;
   /** The rows the layer was drawn with: the rims go on the same rows. */
   #layerRows: TrackRows = NO_HOST.trackRows(0);
@@ -175,7 +181,7 @@ export class Timeline {
     this.#followPlayhead(editor.frame);
     this.#placePlayhead();
     if (force || endFrame !== this.#painted.endFrame) this.#requestPaint();
-    else if (frame !== this.#painted.frame) this.#requestPaint(false);
+    else if (frame !== this.#painted.frame) this.#requestPaint('current-keys');
   }
 
   dispose(): void {
@@ -205,14 +211,11 @@ export class Timeline {
     return Math.min(this.#editor.scene.endFrame, Math.max(0, frame));
   }
 
-  /** Keeps the (fractional) frame in a zoomed view, paging like a DAW when it runs off the edge. */
+  /** Keeps the (fractional) frame in a zoomed view. */
   #followPlayhead(frame: number): void {
-    if (this.#view === null) return;
-    const span = this.#view.end - this.#view.start;
-    if (frame >= this.#view.start && frame <= this.#view.end) return;
-    const endFrame = this.#editor.scene.endFrame;
-    const start = Math.min(Math.max(0, frame - span * 0.1), Math.max(0, endFrame - span));
-    this.#view = { start, end: start + span };
+    const view = followFrame(this.#view, frame, this.#editor.scene.endFrame);
+    if (view === this.#view) return;
+    this.#view = view;
     this.#requestPaint();
   }
 
@@ -242,9 +245,9 @@ export class Timeline {
     this.#paint();
   }
 
-  /** Paints in the next animation frame; `all` = false when only the current frame changed. */
-  #requestPaint(all = true): void {
-    if (all) this.#layerStale = true;
+  /** Paints in the next animation frame: 'all' of the track, or only the 'current-keys' rims (the frame changed). */
+  #requestPaint(what: 'all' | 'current-keys' = 'all'): void {
+    if (what === 'all') this.#layerStale = true;
     if (this.#paintHandle !== 0) return;
     this.#paintHandle = requestAnimationFrame(() => {
       this.#paintHandle = 0;
@@ -377,36 +380,11 @@ export class Timeline {
     }
     if (e.altKey || e.ctrlKey || e.metaKey) return;
     const editor = this.#editor;
-    const frame = editor.displayFrame;
-    const endFrame = editor.scene.endFrame;
-    let target: number;
-    switch (e.key) {
-      case 'ArrowLeft':
-      case 'ArrowDown':
-        target = frame - 1;
-        break;
-      case 'ArrowRight':
-      case 'ArrowUp':
-        target = frame + 1;
-        break;
-      case 'PageDown':
-        target = frame - 10;
-        break;
-      case 'PageUp':
-        target = frame + 10;
-        break;
-      case 'Home':
-        target = 0;
-        break;
-      case 'End':
-        target = endFrame;
-        break;
-      default:
-        return;
-    }
+    const target = sliderKeyFrame(e.key, editor.displayFrame, editor.scene.endFrame);
+    if (target === undefined) return;
     e.preventDefault();
     e.stopPropagation();
-    editor.goToFrame(Math.min(endFrame, Math.max(0, target)));
+    editor.goToFrame(target);
   };
 
   readonly #onWheel = (e: WheelEvent): void => {
@@ -420,24 +398,12 @@ export class Timeline {
     const endFrame = this.#editor.scene.endFrame;
     if (endFrame <= MIN_VISIBLE_FRAMES) return;
     e.preventDefault();
-    const s = this.#scale();
-    const span = s.end - s.start;
-    const horizontal = e.shiftKey || Math.abs(e.deltaX) > Math.abs(e.deltaY);
-    let start: number;
-    let end: number;
-    if (horizontal) {
-      const delta = ((e.shiftKey ? e.deltaY : e.deltaX) / Math.max(1, s.x1 - s.x0)) * span;
-      start = Math.min(Math.max(0, s.start + delta), endFrame - span);
-      end = start + span;
-    } else {
-      const pivot = xToFrame(s, e.clientX - rect.left);
-      const zoom = Math.exp(e.deltaY * 0.0015);
-      const newSpan = Math.min(endFrame, Math.max(MIN_VISIBLE_FRAMES, span * zoom));
-      const t = span > 0 ? (pivot - s.start) / span : 0;
-      start = Math.min(Math.max(0, pivot - t * newSpan), endFrame - newSpan);
-      end = start + newSpan;
-    }
-    this.#view = start <= 0 && end >= endFrame ? null : { start, end };
+    this.#view = wheelView(this.#scale(), endFrame, {
+      deltaX: e.deltaX,
+      deltaY: e.deltaY,
+      shiftKey: e.shiftKey,
+      x: e.clientX - rect.left,
+    });
     this.#placePlayhead();
     this.#requestPaint();
   };

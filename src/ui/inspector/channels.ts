@@ -7,7 +7,7 @@
 // at the current frame (keyNodes), or unkeys it there (unkeyChannel).
 
 import { CHANNEL_NAMES, type Editor } from '../../editor/index.ts';
-import type { NodePose, NodeState, SceneNode, Vec3 } from '../../scene/index.ts';
+import type { NodePose, NodeState, ReadonlySceneNode, Vec3 } from '../../scene/index.ts';
 import { h, NumberField } from '../kit/index.ts';
 import { type KeyState, keyDiamond, row, setKeyState } from './property-rows.ts';
 
@@ -35,7 +35,7 @@ const CHANNEL_UI: Record<
 
 /** Whether `node` has a key carrying `channel` at `frame`, or only elsewhere. */
 export function channelKeyState(
-  node: SceneNode,
+  node: ReadonlySceneNode,
   channel: AnimatedChannel,
   frame: number,
 ): KeyState {

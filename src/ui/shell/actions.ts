@@ -173,6 +173,21 @@ export const APP_ACTIONS: readonly AppAction[] = [
       run: (app) => app.exportFile?.(kind),
     }),
   ),
+  {
+    id: 'file.export-glb',
+    menu: 'File',
+    group: 'export',
+    label: 'Export glTF (.glb)…',
+    visible: (app) => app.gltf !== undefined,
+    run: (app) => void app.gltf?.exportGlb(),
+  },
+  {
+    id: 'file.export-cs4621',
+    menu: 'File',
+    group: 'export',
+    label: 'Export as CS 4621 scene (.txt)…',
+    run: (app) => app.files.exportLegacy(),
+  },
 
   // ---- Edit
   {
@@ -270,6 +285,17 @@ export const APP_ACTIONS: readonly AppAction[] = [
         hint: v.hint,
         run: () => v.run(),
       })),
+  },
+  {
+    id: 'view.four-views',
+    menu: 'View',
+    group: 'layout',
+    label: 'Four views',
+    visible: (app) => app.view.fourViews !== undefined,
+    checked: (app) => app.view.fourViews?.on ?? false,
+    // Blender's quad view toggle.
+    keys: ['Mod+Alt+Q'],
+    run: (app) => app.toggleFourViews(),
   },
   {
     id: 'view.grid',

@@ -7,6 +7,7 @@ import type { Editor, NewNodeKind } from '../../editor/index.ts';
 import type { ExportKind } from '../export/index.ts';
 import type { Outliner } from '../outliner/index.ts';
 import type { SceneFiles } from './files.ts';
+import type { GltfFiles } from './gltf-files.ts';
 
 /** What the viewport offers the shell (wired in main.ts). Optional parts appear in the View menu only when present. */
 export interface ViewControls {
@@ -14,6 +15,8 @@ export interface ViewControls {
   frameSelection(): void;
   cameraViews?: readonly { label: string; hint?: string; run(): void }[];
   grid?: { readonly visible: boolean; setVisible(visible: boolean): void };
+  /** Four views (Top, Front, Right, Perspective) instead of the one free view. */
+  fourViews?: { readonly on: boolean; set(on: boolean): void };
 }
 
 export class AppCommands {
@@ -23,6 +26,8 @@ export class AppCommands {
   readonly view: ViewControls;
   /** Opens an export dialog (File ▸ Export…; main.ts wires src/view's renderer in); the items appear only when given. */
   readonly exportFile: ((kind: ExportKind) => void) | undefined;
+  /** File ▸ glTF export / import (main.ts wires src/gltf in); the items appear only when given. */
+  readonly gltf: GltfFiles | undefined;
 
   constructor(
     editor: Editor,
@@ -30,12 +35,14 @@ export class AppCommands {
     outliner: Outliner,
     view: ViewControls,
     exportFile?: (kind: ExportKind) => void,
+    gltf?: GltfFiles,
   ) {
     this.editor = editor;
     this.files = files;
     this.outliner = outliner;
     this.view = view;
     this.exportFile = exportFile;
+    this.gltf = gltf;
   }
 
   /** The selected nodes that editing commands act on (the root is never deleted, grouped or duplicated). */
@@ -76,6 +83,12 @@ export class AppCommands {
   renameSelected(): void {
     const id = this.editable.at(-1);
     if (id !== undefined) this.outliner.startRename(id);
+  }
+
+  /** View ▸ Four views / Ctrl+Alt+Q, as Blender's quad view. */
+  toggleFourViews(): void {
+    const fourViews = this.view.fourViews;
+    if (fourViews) fourViews.set(!fourViews.on);
   }
 
   undo(): void {

@@ -15,7 +15,8 @@ import './dope-sheet.css';
 import type { Editor, Unsubscribe } from '../../../editor/index.ts';
 import { h, ROW_HEIGHT_PX } from '../../kit/index.ts';
 import { HEADER_WIDTH_PX, RULER_HEIGHT_PX, Timeline, type TimelineHost } from '../timeline.ts';
-import { frameToX, lowerBound, type TrackRows } from '../timeline-draw.ts';
+import type { TrackRows } from '../timeline-draw.ts';
+import { keyframeNear } from '../timeline-view.ts';
 import { RowHeaders } from './headers.ts';
 import { KeyGestures } from './key-gestures.ts';
 import { KeyMarks } from './key-marks.ts';
@@ -165,20 +166,9 @@ export class DopeSheet implements TimelineHost {
     const rect = this.timeline.dom.getBoundingClientRect();
     const x = clientX - rect.left;
     if (x < HEADER_WIDTH_PX) return undefined;
-    const scale = this.timeline.frameScale;
     const { frames } = this.#marks.marks(row);
-    const i = lowerBound(frames, this.timeline.frameAtClientX(clientX));
-    let best: number | undefined;
-    let bestDx = HIT_RADIUS_PX + 1;
-    for (const j of [i - 1, i]) {
-      if (j < 0 || j >= frames.length) continue;
-      const dx = Math.abs(frameToX(scale, frames[j]) - x);
-      if (dx < bestDx) {
-        bestDx = dx;
-        best = frames[j];
-      }
-    }
-    return best === undefined || bestDx > HIT_RADIUS_PX ? undefined : { row, frame: best };
+    const best = keyframeNear(frames, this.timeline.frameScale, x, HIT_RADIUS_PX);
+    return best === undefined ? undefined : { row, frame: best };
   }
 
   /** The keys drawn inside the viewport rectangle: the rows it touches, the frames it spans. */

@@ -5,7 +5,8 @@
 // them), Delete one deleteKeys, a paste one pasteKeys.
 //
 //   click a diamond            select what it stands for (Shift / Ctrl: toggle)
-//   drag on empty space        box select (Shift: add, Ctrl: toggle)
+//   drag on empty space        box select (Shift: add, Ctrl: toggle; with
+//                              Shift / Ctrl a box may start on a diamond)
 //   drag a diamond             move the selection in whole frames (Esc cancels)
 //   Alt+drag                   scale the selection in time around the playhead
 //   G / S / Shift+D            grab / scale / duplicate-and-grab, then mouse or
@@ -130,10 +131,14 @@ export class KeyGestures {
   #pressKey(e: PointerEvent, hit: DiamondHit): void {
     const editor = this.#editor;
     const refs = rowKeyRefs(editor, hit.row, hit.frame, hit.frame);
-    const additive = e.shiftKey || hasCommandModifier(e);
+    // Shift / Ctrl: a click toggles the diamond, a drag draws a box (where
+    // every frame has a diamond, a box must be able to start on one).
+    if (e.shiftKey || hasCommandModifier(e)) {
+      this.#beginBox(e, () => editor.selectKeys(refs, 'toggle'));
+      return;
+    }
     const wasSelected = refs.every((r) => editor.isKeySelected(r.nodeId, r.channel, r.frame));
-    if (additive) editor.selectKeys(refs, 'toggle');
-    else if (!wasSelected) editor.selectKeys(refs, 'replace');
+    if (!wasSelected) editor.selectKeys(refs, 'replace');
     const follow = hit.frame === editor.displayFrame;
     // Offsets count from the press, not from where the drag threshold was passed.
     const originFrame = this.#sheet.timeline.frameAtClientX(e.clientX);
@@ -154,7 +159,7 @@ export class KeyGestures {
           this.#followFrom = null;
           if (!dragged) {
             // A plain click on a selected key narrows the selection to it.
-            if (commit && !additive && wasSelected) editor.selectKeys(refs, 'replace');
+            if (commit && wasSelected) editor.selectKeys(refs, 'replace');
             return;
           }
           const delta = editor.keyDrag?.deltaFrames ?? 0;
@@ -171,7 +176,8 @@ export class KeyGestures {
     );
   }
 
-  #beginBox(e: PointerEvent): void {
+  /** A box select from the press `e`; a click without a drag runs `onClick` (default: select none, unless Shift / Ctrl). */
+  #beginBox(e: PointerEvent, onClick?: () => void): void {
     const editor = this.#editor;
     const sheetRect = () => this.#sheet.dom.getBoundingClientRect();
     const x0 = e.clientX;
@@ -202,7 +208,8 @@ export class KeyGestures {
           this.#box.hidden = true;
           if (!commit) return;
           if (!dragged) {
-            if (!e.shiftKey && !hasCommandModifier(e)) editor.selectKeys([], 'replace');
+            if (onClick !== undefined) onClick();
+            else if (!e.shiftKey && !hasCommandModifier(e)) editor.selectKeys([], 'replace');
             return;
           }
           const refs = this.#sheet.refsInBox(x0, y0, x1, y1);

@@ -7,7 +7,7 @@
 // asks a Set per diamond instead of searching.
 
 import type { Editor, KeyRef } from '../../../editor/index.ts';
-import type { Channel, Key, SceneNode } from '../../../scene/index.ts';
+import type { Channel, ReadonlyKey, ReadonlySceneNode } from '../../../scene/index.ts';
 import { lowerBound } from '../timeline-draw.ts';
 import { channelRowKey, type DopeRow, rowFrames, SUMMARY_KEY } from './rows.ts';
 
@@ -50,12 +50,12 @@ function indexRefs(refs: readonly KeyRef[], frameOf: (ref: KeyRef) => number): F
   return index;
 }
 
-function channelsAt(node: SceneNode, frame: number): number {
+function channelsAt(node: ReadonlySceneNode, frame: number): number {
   const key = node.keys.find((k) => k.frame === frame);
   return key === undefined ? 0 : channelCount(key);
 }
 
-function channelCount(key: Key): number {
+function channelCount(key: ReadonlyKey): number {
   let n = 0;
   for (const channel of ['translation', 'rotation', 'scale', 'color', 'intensity'] as Channel[]) {
     if (key[channel] !== undefined) n++;
@@ -145,7 +145,7 @@ export class KeyMarks {
     }
     if (this.#totals === null) {
       const totals = new Map<number, number>();
-      const visit = (node: SceneNode) => {
+      const visit = (node: ReadonlySceneNode) => {
         for (const key of node.keys) {
           totals.set(key.frame, (totals.get(key.frame) ?? 0) + channelCount(key));
         }

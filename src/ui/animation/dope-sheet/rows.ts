@@ -6,7 +6,7 @@
 // out here.
 
 import { CHANNEL_NAMES, type Editor, type KeyRef } from '../../../editor/index.ts';
-import { type Channel, nodeChannels, type SceneNode } from '../../../scene/index.ts';
+import { type Channel, nodeChannels, type ReadonlySceneNode } from '../../../scene/index.ts';
 
 export type DopeRowKind = 'summary' | 'node' | 'channel';
 
@@ -43,9 +43,9 @@ export interface NodeLines {
 export const SUMMARY_KEY = 'summary';
 
 /** Every node under the root, depth first, all expanded (when no outliner is wired in). */
-export function allNodeLines(root: SceneNode): NodeLine[] {
+export function allNodeLines(root: ReadonlySceneNode): NodeLine[] {
   const lines: NodeLine[] = [];
-  const visit = (node: SceneNode, level: number) => {
+  const visit = (node: ReadonlySceneNode, level: number) => {
     for (const child of node.children) {
       lines.push({ id: child.id, level });
       visit(child, level + 1);
