@@ -10,7 +10,7 @@
 // between frames — is resampled at every whole frame of its time range:
 // exact at every frame, our interpolation in between. The result reports how
 // many source keys were off-frame and the worst deviation between our curve
-// and the source, measured at 4 points per frame and at the source keys.
+// and the source, measured at every frame and half frame and at the source keys.
 // Runs of equal values are thinned to their ends where that changes nothing
 // (linear and slerp; Catmull-Rom tangents need every key).
 
@@ -19,7 +19,7 @@ import { evaluateSampler, type GltfSampler } from './sampler.ts';
 
 /** How close to a whole frame a key time must be to count as on it, in frames. */
 export const FRAME_SNAP = 1e-3;
-const PROBES_PER_FRAME = 4;
+const PROBES_PER_FRAME = 2;
 
 export interface ImportedChannel {
   /** Whole frames ≥ 0, increasing. */

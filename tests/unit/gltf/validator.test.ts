@@ -2,10 +2,17 @@
 // (infos allowed: the validator says its KHR_animation_pointer support is
 // incomplete), and carries what the header of export/document.ts promises.
 
+import { WebIO } from '@gltf-transform/core';
+import { KHRLightsPunctual } from '@gltf-transform/extensions';
 import validator from 'gltf-validator';
 import { describe, expect, test } from 'vitest';
-import { exportGlb, KHR_ANIMATION_POINTER } from '../../../src/gltf/index.ts';
-import { walkNodes } from '../../../src/scene/index.ts';
+import {
+  evaluateSampler,
+  exportGlb,
+  type GltfSampler,
+  KHR_ANIMATION_POINTER,
+} from '../../../src/gltf/index.ts';
+import { evaluateScene, walkNodes } from '../../../src/scene/index.ts';
 import { courseScenes, legacyFixtureScenes, sampleScenes } from './helpers.ts';
 
 const scenes = [...sampleScenes(), ...legacyFixtureScenes(), ...courseScenes()];
@@ -82,4 +89,70 @@ describe('what the file holds', () => {
       }
     }
   });
+});
+
+describe('light colour and intensity through KHR_animation_pointer', () => {
+  // three.js does not play the pointer, so the file's samplers are evaluated
+  // here (src/gltf's glTF sampler evaluator) against evaluateScene.
+  for (const interpolation of ['linear', 'catmull-rom'] as const) {
+    test(`light-show, ${interpolation}: colour × intensity equal ours × π at every half frame`, async () => {
+      const { scene } = sampleScenes().find((s) => s.label.endsWith('light-show.json'))!;
+      const { bytes } = await exportGlb(scene, { interpolation });
+      const json = glbJson(bytes);
+      const io = new WebIO().registerExtensions([KHRLightsPunctual]);
+      const document = await io.readBinary(bytes);
+      const accessors = document.getRoot().listAccessors();
+      const numbers = (index: number) => Float64Array.from(accessors[index].getArray()!);
+      const lights = json.extensions.KHR_lights_punctual.lights;
+      const nodeOfLight = new Map<number, string>();
+      for (const node of json.nodes) {
+        const index = node.extensions?.KHR_lights_punctual?.light;
+        if (index !== undefined) nodeOfLight.set(index, node.extras.id);
+      }
+      const animation = json.animations[0];
+      const samplers = new Map<string, GltfSampler>();
+      for (const channel of animation.channels) {
+        if (channel.target.path !== 'pointer') continue;
+        const pointer: string = channel.target.extensions[KHR_ANIMATION_POINTER].pointer;
+        const def = animation.samplers[channel.sampler];
+        samplers.set(pointer, {
+          interpolation: def.interpolation,
+          input: numbers(def.input),
+          output: numbers(def.output),
+          stride: pointer.endsWith('/color') ? 3 : 1,
+          quaternion: false,
+        });
+      }
+      let worst = 0;
+      const out = new Float64Array(4);
+      for (let half = 0; half <= 2 * scene.endFrame; half++) {
+        const frame = half / 2;
+        const poses = evaluateScene(scene, frame, interpolation);
+        lights.forEach((light: { color?: number[]; intensity?: number }, index: number) => {
+          const prefix = `/extensions/KHR_lights_punctual/lights/${index}`;
+          const color = samplers.get(`${prefix}/color`);
+          const intensity = samplers.get(`${prefix}/intensity`);
+          const c = color
+            ? [...evaluateSampler(color, frame / scene.fps, out).subarray(0, 3)]
+            : (light.color ?? [1, 1, 1]);
+          const i = intensity
+            ? evaluateSampler(intensity, frame / scene.fps, out)[0]
+            : (light.intensity ?? 1);
+          const pose = poses.get(nodeOfLight.get(index)!)!;
+          for (let k = 0; k < 3; k++) {
+            const expected = pose.color![k] * pose.intensity! * Math.PI;
+            worst = Math.max(
+              worst,
+              Math.abs(c[k] * i - expected) / Math.max(1, Math.abs(expected)),
+            );
+          }
+        });
+      }
+      console.log(
+        `light-show ${interpolation}: worst light colour × intensity error ${worst.toExponential(2)}`,
+      );
+      expect(samplers.size).toBeGreaterThan(0);
+      expect(worst).toBeLessThan(1e-5);
+    });
+  }
 });
