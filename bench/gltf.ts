@@ -102,31 +102,18 @@ export async function measureImport(scene: Scene, rounds: number): Promise<GltfB
   ];
 }
 
-/** The import table (ours ÷ GLTFLoader.parse). */
-export function importTable(
+/**
+ * A table of rows measured against their peer (goal: ours ≤ 1 s); `columns`
+ * names ours and the peer; `target` records a goal and returns its two cells
+ * (as in run.ts).
+ */
+export function gltfTable(
+  columns: [ours: string, peer: string],
   rows: GltfBenchRow[],
   target: (label: string, measured: number, limit: number) => string[],
 ): string {
   return formatTable(
-    ['case', 'readGltfModel ms', 'GLTFLoader.parse ms', 'ratio', '.glb MB', 'target', 'met?'],
-    rows.map((row) => [
-      row.label,
-      fmt(row.oursMs),
-      fmt(row.peerMs),
-      fmt(row.oursMs / row.peerMs),
-      fmt(row.bytes / 1e6),
-      ...target(`glTF ${row.label}: ms`, row.oursMs, 1000),
-    ]),
-  );
-}
-
-/** The section's table; `target` records a goal and returns its two cells (as in run.ts). */
-export function exportTable(
-  rows: GltfBenchRow[],
-  target: (label: string, measured: number, limit: number) => string[],
-): string {
-  return formatTable(
-    ['case', 'exportGlb ms', 'serializeScene ms', 'ratio', '.glb MB', 'target', 'met?'],
+    ['case', `${columns[0]} ms`, `${columns[1]} ms`, 'ratio', '.glb MB', 'target', 'met?'],
     rows.map((row) => [
       row.label,
       fmt(row.oursMs),

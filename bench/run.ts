@@ -8,7 +8,7 @@ import os from 'node:os';
 import { REVISION } from 'three';
 import { serializeScene } from '../src/scene/index.ts';
 import { generateScene } from './data.ts';
-import { exportTable, importTable, measureExport, measureImport } from './gltf.ts';
+import { gltfTable, measureExport, measureImport } from './gltf.ts';
 import { fmt, fmtRange, formatTable, type MeasureOptions, measurePair } from './harness.ts';
 import { loaders, loadSink } from './load.ts';
 import { STEPS_PER_ITERATION, scenePlayers, sceneSink } from './scene.ts';
@@ -320,10 +320,22 @@ if (!Number.isFinite(loadSink.value)) sanityFailures.push('load sink is not fini
 
 section('4. glTF: exportGlb vs serializeScene, readGltfModel vs GLTFLoader.parse, CPU time');
 progress('glTF export');
-console.log(exportTable(await measureExport(bench.scene, quick ? 3 : 5), target));
+console.log(
+  gltfTable(
+    ['exportGlb', 'serializeScene'],
+    await measureExport(bench.scene, quick ? 3 : 5),
+    target,
+  ),
+);
 progress('glTF import');
 console.log();
-console.log(importTable(await measureImport(bench.scene, quick ? 3 : 5), target));
+console.log(
+  gltfTable(
+    ['readGltfModel', 'GLTFLoader.parse'],
+    await measureImport(bench.scene, quick ? 3 : 5),
+    target,
+  ),
+);
 
 // ---------------------------------------------------------------- summary
 
