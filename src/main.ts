@@ -2,7 +2,7 @@
 // and wires them together. Wiring only — behaviour lives in the modules.
 
 import { Editor } from './editor/index.ts';
-import { exportGlb } from './gltf/index.ts';
+import { exportGlb, modelToSceneNodes, readGltfModel } from './gltf/index.ts';
 import { bindAutosave, openAutosaveSession } from './persist/index.ts';
 import {
   addNode,
@@ -25,6 +25,7 @@ import {
   GltfFiles,
   Inspector,
   installShortcuts,
+  isModelFileName,
   loadStoredPrefs,
   MenuBar,
   Outliner,
@@ -105,7 +106,21 @@ layout.fill(layout.inspector, new Inspector(editor).dom);
 layout.fill(layout.animation, new AnimationPanel(editor).dom);
 
 // The viewport frames the scene by itself after New / Open.
-const files = new SceneFiles(editor, alerts);
+// File ▸ Export glTF (.glb)… / Import glTF… and dropped .glb / .gltf (src/gltf).
+const gltf = new GltfFiles(editor, alerts, {
+  exportGlb: (s) => exportGlb(s),
+  download: downloadBlob,
+  importModel: async (bytes, name, s) => {
+    const model = await readGltfModel(bytes, name, { fps: s.fps, interpolation: s.interpolation });
+    const { group } = modelToSceneNodes(model, s);
+    return { group, lastFrame: model.lastFrame, warnings: model.warnings };
+  },
+});
+layout.overlays.append(gltf.dom);
+const files = new SceneFiles(editor, alerts, {
+  isModelFile: isModelFileName,
+  onModelFile: (file) => void gltf.importFile(file),
+});
 layout.overlays.append(files.dom);
 const autosaveNotices = new RestoreBanner();
 layout.viewport.append(autosaveNotices.dom);
@@ -134,11 +149,6 @@ const openExport = (kind: ExportKind) =>
     },
     kind,
   );
-// File ▸ Export glTF (.glb)… (src/gltf).
-const gltf = new GltfFiles(editor, alerts, {
-  exportGlb: (s) => exportGlb(s),
-  download: downloadBlob,
-});
 const app = new AppCommands(editor, files, outliner, view, openExport, gltf);
 layout.menubar.append(new MenuBar(appMenus(app)).dom);
 layout.title.append(new SceneTitle(editor).dom);

@@ -375,6 +375,15 @@ export class Editor {
     return id;
   }
 
+  /** Inserts a prepared, detached subtree (fresh ids from this scene) under `parentId` ?? root; selects it. */
+  insertNodes(node: SceneNode, parentId?: string, label = `Add ${node.name}`): string {
+    const parent = parentId ?? this.scene.root.id;
+    const id = this.#run((tx) => nodes.insertSubtree(tx, node, parent, label))?.ids?.[0];
+    if (id === undefined) return '';
+    this.select(id);
+    return id;
+  }
+
   removeNodes(ids: readonly string[]): void {
     this.#run((tx) => nodes.removeNodes(tx, ids));
   }

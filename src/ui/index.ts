@@ -32,6 +32,7 @@ export {
   bindDocumentTitle,
   GltfFiles,
   installShortcuts,
+  isModelFileName,
   loadStoredPrefs,
   MenuBar,
   RestoreBanner,

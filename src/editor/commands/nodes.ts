@@ -1,4 +1,4 @@
-// Tree commands: add, remove, rename, reparent, group, duplicate. They check
+// Tree commands: add, insert (a prepared subtree), remove, rename, reparent, group, duplicate. They check
 // everything first (unknown ids, the root, cycles) and refuse with a message;
 // then they edit through the Transaction, which records where each node was.
 
@@ -8,6 +8,7 @@ import {
   createLight,
   createMesh,
   type SceneNode,
+  walkSubtree,
 } from '../../scene/index.ts';
 import type { NewNodeKind } from '../types.ts';
 import type { Transaction } from './edits.ts';
@@ -84,6 +85,31 @@ export function addNodeUnder(tx: Transaction, kind: NewNodeKind, parentId: strin
   const node = createNode(tx, kind);
   tx.insert(parentId, node);
   return { label: `Add ${node.name}`, ids: [node.id] };
+}
+
+/**
+ * Inserts a detached subtree built elsewhere (e.g. an imported model) under
+ * `parentId`. Refused when one of its ids is already in the document or
+ * repeats, or a node lacks its frame-0 key.
+ */
+export function insertSubtree(
+  tx: Transaction,
+  node: SceneNode,
+  parentId: string,
+  label: string,
+): CommandInfo {
+  requireNode(tx, parentId);
+  const seen = new Set<string>();
+  for (const part of walkSubtree(node)) {
+    if (seen.has(part.id) || tx.store.node(part.id) !== undefined) {
+      refuse(`Cannot insert '${node.name}': the id '${part.id}' is taken`);
+    }
+    seen.add(part.id);
+    if (part.keys[0]?.frame !== 0)
+      refuse(`Cannot insert '${node.name}': '${part.name}' has no frame-0 key`);
+  }
+  tx.insert(parentId, node);
+  return { label, ids: [node.id] };
 }
 
 export function removeNodes(tx: Transaction, ids: readonly string[]): CommandInfo {

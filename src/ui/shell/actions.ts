@@ -173,6 +173,14 @@ export const APP_ACTIONS: readonly AppAction[] = [
     }),
   ),
   {
+    id: 'file.import-gltf',
+    menu: 'File',
+    group: 'import',
+    label: 'Import glTF…',
+    visible: (app) => app.gltf !== undefined,
+    run: (app) => app.gltf?.chooseModel(),
+  },
+  {
     id: 'file.export-glb',
     menu: 'File',
     group: 'export',

@@ -55,6 +55,9 @@ function errorMessage(error: unknown): string {
 export interface SceneFilesOptions {
   /** Called after a file or sample opened successfully (e.g. to frame the new scene). */
   onOpened?: () => void;
+  /** A dropped file this returns true for is handed to `onModelFile` instead of being opened (glTF models). */
+  isModelFile?: (fileName: string) => boolean;
+  onModelFile?: (file: File) => void;
 }
 
 export class SceneFiles {
@@ -65,6 +68,7 @@ export class SceneFiles {
   readonly #alerts: Alerts;
   readonly #input: HTMLInputElement;
   readonly #overlay: HTMLElement;
+  readonly #options: SceneFilesOptions;
   readonly #onOpened: () => void;
   /** dragenter/dragleave fire for every child crossed; count them to know when the drag left the window. */
   #dragDepth = 0;
@@ -73,6 +77,7 @@ export class SceneFiles {
     this.#editor = editor;
     this.#alerts = alerts;
     this.#onOpened = options.onOpened ?? (() => {});
+    this.#options = options;
     this.dom = h('div', 'ke-files');
     // Visually hidden, but labelled and in the accessibility tree so that
     // tests and assistive tech can reach it; the menu item clicks it.
@@ -242,7 +247,9 @@ export class SceneFiles {
     this.#dragDepth = 0;
     this.#showOverlay(false);
     const file = e.dataTransfer?.files[0];
-    if (file) void this.openFile(file);
+    if (file && this.#options.onModelFile && this.#options.isModelFile?.(file.name)) {
+      this.#options.onModelFile(file);
+    } else if (file) void this.openFile(file);
   };
 }
 

@@ -20,7 +20,12 @@ export {
   sampleLabel,
   sampleScenes,
 } from './files.ts';
-export { GltfFiles, type GltfServices } from './gltf-files.ts';
+export {
+  GltfFiles,
+  type GltfServices,
+  isModelFileName,
+  MODEL_FILE_ACCEPT,
+} from './gltf-files.ts';
 export { installShortcuts, keyAria, keyLabel, type ShortcutScopes } from './keymap.ts';
 export { AppLayout } from './layout.ts';
 export { MenuBar, type MenuEntry, type MenuSpec } from './menubar.ts';
