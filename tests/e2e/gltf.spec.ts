@@ -1,9 +1,14 @@
 // glTF through the menus: File ▸ "Export glTF (.glb)…" downloads
-// `<scene name>.glb`, a valid binary glTF of the open document.
+// `<scene name>.glb`, a valid binary glTF of the open document; File ▸
+// "Import glTF…" and dropping a .glb add the model's hierarchy as a group
+// named after the file, one undo step; a bad file is refused, nothing changes.
 
 import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
 import validator from 'gltf-validator';
-import { expect, menu, openApp, openScene, test, testScene } from './app.ts';
+import { expect, menu, openApp, openScene, test, testScene, treeItem, treeNames } from './app.ts';
+
+const LAMP = fileURLToPath(new URL('../../scenes/models/desk-lamp.glb', import.meta.url));
 
 test('File ▸ Export glTF (.glb)… downloads <scene>.glb that the Khronos validator accepts', async ({
   page,
@@ -37,4 +42,61 @@ test('the exported file holds the document’s nodes by name', async ({ page }) 
   const json = JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + jsonLength)));
   const names = json.nodes.map((n: { name: string }) => n.name);
   for (const node of testScene('Shelf').root.children) expect(names).toContain(node.name);
+});
+
+test('File ▸ Import glTF… adds the model as a group named after the file; Undo takes it out', async ({
+  page,
+}) => {
+  await openApp(page);
+  await openScene(page, testScene('Desk'));
+  const before = await treeNames(page);
+  const chooser = page.waitForEvent('filechooser');
+  await menu(page, 'File', 'Import glTF…');
+  await (await chooser).setFiles(LAMP);
+  await expect(treeItem(page, 'desk-lamp')).toBeVisible();
+  await expect(treeItem(page, 'desk-lamp')).toHaveAttribute('aria-selected', 'true');
+  await page.getByRole('menubar').getByRole('menuitem', { name: 'Edit', exact: true }).click();
+  await expect(page.getByRole('menuitem', { name: 'Undo Import desk-lamp.glb' })).toBeVisible();
+  await page.keyboard.press('Escape');
+  await page.keyboard.press('Control+z');
+  await expect(treeItem(page, 'desk-lamp')).toHaveCount(0);
+  expect(await treeNames(page)).toEqual(before);
+});
+
+test('dropping a .glb on the window imports it (it does not replace the scene)', async ({
+  page,
+}) => {
+  await openApp(page);
+  await openScene(page, testScene('Desk'));
+  const bytes = [...readFileSync(LAMP)];
+  const data = await page.evaluateHandle((b) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([new Uint8Array(b)], 'desk-lamp.glb', { type: 'model/gltf-binary' }));
+    return dt;
+  }, bytes);
+  await page.dispatchEvent('main', 'dragenter', { dataTransfer: data });
+  await page.dispatchEvent('main', 'dragover', { dataTransfer: data });
+  await page.dispatchEvent('main', 'drop', { dataTransfer: data });
+  await expect(treeItem(page, 'desk-lamp')).toBeVisible();
+  await expect(page).toHaveTitle('• Desk.json — Keyframe Editor'); // unsaved, still Desk
+  await expect(treeItem(page, 'Crate')).toBeVisible();
+});
+
+test('a file that is not glTF is refused with a message naming it; the scene is unchanged', async ({
+  page,
+}) => {
+  await openApp(page);
+  await openScene(page, testScene('Desk'));
+  const before = await treeNames(page);
+  const chooser = page.waitForEvent('filechooser');
+  await menu(page, 'File', 'Import glTF…');
+  await (await chooser).setFiles({
+    name: 'notes.glb',
+    mimeType: 'model/gltf-binary',
+    buffer: Buffer.from('just some notes'),
+  });
+  await expect(page.getByRole('alert').filter({ hasText: 'notes.glb' })).toContainText(
+    'is not a glTF file',
+  );
+  expect(await treeNames(page)).toEqual(before);
 });
