@@ -25,6 +25,7 @@ import {
   type ReadonlyScene,
   type ReadonlySceneNode,
   type Scene,
+  type SceneNode,
   serializeScene,
 } from '../scene/index.ts';
 import { BatchRecorder, type ChangeOptions } from './batch.ts';
@@ -372,6 +373,15 @@ export class Editor {
   addNode(kind: NewNodeKind, parentId?: string): string {
     const parent = parentId ?? this.#selection.primary ?? this.scene.root.id;
     const id = this.#run((tx) => nodes.addNodeUnder(tx, kind, parent))?.ids?.[0];
+    if (id === undefined) return '';
+    this.select(id);
+    return id;
+  }
+
+  /** Inserts a prepared, detached subtree (fresh ids from this scene) under `parentId` ?? root; selects it. */
+  insertNodes(node: SceneNode, parentId?: string, label = `Add ${node.name}`): string {
+    const parent = parentId ?? this.scene.root.id;
+    const id = this.#run((tx) => nodes.insertSubtree(tx, node, parent, label))?.ids?.[0];
     if (id === undefined) return '';
     this.select(id);
     return id;
