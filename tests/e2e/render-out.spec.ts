@@ -131,8 +131,12 @@ test('Cancel mid-export: nothing downloaded, no error, edits wait meanwhile, the
   await openApp(page);
   const downloads: string[] = [];
   page.on('download', (d) => downloads.push(d.suggestedFilename()));
+  // A long animation (6001 frames, minutes to export here), so Cancel surely comes mid-export.
+  const sceneEnd = page.getByRole('spinbutton', { name: 'End frame', exact: true });
+  await sceneEnd.fill('6000');
+  await sceneEnd.press('Enter');
   const dialog = await openExport(page, 'video');
-  await setFields(dialog, { 'Start frame': 0, 'End frame': 240, Width: WIDTH, Height: HEIGHT });
+  await setFields(dialog, { 'Start frame': 0, 'End frame': 6000, Width: WIDTH, Height: HEIGHT });
   await dialog.getByRole('button', { name: 'Export', exact: true }).click();
   const bar = dialog.getByRole('progressbar');
   await expect(bar).toBeVisible();
@@ -142,7 +146,7 @@ test('Cancel mid-export: nothing downloaded, no error, edits wait meanwhile, the
   await expect(dialog.getByText(/document edits wait until the export ends/)).toBeVisible();
   await expect(
     dialog.getByText(
-      /^\d+ \/ 241 frames · \d+:\d\d elapsed · (about \d+:\d\d left|estimating time left)$/,
+      /^\d+ \/ 6001 frames · \d+:\d\d elapsed · (about \d+:\d\d left|estimating time left)$/,
     ),
   ).toBeVisible();
   await expect

@@ -117,6 +117,9 @@ test('menus open by click, switch on hover, and close with Escape or a click out
 
 test('menus work from the keyboard', async ({ page }) => {
   await treeItem(page, 'Crate').click();
+  // Keyboard only: the pointer rests away from where the menus open (a menu that opens under a resting
+  // pointer gets hover events from it, and the File menu reaches down over the tree).
+  await page.mouse.move(640, 300);
   const bar = page.getByRole('menubar');
   await bar.getByRole('menuitem', { name: 'File', exact: true }).focus();
   await page.keyboard.press('ArrowRight'); // Edit
