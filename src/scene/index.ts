@@ -36,6 +36,13 @@ export {
   unkeyNode,
 } from './model/keys.ts';
 export {
+  formatLimit,
+  type LimitedValue,
+  rangeProblem,
+  VALUE_LIMITS,
+  type ValueRange,
+} from './model/limits.ts';
+export {
   completeFrameZeroKey,
   createGroup,
   createLight,

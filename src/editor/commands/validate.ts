@@ -12,7 +12,10 @@ import {
   nodeChannels,
   type Primitive,
   type PrimitiveKind,
+  rangeProblem,
   type SceneNode,
+  VALUE_LIMITS,
+  type ValueRange,
 } from '../../scene/index.ts';
 import { refuse } from './refusal.ts';
 
@@ -84,7 +87,25 @@ export function pickState(state: Partial<NodeState>): Partial<NodeState> {
   return out;
 }
 
-/** A state edit must name at least one of the node's channels, each with finite values. */
+/** Each channel's supported range (scene/model/limits.ts) and the names of its components in messages. */
+const CHANNEL_RANGES: Record<Channel, { range: ValueRange; names: readonly string[] }> = {
+  translation: {
+    range: VALUE_LIMITS.translation,
+    names: ['Translation X', 'Translation Y', 'Translation Z'],
+  },
+  rotation: { range: VALUE_LIMITS.rotation, names: ['Rotation X', 'Rotation Y', 'Rotation Z'] },
+  scale: { range: VALUE_LIMITS.scale, names: ['Scale X', 'Scale Y', 'Scale Z'] },
+  color: { range: VALUE_LIMITS.lightColor, names: ['Colour R', 'Colour G', 'Colour B'] },
+  intensity: { range: VALUE_LIMITS.intensity, names: ['Intensity'] },
+};
+
+/** Refuses `value` outside `range` with limits.ts's sentence, naming the node and the value given. */
+function inRange(range: ValueRange, value: number, what: string): void {
+  const problem = rangeProblem(range, value, what);
+  if (problem !== null) refuse(`${problem}, got ${value}`);
+}
+
+/** A state edit must name at least one of the node's channels, each with values in its supported range. */
 export function checkState(node: SceneNode, state: Partial<NodeState>): void {
   const given = stateChannels(state);
   if (given.length === 0) refuse(`Nothing to change on ${node.name}`);
@@ -92,18 +113,19 @@ export function checkState(node: SceneNode, state: Partial<NodeState>): void {
   for (const channel of given) {
     if (!allowed.includes(channel)) refuse(`${node.name} has no ${channel} (only lights do)`);
     const value = state[channel];
-    const ok =
-      channel === 'intensity'
-        ? isFiniteNumber(value) && value >= 0
-        : isTriple(value, channel === 'color' ? 0 : Number.NEGATIVE_INFINITY);
+    const ok = channel === 'intensity' ? isFiniteNumber(value) : isTriple(value);
     if (!ok) refuse(`Invalid ${channel} for ${node.name}: ${JSON.stringify(value)}`);
+    const { range, names } = CHANNEL_RANGES[channel];
+    const values = Array.isArray(value) ? value : [value as number];
+    values.forEach((v, i) => {
+      inRange(range, v, `${node.name}: ${names[i]}`);
+    });
   }
 }
 
 function positive(value: unknown, what: string): void {
-  if (!(isFiniteNumber(value) && value > 0)) {
-    refuse(`${what} must be a number greater than 0, got ${JSON.stringify(value)}`);
-  }
+  if (!isFiniteNumber(value)) refuse(`${what} must be a number, got ${JSON.stringify(value)}`);
+  inRange(VALUE_LIMITS.size, value, what);
 }
 
 export function checkPrimitive(primitive: Primitive): void {
@@ -122,7 +144,8 @@ export function checkPrimitive(primitive: Primitive): void {
         [primitive.radiusTop, 'Top radius'],
         [primitive.radiusBottom, 'Bottom radius'],
       ] as const) {
-        if (!(isFiniteNumber(v) && v >= 0)) refuse(`${what} must be a number >= 0, got ${v}`);
+        if (!isFiniteNumber(v)) refuse(`${what} must be a number, got ${JSON.stringify(v)}`);
+        inRange(VALUE_LIMITS.sizeOrZero, v, what);
       }
       if (primitive.radiusTop === 0 && primitive.radiusBottom === 0) {
         refuse('A cylinder needs a radius greater than 0');
@@ -180,8 +203,9 @@ export function patchLightParams(current: LightParams, patch: Partial<LightParam
     kind === current.kind ? { ...current } : { ...defaultLightParams(kind), kind };
   if (kind !== current.kind && current.ambient !== undefined) base.ambient = current.ambient;
   const next: LightParams = { ...base, ...patch, kind };
-  if (next.distance !== undefined && !(isFiniteNumber(next.distance) && next.distance >= 0)) {
-    refuse(`Range must be a number >= 0 (0 = infinite), got ${next.distance}`);
+  if (next.distance !== undefined) {
+    if (!isFiniteNumber(next.distance)) refuse(`Range must be a number, got ${next.distance}`);
+    inRange(VALUE_LIMITS.distance, next.distance, 'Range (0 = infinite)');
   }
   if (
     next.angleDeg !== undefined &&
@@ -195,8 +219,13 @@ export function patchLightParams(current: LightParams, patch: Partial<LightParam
   ) {
     refuse(`Penumbra must be between 0 and 1, got ${next.penumbra}`);
   }
-  if (next.ambient !== undefined && !isTriple(next.ambient, 0)) {
-    refuse(`Light ambient needs three numbers >= 0, got ${JSON.stringify(next.ambient)}`);
+  if (
+    next.ambient !== undefined &&
+    !(isTriple(next.ambient, 0) && next.ambient.every((v) => v <= VALUE_LIMITS.lightColor.max))
+  ) {
+    refuse(
+      `Light ambient needs three numbers from 0 to ${VALUE_LIMITS.lightColor.max}, got ${JSON.stringify(next.ambient)}`,
+    );
   }
   return next;
 }

@@ -12,6 +12,7 @@
 // collide on a registered id.
 
 import { z } from 'zod';
+import { formatLimit, VALUE_LIMITS, type ValueRange } from '../model/limits.ts';
 
 /** Value of the file's `format` field. */
 export const SCENE_FORMAT = 'keyframe-editor-scene';
@@ -34,9 +35,9 @@ export const SCENE_LIMITS = {
   /** Most nodes in one scene. */
   maxNodes: 100_000,
   /** Largest frame number (and endFrame). At 30 fps that is over nine hours. */
-  maxFrame: 1_000_000,
-  minFps: 1,
-  maxFps: 240,
+  maxFrame: VALUE_LIMITS.frame.max,
+  minFps: VALUE_LIMITS.fps.min,
+  maxFps: VALUE_LIMITS.fps.max,
   maxNameLength: 1000,
   maxIdLength: 256,
 } as const;
@@ -53,9 +54,7 @@ function doc<T extends z.ZodType>(schema: T, description: string, id?: string): 
 // field's own path (`…rotation`, not `…rotation[1]`), recognising these by
 // their shared prefix.
 export const VECTOR_MESSAGE_PREFIX = 'expected 3 ';
-const VEC3_MESSAGE = 'expected 3 finite numbers';
 const UNIT_COLOR_MESSAGE = 'expected 3 numbers in [0, 1]';
-const LIGHT_COLOR_MESSAGE = 'expected 3 finite numbers >= 0';
 
 function triple<T extends z.ZodType>(element: T, message: string) {
   return z.tuple([element, element, element], { error: message });
@@ -63,8 +62,46 @@ function triple<T extends z.ZodType>(element: T, message: string) {
 
 const finite = (message: string) => z.number({ error: message });
 
-export const Vec3Schema = doc(triple(finite(VEC3_MESSAGE), VEC3_MESSAGE), 'x, y, z');
+/** A number in `range` (model/limits.ts); every failure reads `message` when given, else zod's bound messages. */
+function ranged(range: ValueRange, message?: string) {
+  const error = message === undefined ? undefined : { error: message };
+  let n = (message === undefined ? z.number() : finite(message))
+    .min(range.min, error)
+    .max(range.max, error);
+  const m = range.minMagnitude;
+  if (m !== undefined) {
+    n = n.refine((v) => Math.abs(v) >= m, {
+      error: message ?? `must be at least ${formatLimit(m)} in magnitude`,
+    });
+  }
+  return n;
+}
+
+/** Three numbers in `range`, with the vector message format.ts reports at the field's path. */
+function rangedTriple(range: ValueRange, description: string) {
+  const bounds = `between ${formatLimit(range.min)} and ${formatLimit(range.max)}`;
+  const magnitude =
+    range.minMagnitude === undefined
+      ? ''
+      : `, each at least ${formatLimit(range.minMagnitude)} in magnitude`;
+  const message = `expected 3 numbers ${bounds}${magnitude}`;
+  return doc(triple(ranged(range, message), message), `${description} (${bounds}${magnitude}).`);
+}
+
+const LIGHT_COLOR_MESSAGE = `expected 3 numbers from 0 to ${formatLimit(VALUE_LIMITS.lightColor.max)}`;
 /** Material colours: linear RGB in [0, 1]. */
+export const TranslationSchema = rangedTriple(
+  VALUE_LIMITS.translation,
+  'Position in the parent frame, scene units',
+);
+export const RotationSchema = rangedTriple(
+  VALUE_LIMITS.rotation,
+  'Euler angles in DEGREES: a about X, then b about Y, then c about Z (R = Rz·Ry·Rx)',
+);
+export const ScaleSchema = rangedTriple(
+  VALUE_LIMITS.scale,
+  'Scale factors along the local X, Y, Z axes',
+);
 export const UnitColorSchema = doc(
   triple(
     finite(UNIT_COLOR_MESSAGE)
@@ -76,8 +113,8 @@ export const UnitColorSchema = doc(
 );
 /** Light colours: linear RGB >= 0 (values above 1 brighten). */
 export const LightColorSchema = doc(
-  triple(finite(LIGHT_COLOR_MESSAGE).min(0, { error: LIGHT_COLOR_MESSAGE }), LIGHT_COLOR_MESSAGE),
-  'Linear RGB, each component >= 0 (above 1 is allowed for lights).',
+  triple(ranged(VALUE_LIMITS.lightColor, LIGHT_COLOR_MESSAGE), LIGHT_COLOR_MESSAGE),
+  `Linear RGB, each component from 0 to ${formatLimit(VALUE_LIMITS.lightColor.max)} (above 1 brightens).`,
 );
 
 export const FrameSchema = doc(
@@ -95,20 +132,21 @@ export const FrameSchema = doc(
 export const KeySchema = doc(
   z.object({
     frame: FrameSchema,
-    translation: doc(Vec3Schema.optional(), 'Position in the parent frame, scene units.'),
-    rotation: doc(
-      Vec3Schema.optional(),
-      'Euler angles in DEGREES: a about X, then b about Y, then c about Z (R = Rz·Ry·Rx).',
-    ),
-    scale: doc(Vec3Schema.optional(), 'Scale factors along the local X, Y, Z axes.'),
+    translation: TranslationSchema.optional(),
+    rotation: RotationSchema.optional(),
+    scale: ScaleSchema.optional(),
     color: doc(LightColorSchema.optional(), 'Lights only: emitted colour.'),
-    intensity: doc(z.number().min(0).optional(), 'Lights only: brightness multiplier, >= 0.'),
+    intensity: doc(
+      ranged(VALUE_LIMITS.intensity).optional(),
+      `Lights only: brightness multiplier, 0 to ${formatLimit(VALUE_LIMITS.intensity.max)}.`,
+    ),
   }),
   'A key: the node channels set at one frame. Any subset of channels; the frame-0 key carries all of them.',
   'Key',
 );
 
-const size = () => z.number().positive();
+const size = () => ranged(VALUE_LIMITS.size);
+const sizeOrZero = () => ranged(VALUE_LIMITS.sizeOrZero);
 
 export const PrimitiveSchema = doc(
   z.discriminatedUnion('kind', [
@@ -117,8 +155,8 @@ export const PrimitiveSchema = doc(
     doc(
       z.object({
         kind: z.literal('cylinder'),
-        radiusTop: z.number().min(0),
-        radiusBottom: z.number().min(0),
+        radiusTop: sizeOrZero(),
+        radiusBottom: sizeOrZero(),
         height: size(),
       }),
       'Axis Y, centred on the origin.',
@@ -147,7 +185,7 @@ export const PrimitiveSchema = doc(
       'A mesh type that cannot be built (e.g. the old modeler’s Spline); drawn as a wire box.',
     ),
   ]),
-  'Mesh shape and its sizes in scene units (all > 0).',
+  `Mesh shape and its sizes in scene units, each from ${formatLimit(VALUE_LIMITS.size.min)} to ${formatLimit(VALUE_LIMITS.size.max)} (a cylinder radius may be 0).`,
   'Primitive',
 );
 
@@ -167,8 +205,8 @@ export const LightParamsSchema = doc(
   z.object({
     kind: z.enum(['point', 'directional', 'spot', 'ambient']),
     distance: doc(
-      z.number().min(0).optional(),
-      'Point and spot: range in scene units, 0 = infinite.',
+      ranged(VALUE_LIMITS.distance).optional(),
+      `Point and spot: range in scene units, 0 = infinite, at most ${formatLimit(VALUE_LIMITS.distance.max)}.`,
     ),
     angleDeg: doc(z.number().positive().max(90).optional(), 'Spot: cone half-angle in degrees.'),
     penumbra: doc(z.number().min(0).max(1).optional(), 'Spot: soft edge, 0..1.'),

@@ -29,7 +29,8 @@ export function buildDialog(title: string, message: string | undefined): DialogP
   return { dialog, body, actions };
 }
 
-function show(dialog: HTMLDialogElement, onClose: () => void): void {
+/** Shows a built dialog modally; removes it and calls `onClose` once it closes, giving focus back. */
+export function showDialog(dialog: HTMLDialogElement, onClose: () => void): void {
   const previous = document.activeElement instanceof HTMLElement ? document.activeElement : null;
   dialog.addEventListener('close', () => {
     dialog.remove();
@@ -69,7 +70,7 @@ export function confirmDialog(options: ConfirmOptions): Promise<boolean> {
     cancel.addEventListener('click', () => dialog.close('cancel'));
     confirm.addEventListener('click', () => dialog.close('confirm'));
     actions.append(cancel, confirm);
-    show(dialog, () => resolve(dialog.returnValue === 'confirm'));
+    showDialog(dialog, () => resolve(dialog.returnValue === 'confirm'));
     // The safe choice has focus, so a stray Enter never discards work.
     cancel.focus();
   });
@@ -125,7 +126,7 @@ export function promptDialog(options: PromptOptions): Promise<string | null> {
     cancel.addEventListener('click', () => dialog.close('cancel'));
     confirm.addEventListener('click', submit);
     actions.append(cancel, confirm);
-    show(dialog, () => resolve(answer));
+    showDialog(dialog, () => resolve(answer));
     input.focus();
     input.select();
   });

@@ -8,6 +8,7 @@ export {
   type DialogParts,
   type PromptOptions,
   promptDialog,
+  showDialog,
 } from './dialog.ts';
 export { h, hasCommandModifier, isTextEntry } from './dom.ts';
 export { type IconName, icon, nodeIcon, svgIcon } from './icons.ts';

@@ -149,15 +149,15 @@ describe('types and values', () => {
   it('NaN and Infinity in an object input, and their string spellings', () => {
     expectFormatError(
       () => parseScene(withBox((box) => (box.keys[0].translation = [0, Number.NaN, 0]))),
-      'root.children[0].keys[0].translation: expected 3 finite numbers, got [0, NaN, 0]',
+      'root.children[0].keys[0].translation: expected 3 numbers between -1e6 and 1e6, got [0, NaN, 0]',
     );
     expectFormatError(
       () => parseScene(withBox((box) => (box.keys[1].rotation = [Number.POSITIVE_INFINITY, 0, 0]))),
-      'root.children[0].keys[1].rotation: expected 3 finite numbers, got [Infinity, 0, 0]',
+      'root.children[0].keys[1].rotation: expected 3 numbers between -1e6 and 1e6, got [Infinity, 0, 0]',
     );
     expectFormatError(
       () => parseScene(withBox((box) => (box.keys[0].scale = ['NaN', 1, 'Infinity']))),
-      'root.children[0].keys[0].scale: expected 3 finite numbers, got ["NaN", 1, "Infinity"]',
+      'root.children[0].keys[0].scale: expected 3 numbers between -1e6 and 1e6, each at least 1e-6 in magnitude, got ["NaN", 1, "Infinity"]',
     );
     expectFormatError(
       () => parseScene({ ...validFile(), fps: Number.NaN }),
@@ -173,11 +173,11 @@ describe('types and values', () => {
   it('vectors of the wrong length', () => {
     expectFormatError(
       () => parseScene(withBox((box) => (box.keys[0].translation = [1, 2]))),
-      'root.children[0].keys[0].translation: expected 3 finite numbers, got [1, 2]',
+      'root.children[0].keys[0].translation: expected 3 numbers between -1e6 and 1e6, got [1, 2]',
     );
     expectFormatError(
       () => parseScene(withBox((box) => (box.keys[0].translation = [1, 2, 3, 4]))),
-      'root.children[0].keys[0].translation: expected 3 finite numbers, got [1, 2, 3, 4]',
+      'root.children[0].keys[0].translation: expected 3 numbers between -1e6 and 1e6, got [1, 2, 3, 4]',
     );
   });
 
@@ -250,11 +250,11 @@ describe('types and values', () => {
   it('negative and zero sizes', () => {
     expectFormatError(
       () => parseScene(withBox((box) => (box.primitive.width = -1))),
-      'root.children[0].primitive.width: must be > 0, got -1',
+      'root.children[0].primitive.width: must be >= 0.000001, got -1',
     );
     expectFormatError(
       () => parseScene(withBox((box) => (box.primitive = { kind: 'sphere', radius: 0 }))),
-      'root.children[0].primitive.radius: must be > 0, got 0',
+      'root.children[0].primitive.radius: must be >= 0.000001, got 0',
     );
   });
 

@@ -308,12 +308,12 @@ describe('SceneFormatError', () => {
     expect(error.problems).toHaveLength(14);
     expect(error.problems[2]).toEqual({
       path: 'root.children[2].keys[0].rotation',
-      message: 'expected 3 finite numbers, got [0, "x", 0]',
+      message: 'expected 3 numbers between -1e6 and 1e6, got [0, "x", 0]',
     });
     const lines = error.message.split('\n');
     expect(lines).toHaveLength(12);
     expect(lines[3]).toBe(
-      '  root.children[2].keys[0].rotation: expected 3 finite numbers, got [0, "x", 0]',
+      '  root.children[2].keys[0].rotation: expected 3 numbers between -1e6 and 1e6, got [0, "x", 0]',
     );
     expect(lines[11]).toBe('  …and 4 more');
   });
@@ -330,6 +330,9 @@ describe('SceneFormatError', () => {
 
 const finite = fc.double({ noNaN: true, noDefaultInfinity: true, min: -1e6, max: 1e6 });
 const vec3 = fc.tuple(finite, finite, finite) as fc.Arbitrary<Vec3>;
+// Scale factors are at least 1e-6 in magnitude (VALUE_LIMITS.scale).
+const factor = finite.filter((v) => Math.abs(v) >= 1e-6);
+const scale3 = fc.tuple(factor, factor, factor) as fc.Arbitrary<Vec3>;
 const unit = fc.double({ noNaN: true, min: 0, max: 1 });
 const unitColor = fc.tuple(unit, unit, unit) as fc.Arbitrary<Color>;
 const lightColor = fc.tuple(
@@ -368,7 +371,7 @@ function keysArbitrary(light: boolean): fc.Arbitrary<Key[]> {
   const channels = {
     translation: vec3,
     rotation: vec3,
-    scale: vec3,
+    scale: scale3,
     ...(light
       ? { color: lightColor, intensity: fc.double({ noNaN: true, min: 0, max: 100 }) }
       : {}),

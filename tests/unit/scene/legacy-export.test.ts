@@ -246,14 +246,14 @@ describe('exportLegacyScene of scenes made here', () => {
     const tiny = createMesh(scene, 'box', 'Tiny');
     addNode(scene, scene.root.id, tiny);
     keyNode(tiny, 0, {
-      translation: [1e-7, -0, 123456789012],
+      translation: [1e-7, -0, 987654], // the largest coordinate is 1e6 (VALUE_LIMITS)
       rotation: [0, 0, 0],
       scale: [1, 1, 1],
     });
     const { text } = exportLegacyScene(scene);
-    expect(text).toContain('translation: [1.0e-7, -0.0, 123456789012.0]');
+    expect(text).toContain('translation: [1.0e-7, -0.0, 987654.0]');
     expect(text).toContain('scaling: [0.5, 0.5, 0.5]');
     const pose = evaluateScene(importQuiet(text), 0).get(byName(importQuiet(text), 'Tiny').id);
-    expect(pose?.translation).toEqual([1e-7, -0, 123456789012]);
+    expect(pose?.translation).toEqual([1e-7, -0, 987654]);
   });
 });
