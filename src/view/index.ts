@@ -5,6 +5,8 @@
 //   viewport.frameSelection();           // fit the selection (key F on the canvas)
 //   viewport.setCameraView('front');     // 'perspective' | 'front' | 'back' | 'left' | 'right' | 'top' | 'bottom'
 //   viewport.toggleGrid();               // show / hide the floor grid, returns the new state
+//   viewport.setLayout('quad');          // Four views: Top / Front / Right (ortho) + Perspective, the
+//                                        // original modeler's default cameras (quad-view.ts); 'single' back
 //   viewport.resize();                   // follows its element by itself (ResizeObserver)
 //   viewport.dispose();
 //
@@ -26,14 +28,27 @@
 //
 // For tests and tools: the canvas has role "img" and the name "Viewport"; the
 // orientation widget's buttons are named "Front view", "Top view", …; every
-// pose apply leaves an `anim-apply` User Timing measure and every drawn frame
-// a `viewport-render` one (see perf.ts).
+// pose apply leaves an `anim-apply` User Timing measure, every drawn frame
+// a `viewport-render` one and every world-matrix update a `scene-matrices`
+// one (see perf.ts).
 //
 // Lighting: the document's lights only (intensity × π, no distance decay;
 // directional and spot lights shine along the node's local −Z; see
 // lights.ts), plus a faint sky light and a camera headlight only while the
 // document has no light at all. Material ambient × the lights' ambient terms
-// is added as emissive (see materials.ts).
+// is added as emissive (see materials.ts). With scene.lighting 'classic' the
+// meshes use the 2013 modeler's Blinn-Phong instead (classic-material.ts) on
+// a black background.
+//
+// Four views: each view is a region named "Top view", "Front view", "Right
+// view", "Perspective view" over its quarter of the canvas; the active one
+// has aria-current="true" and an accent outline.
+//
+// Exports (render-out.ts, export/): a FrameRenderer draws the document at
+// exactly frame f, offscreen at any size, with the viewport's graph, materials
+// and lights but none of its overlays; RenderOut turns ranges of frames into
+// MP4 / WebM (WebCodecs + mediabunny), PNG-sequence zips and stills, holding
+// document edits while it runs. viewport.renderCamera hands it the current view.
 export type { CameraView } from './camera.ts';
 export {
   type ExportOutcome,
@@ -43,6 +58,6 @@ export {
   RenderOut,
   VIDEO_FORMATS,
 } from './export/index.ts';
-export { APPLY_MEASURE, MAX_MEASURES, RENDER_MEASURE } from './perf.ts';
+export { APPLY_MEASURE, MATRICES_MEASURE, MAX_MEASURES, RENDER_MEASURE } from './perf.ts';
 export { FrameRenderer, maxRenderSize, type RenderCamera } from './render-out.ts';
 export { Viewport } from './Viewport.ts';

@@ -201,10 +201,15 @@ export class SelectionOutline {
     });
   }
 
-  /** Draws the outline over what `renderer` just rendered to the screen (which needs a stencil buffer). */
+  /**
+   * Draws the outline over what `renderer` just rendered to the screen (which
+   * needs a stencil buffer), reusing that render's world matrices.
+   */
   render(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera): void {
     if (!this.active) return;
-    const size = renderer.getDrawingBufferSize(scratchSize);
+    // The viewport being drawn (one quarter in Four views), in drawing-buffer pixels.
+    const viewport = renderer.getCurrentViewport(scratchViewport);
+    const size = scratchSize.set(viewport.z, viewport.w);
     const width = WIDTH_PX * renderer.getPixelRatio();
     for (const shell of [this.#shell, this.#primaryShell]) {
       shell.uniforms.resolution.value.copy(size);
@@ -214,6 +219,13 @@ export class SelectionOutline {
     const savedOverride = scene.overrideMaterial;
     const savedBackground = scene.background;
     const savedAutoClear = renderer.autoClear;
+    // The main render has just updated every world matrix and nothing moves
+    // between it and these passes: each renderer.render would otherwise walk
+    // the whole graph again (Scene.updateMatrixWorld), once per pass.
+    const savedSceneAutoUpdate = scene.matrixWorldAutoUpdate;
+    const savedCameraAutoUpdate = camera.matrixWorldAutoUpdate;
+    scene.matrixWorldAutoUpdate = false;
+    camera.matrixWorldAutoUpdate = false;
     scene.background = null;
     renderer.autoClear = false;
     const pass = (layer: number, material: THREE.Material): void => {
@@ -235,6 +247,8 @@ export class SelectionOutline {
     scene.overrideMaterial = savedOverride;
     scene.background = savedBackground;
     renderer.autoClear = savedAutoClear;
+    scene.matrixWorldAutoUpdate = savedSceneAutoUpdate;
+    camera.matrixWorldAutoUpdate = savedCameraAutoUpdate;
   }
 
   dispose(): void {
@@ -247,3 +261,4 @@ export class SelectionOutline {
 }
 
 const scratchSize = new THREE.Vector2();
+const scratchViewport = new THREE.Vector4();
