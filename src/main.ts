@@ -145,7 +145,7 @@ const gltf = new GltfFiles(editor, alerts, {
   exportGlb: (s) => exportGlb(s),
   download: downloadBlob,
 });
-const app = new AppCommands(editor, files, outliner, view, openExport, gltf);
+const app = new AppCommands(editor, files, outliner, view, openExport, gltf, alerts);
 layout.menubar.append(new MenuBar(appMenus(app)).dom);
 layout.title.append(new SceneTitle(editor).dom);
 bindDocumentTitle(editor);

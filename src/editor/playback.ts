@@ -1,8 +1,10 @@
 // The playback clock: frame = startFrame + (now − t0) · fps / 1000, so the
 // animation follows real time (fractional frames) whatever the display rate.
-// At endFrame it stops exactly there, or with loop on wraps: the timeline
-// is endFrame + 1 frames long (0..endFrame, each shown for 1/fps s), so the
-// frame runs modulo endFrame + 1 and holds endFrame for the last frame's time.
+// The timeline is endFrame + 1 frames long (0..endFrame, each shown for
+// 1/fps s), so endFrame is held for the last frame's time. Then with loop on
+// the frame wraps (it runs modulo endFrame + 1); without loop playback stops
+// and returns to frame 0, as the CS 4621 modeler's Play did ("stop and reset
+// to 0"), ready to play again.
 
 import type { Clock } from './types.ts';
 
@@ -12,7 +14,7 @@ export interface PlaybackHost {
   loop(): boolean;
   /** A new (fractional) frame reached by the clock. */
   advance(frame: number): void;
-  /** Playback reached endFrame without loop and stopped itself. */
+  /** Playback ran past endFrame without loop, went back to frame 0 and stopped itself. */
   finished(): void;
 }
 
@@ -53,14 +55,15 @@ export class Playback {
     this.#handle = null;
     const end = this.#host.endFrame();
     let frame = this.#startFrame + ((this.#clock.now() - this.#t0) * this.#host.fps()) / 1000;
-    if (frame >= end) {
+    if (frame >= end + 1 || (end <= 0 && frame >= end)) {
       if (!this.#host.loop() || end <= 0) {
-        this.#host.advance(end);
+        this.#host.advance(0);
         this.#host.finished();
         return;
       }
-      frame = Math.min(frame % (end + 1), end);
+      frame %= end + 1;
     }
+    frame = Math.min(frame, end);
     // Ask first: `advance` may stop playback (which cancels this request).
     this.#handle = this.#clock.requestFrame(this.#tick);
     this.#host.advance(frame);

@@ -203,7 +203,7 @@ test('Up/Down in the keyframe list and the transport buttons step through keyfra
   app.expectNoErrors();
 });
 
-test('Play advances the frame, reads Stop while playing, and stops at the end frame', async ({
+test('Play advances the frame, reads Stop while playing, and at the end stops and returns to 0', async ({
   page,
 }) => {
   const app = await openApp(page);
@@ -216,9 +216,9 @@ test('Play advances the frame, reads Stop while playing, and stops at the end fr
   const stop = page.getByRole('button', { name: 'Stop', exact: true });
   await expect(stop).toBeVisible();
   await expect.poll(async () => Number(await frameBox(page).inputValue())).toBeGreaterThan(0);
-  // At the end (2 s at 30 fps) it stops there and the button reads Play again.
+  // At the end (2 s at 30 fps) it stops, returns to frame 0 as the 2013 modeler did, and reads Play again.
   await expect(page.getByRole('button', { name: 'Play', exact: true })).toBeVisible();
-  await expect(frameBox(page)).toHaveValue('60');
+  await expect(frameBox(page)).toHaveValue('0');
   await expect(stop).toHaveCount(0);
   app.expectNoErrors();
 });

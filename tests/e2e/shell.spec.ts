@@ -292,11 +292,11 @@ test('shortcuts: Space plays, I keys, arrows step frames and keys, Ctrl+Z/Y, Ctr
   await expect(page.getByRole('option', { name: 'Frame 1' })).toBeVisible();
   await page.keyboard.press('ArrowRight');
   await page.keyboard.press('ArrowRight');
-  await page.keyboard.press('ArrowUp'); // previous keyframe
+  await page.keyboard.press('ArrowDown'); // previous keyframe (Blender: ↓)
   await expect(slider).toHaveAttribute('aria-valuenow', '1');
-  await page.keyboard.press('ArrowUp');
+  await page.keyboard.press('ArrowDown');
   await expect(slider).toHaveAttribute('aria-valuenow', '0');
-  await page.keyboard.press('ArrowDown'); // next keyframe
+  await page.keyboard.press('ArrowUp'); // next keyframe (Blender: ↑)
   await expect(slider).toHaveAttribute('aria-valuenow', '1');
 
   await page.keyboard.press('Space');

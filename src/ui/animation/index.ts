@@ -3,3 +3,4 @@
 export { KeyframeList } from './keyframe-list.ts';
 export { AnimationPanel } from './panel.ts';
 export { Timeline } from './timeline.ts';
+export { adjacentKeyframe } from './timeline-view.ts';

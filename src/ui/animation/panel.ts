@@ -12,6 +12,7 @@ import { formatFixed, formatTrimmed, h, NumberField } from '../kit/index.ts';
 import { KeyframeList } from './keyframe-list.ts';
 import { Timeline } from './timeline.ts';
 import { lowerBound } from './timeline-draw.ts';
+import { adjacentKeyframe } from './timeline-view.ts';
 import { type TransportIconName, transportIcon } from './transport-icons.ts';
 
 function iconButton(
@@ -288,10 +289,7 @@ export class AnimationPanel {
   /** Goes to the previous (-1) or next (+1) keyframe, if there is one. */
   #stepKey(direction: -1 | 1): void {
     const editor = this.#editor;
-    const frames = editor.keyframes();
-    const frame = editor.displayFrame;
-    const i = lowerBound(frames, frame);
-    const target = direction < 0 ? frames[i - 1] : frames[frames[i] === frame ? i + 1 : i];
+    const target = adjacentKeyframe(editor.keyframes(), editor.displayFrame, direction);
     if (target !== undefined) editor.goToFrame(target);
   }
 }

@@ -81,17 +81,42 @@ export function movedFrames(
   return out;
 }
 
-/** The frame a key on the focused slider goes to (clamped to 0…endFrame), or undefined if it is not the slider's. */
-export function sliderKeyFrame(key: string, frame: number, endFrame: number): number | undefined {
+/** The keyframe before (-1) or after (+1) `frame` in the sorted `keyframes`, or undefined at either end. */
+export function adjacentKeyframe(
+  keyframes: readonly number[],
+  frame: number,
+  direction: -1 | 1,
+): number | undefined {
+  const i = lowerBound(keyframes, frame);
+  return direction < 0 ? keyframes[i - 1] : keyframes[keyframes[i] === frame ? i + 1 : i];
+}
+
+/**
+ * The frame a key on the focused timeline goes to (clamped to 0…endFrame), or
+ * undefined if the key is not the timeline's. Blender's conventions: ←/→ one
+ * frame, ↑/↓ the next / previous keyframe (none: stay), Shift+←/→ and
+ * Home/End the start / end; PageUp/PageDown ±10 (the ARIA slider's big step).
+ */
+export function sliderKeyFrame(
+  key: string,
+  shift: boolean,
+  frame: number,
+  endFrame: number,
+  keyframes: readonly number[],
+): number | undefined {
   let target: number;
   switch (key) {
     case 'ArrowLeft':
-    case 'ArrowDown':
-      target = frame - 1;
+      target = shift ? 0 : frame - 1;
       break;
     case 'ArrowRight':
+      target = shift ? endFrame : frame + 1;
+      break;
     case 'ArrowUp':
-      target = frame + 1;
+      target = adjacentKeyframe(keyframes, frame, 1) ?? frame;
+      break;
+    case 'ArrowDown':
+      target = adjacentKeyframe(keyframes, frame, -1) ?? frame;
       break;
     case 'PageDown':
       target = frame - 10;

@@ -5,9 +5,10 @@
 // - Click or drag on the track goes to that frame (editor.goToFrame).
 // - Drag a summary diamond to move that keyframe (editor.moveKeyframe on
 //   release, one undo step); right-click a diamond for its menu.
-// - Keyboard (the ARIA slider pattern): Left/Down -1, Right/Up +1,
-//   PageDown/PageUp ±10, Home / End. Handled keys stop here so the app's own
-//   arrow shortcuts do not step a second time.
+// - Keyboard (Blender's keys on the ARIA slider): Left/Right ±1, Up/Down the
+//   next / previous keyframe, Shift+Left/Right and Home/End the start / end,
+//   PageDown/PageUp ±10. Handled keys stop here so the app's own arrow
+//   shortcuts do not step a second time.
 // - Wheel zooms around the pointer, Shift+wheel (or a horizontal wheel) pans;
 //   double-click the ruler to see the whole range again.
 //
@@ -413,7 +414,13 @@ export class Timeline {
   readonly #onKeyDown = (e: KeyboardEvent): void => {
     if (e.altKey || e.ctrlKey || e.metaKey) return;
     const editor = this.#editor;
-    const target = sliderKeyFrame(e.key, editor.displayFrame, editor.scene.endFrame);
+    const target = sliderKeyFrame(
+      e.key,
+      e.shiftKey,
+      editor.displayFrame,
+      editor.scene.endFrame,
+      editor.keyframes(),
+    );
     if (target === undefined) return;
     e.preventDefault();
     e.stopPropagation();

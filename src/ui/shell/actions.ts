@@ -297,6 +297,14 @@ export const APP_ACTIONS: readonly AppAction[] = [
     run: (app) => app.toggleFourViews(),
   },
   {
+    id: 'view.messages',
+    menu: 'View',
+    group: 'messages',
+    label: 'Messages',
+    visible: (app) => app.messages !== undefined,
+    run: (app) => app.messages?.showLog(),
+  },
+  {
     id: 'view.grid',
     menu: 'View',
     group: 'grid',
@@ -357,21 +365,54 @@ export const APP_ACTIONS: readonly AppAction[] = [
     repeat: true,
     run: (app) => app.stepFrame(1),
   },
+  // Blender's keys: Up = next keyframe, Down = previous (the transport's tooltips say so too).
+  {
+    id: 'frame.next-keyframe',
+    label: 'Next keyframe',
+    keys: ['ArrowUp'],
+    scope: 'not-in-arrow-widget',
+    repeat: true,
+    run: (app) => app.jumpToKeyframe(1),
+  },
   {
     id: 'frame.previous-keyframe',
     label: 'Previous keyframe',
-    keys: ['ArrowUp'],
+    keys: ['ArrowDown'],
     scope: 'not-in-arrow-widget',
     repeat: true,
     run: (app) => app.jumpToKeyframe(-1),
   },
   {
-    id: 'frame.next-keyframe',
-    label: 'Next keyframe',
-    keys: ['ArrowDown'],
+    id: 'frame.start',
+    label: 'Go to start',
+    keys: ['Shift+ArrowLeft'],
     scope: 'not-in-arrow-widget',
-    repeat: true,
-    run: (app) => app.jumpToKeyframe(1),
+    run: (app) => app.goToEnd('start'),
+  },
+  {
+    id: 'frame.end',
+    label: 'Go to end',
+    keys: ['Shift+ArrowRight'],
+    scope: 'not-in-arrow-widget',
+    run: (app) => app.goToEnd('end'),
+  },
+  {
+    id: 'select.none',
+    label: 'Clear the selection',
+    keys: ['Escape'],
+    // Where Delete works: the tree, the viewport, or nothing focused. Drags,
+    // menus, dialogs and a field being edited take Escape first.
+    scope: 'delete',
+    run: (app) => app.editor.select(null),
+  },
+
+  // ---- Help
+  {
+    id: 'help.shortcuts',
+    menu: 'Help',
+    label: 'Keyboard shortcuts',
+    keys: ['?'],
+    run: (app) => app.showShortcuts(),
   },
 ];
 

@@ -4,10 +4,13 @@
 // offers (main.ts passes them in — ui never imports view).
 
 import type { Editor, NewNodeKind } from '../../editor/index.ts';
+import { adjacentKeyframe } from '../animation/index.ts';
 import type { ExportKind } from '../export/index.ts';
 import type { Outliner } from '../outliner/index.ts';
+import { APP_ACTIONS } from './actions.ts';
 import type { SceneFiles } from './files.ts';
 import type { GltfFiles } from './gltf-files.ts';
+import { showShortcutsDialog } from './shortcuts-help.ts';
 
 /** What the viewport offers the shell (wired in main.ts). Optional parts appear in the View menu only when present. */
 export interface ViewControls {
@@ -28,6 +31,8 @@ export class AppCommands {
   readonly exportFile: ((kind: ExportKind) => void) | undefined;
   /** File ▸ glTF export / import (main.ts wires src/gltf in); the items appear only when given. */
   readonly gltf: GltfFiles | undefined;
+  /** The session's message log (View ▸ Messages; alerts.ts); the item appears only when given. */
+  readonly messages: { showLog(): void } | undefined;
 
   constructor(
     editor: Editor,
@@ -36,6 +41,7 @@ export class AppCommands {
     view: ViewControls,
     exportFile?: (kind: ExportKind) => void,
     gltf?: GltfFiles,
+    messages?: { showLog(): void },
   ) {
     this.editor = editor;
     this.files = files;
@@ -43,6 +49,12 @@ export class AppCommands {
     this.view = view;
     this.exportFile = exportFile;
     this.gltf = gltf;
+    this.messages = messages;
+  }
+
+  /** Help ▸ Keyboard shortcuts: the list generated from the action table. */
+  showShortcuts(): void {
+    showShortcutsDialog(APP_ACTIONS, this);
   }
 
   /** The selected nodes that editing commands act on (the root is never deleted, grouped or duplicated). */
@@ -100,12 +112,12 @@ export class AppCommands {
 
   /** Jumps to the previous (-1) or next (+1) keyframe, if there is one. */
   jumpToKeyframe(direction: -1 | 1): void {
-    const keys = this.editor.keyframes();
-    const now = this.editor.displayFrame;
-    // keyframes() is sorted ascending.
-    let target: number | undefined;
-    if (direction > 0) target = keys.find((k) => k > now);
-    else for (const k of keys) if (k < now) target = k;
+    const target = adjacentKeyframe(this.editor.keyframes(), this.editor.displayFrame, direction);
     if (target !== undefined) this.editor.goToFrame(target);
+  }
+
+  /** Goes to frame 0 (start) or the end frame. */
+  goToEnd(end: 'start' | 'end'): void {
+    this.editor.goToFrame(end === 'start' ? 0 : this.editor.scene.endFrame);
   }
 }

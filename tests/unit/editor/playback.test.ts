@@ -31,16 +31,23 @@ describe('playback on a manual clock', () => {
     expect(editor.frame).toBeCloseTo(30, 10);
   });
 
-  it('stops exactly at the end frame without loop', () => {
+  it('without loop holds the end frame for its frame time, then stops and returns to 0 (as the 2013 modeler)', () => {
     const { editor, clock, events } = makeEditor();
     editor.goToFrame(55);
     editor.play();
     clock.tick(100); // 58
-    clock.tick(100); // 61 → clamped to 60
+    clock.tick((2 * 1000) / 30 + 1000 / 60); // 60.5: endFrame shown for its frame time
     expect(editor.frame).toBe(60);
+    expect(editor.playing).toBe(true);
+    clock.tick(1000 / 30); // 61.5: past the end
+    expect(editor.frame).toBe(0);
     expect(editor.playing).toBe(false);
     expect(events.of('playback').at(-1)).toEqual({ playing: false });
     expect(clock.pendingFrames).toBe(0);
+    // Play again starts from the beginning.
+    editor.play();
+    clock.tick(100);
+    expect(editor.frame).toBeCloseTo(3, 10);
   });
 
   it('wraps to 0 and continues with loop on (timeline of endFrame + 1 frames)', () => {

@@ -52,11 +52,20 @@ describe('timeline view', () => {
   });
 
   it('maps the slider keys to frames, clamped', () => {
-    expect(sliderKeyFrame('ArrowRight', 5, 100)).toBe(6);
-    expect(sliderKeyFrame('ArrowDown', 0, 100)).toBe(0);
-    expect(sliderKeyFrame('PageUp', 95, 100)).toBe(100);
-    expect(sliderKeyFrame('Home', 50, 100)).toBe(0);
-    expect(sliderKeyFrame('End', 50, 100)).toBe(100);
-    expect(sliderKeyFrame('x', 50, 100)).toBeUndefined();
+    const keys = [0, 10, 30];
+    expect(sliderKeyFrame('ArrowRight', false, 5, 100, keys)).toBe(6);
+    expect(sliderKeyFrame('ArrowLeft', false, 0, 100, keys)).toBe(0);
+    expect(sliderKeyFrame('PageUp', false, 95, 100, keys)).toBe(100);
+    expect(sliderKeyFrame('Home', false, 50, 100, keys)).toBe(0);
+    expect(sliderKeyFrame('End', false, 50, 100, keys)).toBe(100);
+    expect(sliderKeyFrame('x', false, 50, 100, keys)).toBeUndefined();
+    // Blender: Up = next keyframe, Down = previous; Shift+Left/Right = start / end.
+    expect(sliderKeyFrame('ArrowUp', false, 10, 100, keys)).toBe(30);
+    expect(sliderKeyFrame('ArrowUp', false, 12, 100, keys)).toBe(30);
+    expect(sliderKeyFrame('ArrowDown', false, 12, 100, keys)).toBe(10);
+    expect(sliderKeyFrame('ArrowUp', false, 30, 100, keys)).toBe(30);
+    expect(sliderKeyFrame('ArrowDown', false, 0, 100, keys)).toBe(0);
+    expect(sliderKeyFrame('ArrowLeft', true, 50, 100, keys)).toBe(0);
+    expect(sliderKeyFrame('ArrowRight', true, 50, 100, keys)).toBe(100);
   });
 });
