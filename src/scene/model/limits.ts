@@ -68,6 +68,8 @@ export function rangeProblem(range: ValueRange, value: number, what: string): st
     return `${what} must be a whole number from ${lo} to ${hi}`;
   }
   if (value < range.min || value > range.max) {
+    if (range.max === Number.POSITIVE_INFINITY) return `${what} must be at least ${lo}`;
+    if (range.min === Number.NEGATIVE_INFINITY) return `${what} must be at most ${hi}`;
     return range.min === 0 && range.minMagnitude === undefined
       ? `${what} must be from 0 to ${hi}`
       : `${what} must be between ${lo} and ${hi}`;

@@ -7,6 +7,7 @@
 //   ┌ timeline (slider "Frame") ─────────────────────────────────┐┌ Keyframes ┐
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
+import { VALUE_LIMITS } from '../../scene/index.ts';
 import './panel.css';
 import { formatFixed, formatTrimmed, h, NumberField } from '../kit/index.ts';
 import { KeyframeList } from './keyframe-list.ts';
@@ -102,6 +103,8 @@ export class AnimationPanel {
       decimals: 0,
       step: 0.25,
       min: 0,
+      // Going to a frame past the end goes to the end (navigation, not a value of the document).
+      clampTyped: true,
       title: 'Current frame: type a frame and press Enter, or drag the label',
       onCommit: (value) => {
         editor.goToFrame(Math.round(value));
@@ -162,7 +165,7 @@ export class AnimationPanel {
       label: 'Frames per second',
       decimals: 3,
       step: 0.1,
-      // No min: out-of-range values go to the core, which refuses them with a notice.
+      range: VALUE_LIMITS.fps,
       format: (v) => formatTrimmed(v, 3),
       title: 'Frames per second',
       onCommit: (value) => {
@@ -174,6 +177,7 @@ export class AnimationPanel {
       label: 'End frame',
       decimals: 0,
       step: 0.5,
+      range: { min: 1, max: VALUE_LIMITS.frame.max },
       title: 'Last frame of the timeline',
       onCommit: (value) => {
         editor.setEndFrame(Math.round(value));

@@ -5,7 +5,13 @@
 // scrub is one drag: beginDrag / previewDrag / commitDrag, one undo step.
 
 import type { Editor } from '../../editor/index.ts';
-import type { NodePose, NodeState, SceneNode, Vec3 } from '../../scene/index.ts';
+import {
+  type NodePose,
+  type NodeState,
+  type SceneNode,
+  VALUE_LIMITS,
+  type Vec3,
+} from '../../scene/index.ts';
 import { h, NumberField } from '../kit/index.ts';
 import { type KeyState, keyDiamond, row, setKeyState } from './property-rows.ts';
 
@@ -66,6 +72,7 @@ export function vectorRow(editor: Editor, id: string, channel: VectorChannel): I
       text: axis.toUpperCase(),
       axis,
       step: ui.step,
+      range: VALUE_LIMITS[channel],
       ...(ui.suffix !== undefined ? { suffix: ui.suffix } : {}),
       onCommit: (value) => {
         const current = editor.poseOf(id)[channel];
@@ -125,7 +132,7 @@ export function intensityRow(editor: Editor, id: string): InspectorPart {
   const field = new NumberField({
     label: 'Intensity',
     step: 0.01,
-    min: 0,
+    range: VALUE_LIMITS.intensity,
     onCommit: (value) => {
       if (editor.poseOf(id).intensity === value) return;
       editor.editState(id, { intensity: value }, `Intensity ${name()}`);

@@ -5,15 +5,17 @@
 // through the editing rules like the transform.
 
 import type { Editor } from '../../editor/index.ts';
-import type {
-  Color,
-  LightKind,
-  LightNode,
-  LightParams,
-  Material,
-  MeshNode,
-  Primitive,
-  PrimitiveKind,
+import {
+  type Color,
+  type LightKind,
+  type LightNode,
+  type LightParams,
+  type Material,
+  type MeshNode,
+  type Primitive,
+  type PrimitiveKind,
+  VALUE_LIMITS,
+  type ValueRange,
 } from '../../scene/index.ts';
 import { h, hexToLinear, linearToHex, NumberField } from '../kit/index.ts';
 import { channelKeyState, type InspectorPart, intensityRow } from './channels.ts';
@@ -86,7 +88,7 @@ function colorInput(label: string, onPick: (color: Color) => void) {
 /** A single-number row whose label scrubs; commits once per edit or scrub. */
 function paramRow(
   label: string,
-  options: { step: number; min?: number; max?: number; suffix?: string },
+  options: { step: number; min?: number; max?: number; range?: ValueRange; suffix?: string },
   onCommit: (value: number) => void,
 ) {
   const field = new NumberField({ label, ...options, onCommit });
@@ -122,7 +124,12 @@ export function meshSections(editor: Editor, id: string): InspectorPart {
     for (const key of Object.keys(initial.primitive)) {
       if (key === 'kind') continue;
       const label = PARAM_LABELS[key] ?? key;
-      const r = paramRow(label, { step: 0.01, min: 0.001 }, (value) => {
+      // One cylinder radius may be 0 (a cone-like cylinder); every other size is > 0.
+      const range =
+        key.startsWith('radius') && kind === 'cylinder'
+          ? VALUE_LIMITS.sizeOrZero
+          : VALUE_LIMITS.size;
+      const r = paramRow(label, { step: 0.01, range }, (value) => {
         const p = mesh()?.primitive;
         if (p === undefined || (p as unknown as Record<string, number>)[key] === value) return;
         editor.setPrimitive(id, { ...p, [key]: value } as Primitive);
@@ -202,7 +209,7 @@ export function lightSection(editor: Editor, id: string): InspectorPart {
   let angle: NumberField | null = null;
   let penumbra: NumberField | null = null;
   if (kind === 'point' || kind === 'spot') {
-    const r = paramRow('Distance', { step: 0.05, min: 0 }, (value) => {
+    const r = paramRow('Distance', { step: 0.05, range: VALUE_LIMITS.distance }, (value) => {
       if ((light()?.light.distance ?? 0) !== value) setParams({ distance: value });
     });
     r.field.dom.title = '0 = infinite range';

@@ -8,9 +8,16 @@
 // The owner pushes model values in with setValue(); a field the user is
 // typing into ("dirty") is never overwritten, so playback or an event from
 // elsewhere cannot eat half-typed input.
+//
+// Every field treats bad typed input the same way: text that is not a number
+// ("abc", "1,5", "1e400", nothing) or a value outside the field's range
+// (options.range, or min/max) is refused — the field keeps its value and says
+// why right under itself (aria-invalid + aria-describedby), until the next
+// edit. Up/Down steps and scrubs clamp to the range instead.
 
 import './number-field.css';
-import { formatFixed, parseNumberExpression } from './parse-number.ts';
+import { rangeProblem, type ValueRange } from '../../scene/index.ts';
+import { formatFixed, parseNumberInput } from './parse-number.ts';
 import { beginPointerDrag, type PointerDrag } from './pointer-drag.ts';
 
 export interface ScrubHandlers {
@@ -39,6 +46,10 @@ export interface NumberFieldOptions {
   suffix?: string;
   min?: number;
   max?: number;
+  /** The supported range (scene VALUE_LIMITS entry); replaces min / max, and its hole around 0 is refused too. */
+  range?: ValueRange;
+  /** Typed values outside min / max go to the nearest bound instead of being refused (navigation, e.g. the current frame). */
+  clampTyped?: boolean;
   /** Called with a new value that differs from the shown one. */
   onCommit(value: number): void;
   /** Live scrubbing. Without it a scrub previews in the field and commits once at the end. */
@@ -49,6 +60,9 @@ export interface NumberFieldOptions {
 
 const FINE = 0.1;
 const COARSE = 10;
+/** How long a refusal message stays under the field, ms (it also goes at the next edit). */
+const MESSAGE_MS = 6000;
+let messageIds = 0;
 
 export class NumberField {
   readonly dom: HTMLElement;
@@ -65,9 +79,15 @@ export class NumberField {
   /** The scrub in progress (from the press on a handle to its release). */
   #scrub: PointerDrag | null = null;
   #flashTimer = 0;
+  readonly #message: HTMLElement;
+  #messageTimer = 0;
 
   constructor(options: NumberFieldOptions) {
     this.#options = options;
+    if (options.range !== undefined) {
+      options.min = options.range.min;
+      options.max = options.range.max;
+    }
     this.#decimals = options.decimals ?? 3;
     this.#step = options.step ?? 0.01;
 
@@ -104,6 +124,14 @@ export class NumberField {
       suffix.setAttribute('aria-hidden', 'true');
       this.dom.append(suffix);
     }
+
+    // Fixed-positioned under the field when shown, so a panel's overflow cannot clip it.
+    this.#message = document.createElement('span');
+    this.#message.className = 'nf-message';
+    this.#message.id = `nf-message-${++messageIds}`;
+    this.#message.setAttribute('role', 'status');
+    this.#message.hidden = true;
+    this.dom.append(this.#message);
 
     this.input.addEventListener('input', this.#onInput);
     this.input.addEventListener('keydown', this.#onKeyDown);
@@ -144,9 +172,15 @@ export class NumberField {
     el.addEventListener('pointerdown', (e) => this.#onHandleDown(e, el));
   }
 
+  /** The refusal message under the field ('' when there is none). */
+  get message(): string {
+    return this.#message.hidden ? '' : (this.#message.textContent ?? '');
+  }
+
   dispose(): void {
     this.#scrub?.cancel();
     window.clearTimeout(this.#flashTimer);
+    window.clearTimeout(this.#messageTimer);
     this.dom.remove();
   }
 
@@ -165,9 +199,12 @@ export class NumberField {
   }
 
   #clamp(value: number): number {
-    const { min, max } = this.#options;
+    const { min, max, range } = this.#options;
     if (min !== undefined && value < min) return min;
     if (max !== undefined && value > max) return max;
+    // A scrub or step across the refused hole around 0 (a scale) stops at its edge.
+    const m = range?.minMagnitude;
+    if (m !== undefined && Math.abs(value) < m) return value < 0 ? -m : m;
     return value;
   }
 
@@ -184,6 +221,7 @@ export class NumberField {
   readonly #onInput = (): void => {
     this.#dirty = this.input.value !== this.#shownText;
     this.dom.classList.remove('nf-invalid');
+    this.#hideMessage();
   };
 
   readonly #onBlur = (): void => {
@@ -210,11 +248,12 @@ export class NumberField {
         // app's Up/Down (previous / next keyframe) shortcut.
         e.preventDefault();
         e.stopPropagation();
-        const base = this.#dirty ? parseNumberExpression(this.input.value) : this.#modelValue;
-        if (!Number.isFinite(base)) {
-          this.#reject();
+        const typed = this.#dirty ? parseNumberInput(this.input.value) : null;
+        if (typed !== null && !typed.ok) {
+          this.#reject(typed.problem);
           return;
         }
+        const base = typed?.value ?? this.#modelValue;
         const factor = e.shiftKey ? FINE : e.ctrlKey || e.metaKey ? COARSE : 1;
         const sign = e.key === 'ArrowUp' ? 1 : -1;
         this.#dirty = false;
@@ -232,15 +271,35 @@ export class NumberField {
     const text = this.input.value;
     this.#dirty = false;
     if (text === this.#shownText) return;
-    const parsed = parseNumberExpression(text);
-    if (!Number.isFinite(parsed)) {
-      this.#reject();
+    const parsed = parseNumberInput(text);
+    if (!parsed.ok) {
+      this.#reject(parsed.problem);
       return;
     }
-    this.#commitValue(this.#clamp(parsed));
+    if (this.#options.clampTyped === true) {
+      this.#commitValue(this.#clamp(parsed.value));
+      return;
+    }
+    const problem = this.#rangeProblem(parsed.value);
+    if (problem !== null) {
+      this.#reject(problem);
+      return;
+    }
+    this.#commitValue(parsed.value);
+  }
+
+  /** Why a typed `value` is outside the field's range, in limits.ts's words, or null. */
+  #rangeProblem(value: number): string | null {
+    const { min, max, range, label } = this.#options;
+    return rangeProblem(
+      range ?? { min: min ?? Number.NEGATIVE_INFINITY, max: max ?? Number.POSITIVE_INFINITY },
+      value,
+      label,
+    );
   }
 
   #commitValue(value: number): void {
+    this.#hideMessage();
     if (value === this.#modelValue) {
       this.#show(this.#modelValue);
       return;
@@ -257,15 +316,37 @@ export class NumberField {
     this.#show(this.#modelValue);
   }
 
-  /** Invalid input: back to the model value, with a short red flash. */
-  #reject(): void {
+  /** Invalid input: back to the model value, with a short red flash and `problem` under the field. */
+  #reject(problem: string): void {
     this.#revert();
+    this.#showMessage(problem);
     this.dom.classList.remove('nf-invalid');
     // Restart the animation even when rejecting twice in a row.
     void this.dom.offsetWidth;
     this.dom.classList.add('nf-invalid');
     window.clearTimeout(this.#flashTimer);
     this.#flashTimer = window.setTimeout(() => this.dom.classList.remove('nf-invalid'), 700);
+  }
+
+  #showMessage(problem: string): void {
+    const box = this.dom.getBoundingClientRect();
+    const m = this.#message;
+    m.textContent = `${problem}; kept ${this.#format(this.#modelValue)}`;
+    m.style.left = `${Math.round(box.left)}px`;
+    m.style.top = `${Math.round(box.bottom + 2)}px`;
+    m.hidden = false;
+    this.input.setAttribute('aria-invalid', 'true');
+    this.input.setAttribute('aria-describedby', m.id);
+    window.clearTimeout(this.#messageTimer);
+    this.#messageTimer = window.setTimeout(() => this.#hideMessage(), MESSAGE_MS);
+  }
+
+  #hideMessage(): void {
+    if (this.#message.hidden) return;
+    window.clearTimeout(this.#messageTimer);
+    this.#message.hidden = true;
+    this.input.removeAttribute('aria-invalid');
+    this.input.removeAttribute('aria-describedby');
   }
 
   #onHandleDown(e: PointerEvent, handle: HTMLElement): void {

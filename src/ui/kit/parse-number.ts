@@ -11,6 +11,32 @@ export function parseNumberExpression(text: string): number {
   return Number.isFinite(value) ? value : Number.NaN;
 }
 
+/** What a field makes of typed text: a finite number, or why it is not one (a sentence for the user). */
+export type ParsedInput = { ok: true; value: number } | { ok: false; problem: string };
+
+/**
+ * Reads typed text for a number field. The reasons are the same for every
+ * field: empty, a comma used as the decimal separator, too large to represent
+ * (1e400, 1/0), or not a number / arithmetic at all.
+ */
+export function parseNumberInput(text: string): ParsedInput {
+  const trimmed = text.trim();
+  if (trimmed === '') return { ok: false, problem: 'Enter a number' };
+  const value = new ExpressionParser(text).parse();
+  if (Number.isFinite(value)) return { ok: true, value };
+  const quoted = trimmed.length > 24 ? `${trimmed.slice(0, 24)}…` : trimmed;
+  if (/^[-+]?\d*,\d+$/.test(trimmed)) {
+    return {
+      ok: false,
+      problem: `“${quoted}” is not a number: use a point for decimals (${trimmed.replace(',', '.')})`,
+    };
+  }
+  if (value === Number.POSITIVE_INFINITY || value === Number.NEGATIVE_INFINITY) {
+    return { ok: false, problem: `“${quoted}” is too large` };
+  }
+  return { ok: false, problem: `“${quoted}” is not a number` };
+}
+
 /** `value` with exactly `decimals` decimals; never "-0.000". */
 export function formatFixed(value: number, decimals: number): string {
   const text = value.toFixed(decimals);
