@@ -54,6 +54,10 @@ export function frameBox(
 ): void {
   if (box.isEmpty()) sphere.set(new THREE.Vector3(0, 0.5, 0), 2);
   else box.getBoundingSphere(sphere);
+  // Framing never writes NaN or Infinity into the camera (that blanks the
+  // view and the axis navigator): bounds that overflowed leave it as it was.
+  const { x, y, z } = sphere.center;
+  if (!(Number.isFinite(sphere.radius) && Number.isFinite(x + y + z))) return;
   const radius = Math.max(sphere.radius, MIN_RADIUS);
   const halfFovY = THREE.MathUtils.degToRad(camera.fov / 2);
   const halfFovX = Math.atan(Math.tan(halfFovY) * camera.aspect);
