@@ -156,7 +156,7 @@ const openExport = (kind: ExportKind) =>
     },
     kind,
   );
-const app = new AppCommands(editor, files, outliner, view, openExport, gltf);
+const app = new AppCommands(editor, files, outliner, view, openExport, gltf, alerts);
 layout.menubar.append(new MenuBar(appMenus(app)).dom);
 layout.title.append(new SceneTitle(editor).dom);
 bindDocumentTitle(editor);

@@ -7,11 +7,13 @@
 //   ┌ timeline (slider "Frame") ─────────────────────────────────┐┌ Keyframes ┐
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
+import { VALUE_LIMITS } from '../../scene/index.ts';
 import './panel.css';
 import { formatFixed, formatTrimmed, h, NumberField } from '../kit/index.ts';
 import { KeyframeList } from './keyframe-list.ts';
 import { Timeline } from './timeline.ts';
 import { lowerBound } from './timeline-draw.ts';
+import { adjacentKeyframe } from './timeline-view.ts';
 import { type TransportIconName, transportIcon } from './transport-icons.ts';
 
 function iconButton(
@@ -101,6 +103,8 @@ export class AnimationPanel {
       decimals: 0,
       step: 0.25,
       min: 0,
+      // Going to a frame past the end goes to the end (navigation, not a value of the document).
+      clampTyped: true,
       title: 'Current frame: type a frame and press Enter, or drag the label',
       onCommit: (value) => {
         editor.goToFrame(Math.round(value));
@@ -161,7 +165,7 @@ export class AnimationPanel {
       label: 'Frames per second',
       decimals: 3,
       step: 0.1,
-      // No min: out-of-range values go to the core, which refuses them with a notice.
+      range: VALUE_LIMITS.fps,
       format: (v) => formatTrimmed(v, 3),
       title: 'Frames per second',
       onCommit: (value) => {
@@ -173,6 +177,7 @@ export class AnimationPanel {
       label: 'End frame',
       decimals: 0,
       step: 0.5,
+      range: { min: 1, max: VALUE_LIMITS.frame.max },
       title: 'Last frame of the timeline',
       onCommit: (value) => {
         editor.setEndFrame(Math.round(value));
@@ -288,10 +293,7 @@ export class AnimationPanel {
   /** Goes to the previous (-1) or next (+1) keyframe, if there is one. */
   #stepKey(direction: -1 | 1): void {
     const editor = this.#editor;
-    const frames = editor.keyframes();
-    const frame = editor.displayFrame;
-    const i = lowerBound(frames, frame);
-    const target = direction < 0 ? frames[i - 1] : frames[frames[i] === frame ? i + 1 : i];
+    const target = adjacentKeyframe(editor.keyframes(), editor.displayFrame, direction);
     if (target !== undefined) editor.goToFrame(target);
   }
 }
