@@ -25,6 +25,7 @@ import {
   type Scene,
   type SceneNode,
   serializeScene,
+  type Vec3,
 } from '../scene/index.ts';
 import { BatchRecorder, type ChangeOptions } from './batch.ts';
 import { systemClock } from './clock.ts';
@@ -50,6 +51,7 @@ import { History } from './history.ts';
 import type { KeyDrag, KeyDragMode } from './key-drag.ts';
 import { KeyEditing } from './key-editing.ts';
 import type { KeyQuery, KeyRef } from './key-refs.ts';
+import { KeyTranslationEditing } from './key-translation.ts';
 import { Playback } from './playback.ts';
 import { DisplaySampler, overlayPose, PoseOverlay } from './pose.ts';
 import { patchPrefs } from './prefs.ts';
@@ -93,6 +95,7 @@ export class Editor {
   readonly #playback: Playback;
   readonly #editing: StateEditing;
   readonly #keys: KeyEditing;
+  readonly #keyTranslation: KeyTranslationEditing;
   #prefs: Readonly<EditorPrefs>;
   #frame = 0;
   /** The file the document was opened from or last saved as; null for a new scene never saved. */
@@ -139,6 +142,14 @@ export class Editor {
       report: (error) => this.#report(error),
       warn: (message) => this.#notice('warning', message),
       holding: () => this.#batch !== null,
+    });
+    this.#keyTranslation = new KeyTranslationEditing({
+      store: this.#store,
+      stopPlayback: () => this.stop(),
+      run: (build) => this.#run(build),
+      changed: (reason) => this.#documentChanged(reason, {}),
+      report: (error) => this.#report(error),
+      refusedWhileHeld: () => this.#refusedWhileHeld(),
     });
   }
 
@@ -250,6 +261,18 @@ export class Editor {
 
   cancelDrag(): void {
     this.#editing.cancelDrag();
+    this.#keyTranslation.cancel();
+  }
+
+  /** The motion path's key handles (key-translation.ts): the translation of `nodeId`'s key at `frame`, in its
+   *  parent's space; `preview` shows it live without an undo step, the final call makes one. */
+  setKeyTranslation(
+    nodeId: string,
+    frame: number,
+    translation: Vec3,
+    options?: { preview?: boolean },
+  ): void {
+    this.#keyTranslation.set(nodeId, frame, translation, options?.preview === true);
   }
 
   // ------------------------------------------------------------ keyframe commands
@@ -713,6 +736,7 @@ export class Editor {
    */
   #run(build: (tx: Transaction) => CommandInfo, options: ChangeOptions = {}): CommandInfo | null {
     if (this.#refusedWhileHeld()) return null;
+    this.#keyTranslation.cancel();
     const tx = new Transaction(this.#store);
     let info: CommandInfo;
     try {
