@@ -25,7 +25,9 @@ import {
   type ReadonlyScene,
   type ReadonlySceneNode,
   type Scene,
+  type SceneNode,
   serializeScene,
+  type Vec3,
 } from '../scene/index.ts';
 import { BatchRecorder, type ChangeOptions } from './batch.ts';
 import { systemClock } from './clock.ts';
@@ -51,6 +53,7 @@ import { History } from './history.ts';
 import type { KeyDrag, KeyDragMode } from './key-drag.ts';
 import { KeyEditing } from './key-editing.ts';
 import type { KeyQuery, KeyRef } from './key-refs.ts';
+import { KeyTranslationEditing } from './key-translation.ts';
 import { Playback } from './playback.ts';
 import { DisplaySampler, overlayPose, PoseOverlay } from './pose.ts';
 import { patchPrefs } from './prefs.ts';
@@ -94,6 +97,7 @@ export class Editor {
   readonly #playback: Playback;
   readonly #editing: StateEditing;
   readonly #keys: KeyEditing;
+  readonly #keyTranslation: KeyTranslationEditing;
   #prefs: Readonly<EditorPrefs>;
   #frame = 0;
   /** The file the document was opened from or last saved as; null for a new scene never saved. */
@@ -140,6 +144,14 @@ export class Editor {
       report: (error) => this.#report(error),
       warn: (message) => this.#notice('warning', message),
       holding: () => this.#batch !== null,
+    });
+    this.#keyTranslation = new KeyTranslationEditing({
+      store: this.#store,
+      stopPlayback: () => this.stop(),
+      run: (build) => this.#run(build),
+      changed: (reason) => this.#documentChanged(reason, {}),
+      report: (error) => this.#report(error),
+      refusedWhileHeld: () => this.#refusedWhileHeld(),
     });
   }
 
@@ -252,6 +264,18 @@ export class Editor {
 
   cancelDrag(): void {
     this.#editing.cancelDrag();
+    this.#keyTranslation.cancel();
+  }
+
+  /** The motion path's key handles (key-translation.ts): the translation of `nodeId`'s key at `frame`, in its
+   *  parent's space; `preview` shows it live without an undo step, the final call makes one. */
+  setKeyTranslation(
+    nodeId: string,
+    frame: number,
+    translation: Vec3,
+    options?: { preview?: boolean },
+  ): void {
+    this.#keyTranslation.set(nodeId, frame, translation, options?.preview === true);
   }
 
   // ------------------------------------------------------------ keyframe commands
@@ -372,6 +396,15 @@ export class Editor {
   addNode(kind: NewNodeKind, parentId?: string): string {
     const parent = parentId ?? this.#selection.primary ?? this.scene.root.id;
     const id = this.#run((tx) => nodes.addNodeUnder(tx, kind, parent))?.ids?.[0];
+    if (id === undefined) return '';
+    this.select(id);
+    return id;
+  }
+
+  /** Inserts a prepared, detached subtree (fresh ids from this scene) under `parentId` ?? root; selects it. */
+  insertNodes(node: SceneNode, parentId?: string, label = `Add ${node.name}`): string {
+    const parent = parentId ?? this.scene.root.id;
+    const id = this.#run((tx) => nodes.insertSubtree(tx, node, parent, label))?.ids?.[0];
     if (id === undefined) return '';
     this.select(id);
     return id;
@@ -716,6 +749,7 @@ export class Editor {
    */
   #run(build: (tx: Transaction) => CommandInfo, options: ChangeOptions = {}): CommandInfo | null {
     if (this.#refusedWhileHeld()) return null;
+    this.#keyTranslation.cancel();
     const tx = new Transaction(this.#store);
     let info: CommandInfo;
     try {

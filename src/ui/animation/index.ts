@@ -6,3 +6,4 @@ export { KeyframeList } from './keyframe-list.ts';
 export { AnimationPanel } from './panel.ts';
 export { changeFrameRateDialog, scaleTimeDialog } from './retime-dialogs.ts';
 export { Timeline } from './timeline.ts';
+export { adjacentKeyframe } from './timeline-view.ts';

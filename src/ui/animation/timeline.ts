@@ -5,10 +5,11 @@
 // owns the ruler, the playhead, zoom and pan.
 //
 // - Click or drag on the ruler goes to that frame (editor.goToFrame).
-// - Keyboard (the ARIA slider pattern): Left/Down -1, Right/Up +1,
-//   PageDown/PageUp ±10, Home / End — after the host had its say (it nudges
-//   selected keys with Left/Right). Handled keys stop here so the app's own
-//   arrow shortcuts do not step a second time.
+// - Keyboard (Blender's keys on the ARIA slider): Left/Right ±1, Up/Down the
+//   next / previous keyframe, Shift+Left/Right and Home/End the start / end,
+//   PageDown/PageUp ±10 — after the host had its say (it nudges selected keys
+//   with Left/Right). Handled keys stop here so the app's own arrow shortcuts
+//   do not step a second time.
 // - Wheel over the ruler zooms around the pointer (over the rows: Ctrl+wheel;
 //   a plain wheel there scrolls the rows), Shift+wheel (or a horizontal
 //   wheel) pans; double-click the ruler to see the whole range again.
@@ -380,7 +381,13 @@ export class Timeline {
     }
     if (e.altKey || e.ctrlKey || e.metaKey) return;
     const editor = this.#editor;
-    const target = sliderKeyFrame(e.key, editor.displayFrame, editor.scene.endFrame);
+    const target = sliderKeyFrame(
+      e.key,
+      e.shiftKey,
+      editor.displayFrame,
+      editor.scene.endFrame,
+      editor.keyframes(),
+    );
     if (target === undefined) return;
     e.preventDefault();
     e.stopPropagation();

@@ -75,7 +75,7 @@ describe('the action table', () => {
   it('gives the menus File, Edit, Add, View and Animation with their items, separators and keys', () => {
     const app = makeApp({ cameraViews: true, grid: true });
     const menus = appMenus(app);
-    expect(menus.map((m) => m.label)).toEqual(['File', 'Edit', 'Add', 'View', 'Animation']);
+    expect(menus.map((m) => m.label)).toEqual(['File', 'Edit', 'Add', 'View', 'Animation', 'Help']);
     const [file, edit, add, view, animation] = menus.map((m) => describeMenu(m.items()));
     expect(file).toEqual([
       'New',
@@ -183,7 +183,8 @@ describe('the action table', () => {
     };
     const menus = appMenus(app, [...APP_ACTIONS, help]);
     expect(menus.map((m) => m.label)).toEqual(['File', 'Edit', 'Add', 'View', 'Animation', 'Help']);
-    const [item] = menus[5].items();
+    // After the Help menu's own entries.
+    const item = menus[5].items().at(-1)!;
     expect(describeMenu([item])).toEqual(['Keyboard shortcuts [Ctrl+Shift+K | Control+Shift+K]']);
     if (item.kind === 'item') item.run();
     expect(ran).toBe(1);
