@@ -21,11 +21,11 @@
 // the grab / scale modes are modal like Blender's, listening on `document`
 // only while they last.
 
-import type { Editor, KeyRef } from '../../../editor/index.ts';
+import type { Editor } from '../../../editor/index.ts';
 import { beginPointerDrag, h, hasCommandModifier, isTextEntry } from '../../kit/index.ts';
-import { openActionMenu } from '../keyframe-menu.ts';
 import { frameToX } from '../timeline-draw.ts';
 import type { DiamondHit, DopeSheet } from './dope-sheet.ts';
+import { KeyActions } from './key-actions.ts';
 import type { KeyMarks, KeyPreview } from './key-marks.ts';
 import { rowKeyRefs } from './rows.ts';
 
@@ -45,10 +45,6 @@ interface Modal {
   start: number;
 }
 
-function plural(n: number, word: string): string {
-  return `${n} ${word}${n === 1 ? '' : 's'}`;
-}
-
 export class KeyGestures {
   readonly #editor: Editor;
   readonly #sheet: DopeSheet;
@@ -59,13 +55,13 @@ export class KeyGestures {
   #modal: Modal | null = null;
   /** The frame the playhead follows during a drag that began on a key at the current frame. */
   #followFrom: number | null = null;
-  /** The nodes the copied keys came from (pasting elsewhere needs other nodes selected). */
-  #copiedFrom: ReadonlySet<string> = new Set();
+  readonly #actions: KeyActions;
 
   constructor(editor: Editor, sheet: DopeSheet, marks: KeyMarks) {
     this.#editor = editor;
     this.#sheet = sheet;
     this.#marks = marks;
+    this.#actions = new KeyActions(editor, sheet);
     this.#label = h('div', 'ds-drag-label', { 'aria-hidden': 'true' });
     this.#label.hidden = true;
     this.#box = h('div', 'ds-box', { 'aria-hidden': 'true' });
@@ -239,7 +235,6 @@ export class KeyGestures {
   }
 
   contextMenu(e: MouseEvent): void {
-    const editor = this.#editor;
     const row = this.#sheet.rowAt(e.clientY);
     if (row === undefined) return;
     e.preventDefault();
@@ -247,42 +242,7 @@ export class KeyGestures {
       this.#endModal(false);
       return;
     }
-    const hit = this.#sheet.diamondAt(e.clientX, e.clientY);
-    if (hit !== undefined) {
-      const refs = rowKeyRefs(editor, hit.row, hit.frame, hit.frame);
-      if (!refs.some((r) => editor.isKeySelected(r.nodeId, r.channel, r.frame))) {
-        editor.selectKeys(refs, 'replace');
-      }
-    }
-    const some = editor.keySelection.length > 0;
-    const frame =
-      hit?.frame ?? Math.max(0, Math.round(this.#sheet.timeline.frameAtClientX(e.clientX)));
-    openActionMenu(
-      hit === undefined ? row.name : `Keys at frame ${frame}`,
-      [
-        { label: 'Delete keys', hint: 'Del', disabled: !some, run: () => this.#delete() },
-        { label: 'Copy', hint: 'Ctrl+C', disabled: !some, run: () => this.#copy() },
-        {
-          label: 'Paste',
-          hint: 'Ctrl+V',
-          disabled: editor.keyClipboardSize === 0,
-          run: () => this.#paste(),
-        },
-        {
-          label: 'Select all keys on this frame',
-          disabled: false,
-          run: () => editor.selectKeys(editor.keyRefs({ fromFrame: frame, toFrame: frame })),
-        },
-        {
-          label: 'Select all keys on this row',
-          disabled: false,
-          run: () => editor.selectKeys(this.#sheet.rowRefs(row)),
-        },
-      ],
-      e.clientX,
-      e.clientY,
-      this.#sheet.timeline.dom,
-    );
+    this.#actions.openMenu(e, row, this.#sheet.diamondAt(e.clientX, e.clientY));
   }
 
   // ---------------------------------------------------------------- keyboard
@@ -302,10 +262,10 @@ export class KeyGestures {
           return true;
         case 'c':
           if (!some) return false;
-          this.#copy();
+          this.#actions.copy();
           return true;
         case 'v':
-          this.#paste();
+          this.#actions.paste();
           return true;
         default:
           return false;
@@ -339,7 +299,7 @@ export class KeyGestures {
       case 'Backspace':
       case 'x':
         if (!some) return false;
-        this.#delete();
+        this.#actions.delete();
         return true;
       case 'ArrowLeft':
       case 'ArrowRight':
@@ -452,29 +412,6 @@ export class KeyGestures {
     const rounded = Math.round(factor * 100) / 100;
     const sign = rounded < 0 ? -1 : 1;
     this.#editor.previewKeyScale(Math.abs(rounded) < MIN_FACTOR ? sign * MIN_FACTOR : rounded);
-  }
-
-  // ---------------------------------------------------------------- commands
-
-  #delete(): void {
-    this.#editor.deleteKeys(this.#editor.keySelection);
-  }
-
-  #copy(): void {
-    const refs = this.#editor.keySelection;
-    const n = this.#editor.copyKeys(refs);
-    if (n === 0) return;
-    this.#copiedFrom = new Set(refs.map((r) => r.nodeId));
-    this.#sheet.note(`Copied ${plural(n, 'key')}`);
-  }
-
-  /** Pastes at the playhead: onto the copied nodes, or onto the selected nodes when other ones are selected. */
-  #paste(): void {
-    const editor = this.#editor;
-    const root = editor.scene.root.id;
-    const selected = editor.selection.filter((id) => id !== root);
-    const elsewhere = selected.length > 0 && selected.some((id) => !this.#copiedFrom.has(id));
-    editor.pasteKeys(editor.displayFrame, elsewhere ? selected : undefined);
   }
 
   // ---------------------------------------------------------------- drawing
