@@ -20,6 +20,8 @@ interface IndexEntry {
 
 export class DocumentStore {
   #scene: Scene;
+  /** The file the document is in (opened from or last saved as); null for a new scene never saved. */
+  sourceName: string | null = null;
   /** Bumped on every change; consumers compare it to know when to rebuild their own caches. */
   #version = 0;
   #index: Map<string, IndexEntry> | null = null;

@@ -97,7 +97,6 @@ export class Editor {
   #prefs: Readonly<EditorPrefs>;
   #frame = 0;
   /** The file the document was opened from or last saved as; null for a new scene never saved. */
-  #sourceName: string | null;
   /** The open batch (outermost level), or null. */
   #batch: BatchRecorder | null = null;
   /** The last `file` event's content, so it is only emitted on a change. */
@@ -109,7 +108,7 @@ export class Editor {
     this.#history = new History<Edit[]>({ limit: options.historyLimit, merge: mergeEdits });
     this.#sampler = new DisplaySampler(this.#store, this.#overlay);
     this.#prefs = patchPrefs(DEFAULT_PREFS, options.prefs ?? {}).prefs;
-    this.#sourceName = options.fileName ?? null;
+    this.#store.sourceName = options.fileName ?? null;
     if (options.unsaved === true) this.#history.markUnsaved();
     this.#lastFile = { name: this.sourceName, dirty: this.dirty };
     this.#playback = new Playback(this.#clock, {
@@ -547,8 +546,7 @@ export class Editor {
   // ------------------------------------------------------------ files
 
   newScene(): void {
-    this.#sourceName = null;
-    this.#replaceDocument(createScene(), 'New scene');
+    this.#replaceDocument(createScene(), 'New scene', null);
   }
 
   openFile(name: string, text: string): void {
@@ -562,9 +560,8 @@ export class Editor {
    * changes only when the file is good.
    */
   openLoaded(name: string, loaded: LoadedFile): void {
-    // Named before the document event, so listeners see the new file name with the new scene.
-    this.#sourceName = name;
-    this.#replaceDocument(structuredClone(loaded.scene), `Open ${name}`);
+    // The name is part of the step: listeners see it with the new scene, and undo brings the old one back.
+    this.#replaceDocument(structuredClone(loaded.scene), `Open ${name}`, name);
     const summary = warningSummary(name, loaded.warnings);
     if (summary !== null) this.#notice('warning', summary);
   }
@@ -576,8 +573,8 @@ export class Editor {
    */
   save(fileName?: string): { fileName: string; text: string } {
     const text = serializeScene(this.scene);
-    const name = jsonFileName(fileName ?? this.#sourceName ?? this.fileName);
-    this.#sourceName = name;
+    const name = jsonFileName(fileName ?? this.#store.sourceName ?? this.fileName);
+    this.#store.sourceName = name;
     this.#history.markSaved();
     this.#emitFile();
     return { fileName: name, text };
@@ -608,19 +605,19 @@ export class Editor {
 
   /** The file last opened or saved (or given to the constructor); fileName for a new scene never saved. */
   get sourceName(): string {
-    return this.#sourceName ?? this.fileName;
+    return this.#store.sourceName ?? this.fileName;
   }
 
   get dirty(): boolean {
     return this.#history.dirty;
   }
 
-  #replaceDocument(scene: Scene, label: string): void {
+  #replaceDocument(scene: Scene, label: string, sourceName: string | null): void {
     this.stop();
     this.cancelDrag();
     this.#run(
       (tx) => {
-        tx.replaceDocument(scene);
+        tx.replaceDocument(scene, sourceName);
         return { label };
       },
       { discardPending: true, reset: true, markSaved: true },

@@ -49,7 +49,14 @@ export type Edit =
   | { kind: 'remove'; place: Place; node: SceneNode }
   /** `to.index` counts after the node left `from`, as scene.moveNode does. */
   | { kind: 'move'; id: string; from: Place; to: Place }
-  | { kind: 'document'; before: Scene; after: Scene };
+  /** New / Open: the whole document, and the file it is in (null: none), so undo brings the old name back too. */
+  | {
+      kind: 'document';
+      before: Scene;
+      after: Scene;
+      sourceBefore: string | null;
+      sourceAfter: string | null;
+    };
 
 function requireNode(store: DocumentStore, id: string): SceneNode {
   const node = store.node(id);
@@ -99,6 +106,7 @@ export function applyEdit(store: DocumentStore, edit: Edit, forward: boolean): v
       store.changed(true);
       return;
     case 'document':
+      store.sourceName = forward ? edit.sourceAfter : edit.sourceBefore;
       store.replace(forward ? edit.after : edit.before);
       return;
     default:
@@ -213,8 +221,14 @@ export class Transaction {
     this.#do({ kind: 'move', id, from, to });
   }
 
-  replaceDocument(scene: Scene): void {
-    this.#do({ kind: 'document', before: this.scene, after: scene });
+  replaceDocument(scene: Scene, sourceName: string | null): void {
+    this.#do({
+      kind: 'document',
+      before: this.scene,
+      after: scene,
+      sourceBefore: this.store.sourceName,
+      sourceAfter: sourceName,
+    });
   }
 
   rollback(): void {

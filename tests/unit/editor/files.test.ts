@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import type { Editor } from '../../../src/editor/index.ts';
+import { Editor, ManualClock } from '../../../src/editor/index.ts';
 import {
   addNode,
   createMesh,
@@ -8,7 +8,7 @@ import {
   SceneFormatError,
   serializeScene,
 } from '../../../src/scene/index.ts';
-import { makeEditor, snapshot } from './helpers.ts';
+import { makeEditor, Recorder, sampleScene, snapshot } from './helpers.ts';
 
 function otherSceneText(): string {
   const scene = createScene({ name: 'Teapots', fps: 24, endFrame: 100 });
@@ -184,6 +184,23 @@ describe('the document file (sourceName)', () => {
     expect(editor.save().fileName).toBe('Walk cycle.json');
     editor.setSceneName('Run cycle');
     expect(editor.save().fileName).toBe('Walk cycle.json');
+  });
+
+  it('follows undo and redo of Open and New (the name is part of the step)', () => {
+    const clock = new ManualClock();
+    const editor = new Editor({ scene: sampleScene(), clock, fileName: 'arm.json' });
+    const events = new Recorder(editor);
+    editor.openFile('other.json', otherSceneText());
+    expect(editor.sourceName).toBe('other.json');
+    editor.undo();
+    expect(editor.sourceName).toBe('arm.json');
+    expect(events.of('file').at(-1)?.name).toBe('arm.json');
+    editor.redo();
+    expect(editor.sourceName).toBe('other.json');
+    editor.newScene();
+    expect(editor.sourceName).toBe('Untitled.json');
+    editor.undo();
+    expect(editor.sourceName).toBe('other.json');
   });
 });
 
