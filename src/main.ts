@@ -108,11 +108,12 @@ layout.fill(layout.animation, new AnimationPanel(editor).dom);
 // The viewport frames the scene by itself after New / Open.
 // File ▸ Export glTF (.glb)… / Import glTF… and dropped .glb / .gltf (src/gltf).
 const gltf = new GltfFiles(editor, alerts, {
-  exportGlb: (s) => exportGlb(s),
+  // src/gltf reads the scene only but is typed for a mutable one (to widen to ReadonlyScene there).
+  exportGlb: (s) => exportGlb(s as Scene),
   download: downloadBlob,
   importModel: async (bytes, name, s) => {
     const model = await readGltfModel(bytes, name, { fps: s.fps, interpolation: s.interpolation });
-    const { group } = modelToSceneNodes(model, s);
+    const { group } = modelToSceneNodes(model, s as Scene);
     return { group, lastFrame: model.lastFrame, warnings: model.warnings };
   },
 });
@@ -135,6 +136,12 @@ const view: ViewControls = {
     },
     setVisible: (visible) => void viewport.toggleGrid(visible),
   },
+  fourViews: {
+    get on() {
+      return viewport.layout === 'quad';
+    },
+    set: (on) => viewport.setLayout(on ? 'quad' : 'single'),
+  },
 };
 // File ▸ Export video… / PNG sequence… / frame as PNG (src/ui/export over src/view/export).
 const renderOut = new RenderOut(editor, () => viewport.renderCamera);
@@ -149,7 +156,7 @@ const openExport = (kind: ExportKind) =>
     },
     kind,
   );
-const app = new AppCommands(editor, files, outliner, view, openExport, gltf);
+const app = new AppCommands(editor, files, outliner, view, openExport, gltf, alerts);
 layout.menubar.append(new MenuBar(appMenus(app)).dom);
 layout.title.append(new SceneTitle(editor).dom);
 bindDocumentTitle(editor);

@@ -22,9 +22,12 @@ import {
   type Material,
   type NodePose,
   type NodeState,
+  type ReadonlyScene,
+  type ReadonlySceneNode,
   type Scene,
   type SceneNode,
   serializeScene,
+  type Vec3,
 } from '../scene/index.ts';
 import { BatchRecorder, type ChangeOptions } from './batch.ts';
 import { systemClock } from './clock.ts';
@@ -50,6 +53,7 @@ import { History } from './history.ts';
 import type { KeyDrag, KeyDragMode } from './key-drag.ts';
 import { KeyEditing } from './key-editing.ts';
 import type { KeyQuery, KeyRef } from './key-refs.ts';
+import { KeyTranslationEditing } from './key-translation.ts';
 import { Playback } from './playback.ts';
 import { DisplaySampler, overlayPose, PoseOverlay } from './pose.ts';
 import { patchPrefs } from './prefs.ts';
@@ -93,6 +97,7 @@ export class Editor {
   readonly #playback: Playback;
   readonly #editing: StateEditing;
   readonly #keys: KeyEditing;
+  readonly #keyTranslation: KeyTranslationEditing;
   #prefs: Readonly<EditorPrefs>;
   #frame = 0;
   /** The file the document was opened from or last saved as; null for a new scene never saved. */
@@ -140,6 +145,14 @@ export class Editor {
       warn: (message) => this.#notice('warning', message),
       holding: () => this.#batch !== null,
     });
+    this.#keyTranslation = new KeyTranslationEditing({
+      store: this.#store,
+      stopPlayback: () => this.stop(),
+      run: (build) => this.#run(build),
+      changed: (reason) => this.#documentChanged(reason, {}),
+      report: (error) => this.#report(error),
+      refusedWhileHeld: () => this.#refusedWhileHeld(),
+    });
   }
 
   on<K extends keyof EditorEvents>(type: K, handler: (e: EditorEvents[K]) => void): Unsubscribe {
@@ -148,7 +161,8 @@ export class Editor {
 
   // ------------------------------------------------------------ document (read-only views)
 
-  get scene(): Scene {
+  /** Deeply read-only: change the document only through commands (autosave relies on it). */
+  get scene(): ReadonlyScene {
     return this.#store.scene;
   }
 
@@ -156,7 +170,7 @@ export class Editor {
     return this.#store.compiled;
   }
 
-  node(id: string): SceneNode | undefined {
+  node(id: string): ReadonlySceneNode | undefined {
     return this.#store.node(id);
   }
 
@@ -250,6 +264,18 @@ export class Editor {
 
   cancelDrag(): void {
     this.#editing.cancelDrag();
+    this.#keyTranslation.cancel();
+  }
+
+  /** The motion path's key handles (key-translation.ts): the translation of `nodeId`'s key at `frame`, in its
+   *  parent's space; `preview` shows it live without an undo step, the final call makes one. */
+  setKeyTranslation(
+    nodeId: string,
+    frame: number,
+    translation: Vec3,
+    options?: { preview?: boolean },
+  ): void {
+    this.#keyTranslation.set(nodeId, frame, translation, options?.preview === true);
   }
 
   // ------------------------------------------------------------ keyframe commands
@@ -596,7 +622,8 @@ export class Editor {
    * format could not express, or that nothing was lost.
    */
   exportLegacy(): { fileName: string; text: string; dropped: readonly string[] } {
-    const { text, dropped } = exportLegacyScene(this.scene);
+    // The store's scene: exportLegacyScene reads only, but is not typed for a ReadonlyScene yet.
+    const { text, dropped } = exportLegacyScene(this.#store.scene);
     const fileName = this.fileName.replace(/\.json$/, '.txt');
     if (dropped.length === 0) this.#notice('info', `Exported ${fileName} for the CS 4621 modeler`);
     else {
@@ -667,7 +694,7 @@ export class Editor {
 
   // ------------------------------------------------------------ preferences
 
-  get prefs(): EditorPrefs {
+  get prefs(): Readonly<EditorPrefs> {
     return this.#prefs;
   }
 
@@ -722,6 +749,7 @@ export class Editor {
    */
   #run(build: (tx: Transaction) => CommandInfo, options: ChangeOptions = {}): CommandInfo | null {
     if (this.#refusedWhileHeld()) return null;
+    this.#keyTranslation.cancel();
     const tx = new Transaction(this.#store);
     let info: CommandInfo;
     try {

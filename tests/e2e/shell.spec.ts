@@ -117,6 +117,9 @@ test('menus open by click, switch on hover, and close with Escape or a click out
 
 test('menus work from the keyboard', async ({ page }) => {
   await treeItem(page, 'Crate').click();
+  // Keyboard only: the pointer rests away from where the menus open (a menu that opens under a resting
+  // pointer gets hover events from it, and the File menu reaches down over the tree).
+  await page.mouse.move(640, 300);
   const bar = page.getByRole('menubar');
   await bar.getByRole('menuitem', { name: 'File', exact: true }).focus();
   await page.keyboard.press('ArrowRight'); // Edit
@@ -292,11 +295,11 @@ test('shortcuts: Space plays, I keys, arrows step frames and keys, Ctrl+Z/Y, Ctr
   await expect(page.getByRole('option', { name: 'Frame 1' })).toBeVisible();
   await page.keyboard.press('ArrowRight');
   await page.keyboard.press('ArrowRight');
-  await page.keyboard.press('ArrowUp'); // previous keyframe
+  await page.keyboard.press('ArrowDown'); // previous keyframe (Blender: ↓)
   await expect(slider).toHaveAttribute('aria-valuenow', '1');
-  await page.keyboard.press('ArrowUp');
+  await page.keyboard.press('ArrowDown');
   await expect(slider).toHaveAttribute('aria-valuenow', '0');
-  await page.keyboard.press('ArrowDown'); // next keyframe
+  await page.keyboard.press('ArrowUp'); // next keyframe (Blender: ↑)
   await expect(slider).toHaveAttribute('aria-valuenow', '1');
 
   await page.keyboard.press('Space');

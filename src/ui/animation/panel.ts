@@ -7,11 +7,13 @@
 //   ┌ timeline (slider "Frame") ─────────────────────────────────┐┌ Keyframes ┐
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
+import { VALUE_LIMITS } from '../../scene/index.ts';
 import './panel.css';
 import { formatFixed, formatTrimmed, h, NumberField } from '../kit/index.ts';
 import { KeyframeList } from './keyframe-list.ts';
 import { Timeline } from './timeline.ts';
 import { lowerBound } from './timeline-draw.ts';
+import { adjacentKeyframe } from './timeline-view.ts';
 import { type TransportIconName, transportIcon } from './transport-icons.ts';
 
 function iconButton(
@@ -59,6 +61,8 @@ export class AnimationPanel {
   readonly #timeLabel: HTMLElement;
   readonly #pending: HTMLElement;
   readonly #cubic: ReturnType<typeof toggleChip>;
+  /** The scene's Lighting setting (Classic = the 2013 modeler's look, Physical = three.js's). */
+  readonly #lighting: HTMLSelectElement;
   readonly #loop: ReturnType<typeof toggleChip>;
   readonly #autoKey: ReturnType<typeof toggleChip>;
   #shownPlaying: boolean | null = null;
@@ -99,6 +103,8 @@ export class AnimationPanel {
       decimals: 0,
       step: 0.25,
       min: 0,
+      // Going to a frame past the end goes to the end (navigation, not a value of the document).
+      clampTyped: true,
       title: 'Current frame: type a frame and press Enter, or drag the label',
       onCommit: (value) => {
         editor.goToFrame(Math.round(value));
@@ -159,7 +165,7 @@ export class AnimationPanel {
       label: 'Frames per second',
       decimals: 3,
       step: 0.1,
-      // No min: out-of-range values go to the core, which refuses them with a notice.
+      range: VALUE_LIMITS.fps,
       format: (v) => formatTrimmed(v, 3),
       title: 'Frames per second',
       onCommit: (value) => {
@@ -171,11 +177,29 @@ export class AnimationPanel {
       label: 'End frame',
       decimals: 0,
       step: 0.5,
+      range: { min: 1, max: VALUE_LIMITS.frame.max },
       title: 'Last frame of the timeline',
       onCommit: (value) => {
         editor.setEndFrame(Math.round(value));
         this.update();
       },
+    });
+    this.#lighting = h(
+      'select',
+      'ap-select',
+      {
+        'aria-label': 'Lighting',
+        title:
+          'Lighting: Classic draws as the 2013 CS 4621 modeler did (Blinn-Phong, black background); Physical is three.js shading. Saved with the scene.',
+      },
+      [
+        h('option', '', { value: 'physical' }, ['Physical']),
+        h('option', '', { value: 'classic' }, ['Classic']),
+      ],
+    );
+    this.#lighting.addEventListener('change', () => {
+      editor.setLighting(this.#lighting.value === 'classic' ? 'classic' : 'physical');
+      this.update();
     });
     const fpsLabel = h('span', 'ap-field-label', {}, ['FPS']);
     const endLabel = h('span', 'ap-field-label', {}, ['End']);
@@ -187,6 +211,7 @@ export class AnimationPanel {
       this.#autoKey.el,
     ]);
     const settings = h('div', 'ap-group ap-settings', {}, [
+      this.#lighting,
       fpsLabel,
       this.#fpsField.dom,
       endLabel,
@@ -248,6 +273,8 @@ export class AnimationPanel {
 
     this.#pending.hidden = editor.pendingIds.length === 0;
     this.#cubic.set(scene.interpolation === 'catmull-rom');
+    const lighting = scene.lighting ?? 'physical';
+    if (this.#lighting.value !== lighting) this.#lighting.value = lighting;
     this.#loop.set(editor.prefs.loop);
     this.#autoKey.set(editor.prefs.autoKey);
   }
@@ -266,10 +293,7 @@ export class AnimationPanel {
   /** Goes to the previous (-1) or next (+1) keyframe, if there is one. */
   #stepKey(direction: -1 | 1): void {
     const editor = this.#editor;
-    const frames = editor.keyframes();
-    const frame = editor.displayFrame;
-    const i = lowerBound(frames, frame);
-    const target = direction < 0 ? frames[i - 1] : frames[frames[i] === frame ? i + 1 : i];
+    const target = adjacentKeyframe(editor.keyframes(), editor.displayFrame, direction);
     if (target !== undefined) editor.goToFrame(target);
   }
 }

@@ -9,7 +9,7 @@
 // table for the file's bytes yet; see the glTF issue).
 
 import type { Editor } from '../../editor/index.ts';
-import type { GroupNode, Scene } from '../../scene/index.ts';
+import type { GroupNode, ReadonlyScene } from '../../scene/index.ts';
 import { h } from '../kit/index.ts';
 import type { Alerts } from './alerts.ts';
 
@@ -24,7 +24,7 @@ export function isModelFileName(name: string): boolean {
 /** What main.ts wires in from src/gltf. */
 export interface GltfServices {
   /** The scene as .glb bytes, with a sentence per thing glTF could not hold. */
-  exportGlb(scene: Scene): Promise<{ bytes: Uint8Array; notes: string[] }>;
+  exportGlb(scene: ReadonlyScene): Promise<{ bytes: Uint8Array; notes: string[] }>;
   download(blob: Blob, fileName: string): void;
   /**
    * The model in `bytes` as a detached group for `scene` (fresh ids), its last
@@ -33,7 +33,7 @@ export interface GltfServices {
   importModel(
     bytes: Uint8Array,
     fileName: string,
-    scene: Scene,
+    scene: ReadonlyScene,
   ): Promise<{ group: GroupNode; lastFrame: number; warnings: string[] }>;
 }
 

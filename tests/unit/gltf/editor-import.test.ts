@@ -6,7 +6,7 @@ import { resolve } from 'node:path';
 import { describe, expect, test } from 'vitest';
 import { Editor } from '../../../src/editor/index.ts';
 import { modelToSceneNodes, readGltfModel } from '../../../src/gltf/index.ts';
-import { createScene, findNode, walkNodes } from '../../../src/scene/index.ts';
+import { createScene, findNode, type Scene, walkNodes } from '../../../src/scene/index.ts';
 import { REPO } from './helpers.ts';
 
 async function lampFor(editor: Editor) {
@@ -15,7 +15,8 @@ async function lampFor(editor: Editor) {
     fps: editor.scene.fps,
     interpolation: editor.scene.interpolation,
   });
-  return modelToSceneNodes(model, editor.scene);
+  // modelToSceneNodes reserves fresh ids in the scene it is given (an id allocation outside a command).
+  return modelToSceneNodes(model, editor.scene as Scene);
 }
 
 describe('Editor.insertNodes with an imported model', () => {
