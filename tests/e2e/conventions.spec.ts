@@ -164,13 +164,14 @@ test('Help ▸ Keyboard shortcuts and ? list every shortcut the menus show, and 
 });
 
 test('at the end frame without Loop, playback stops and returns to frame 0', async ({ page }) => {
-  const scene = keyedScene();
-  scene.endFrame = 15;
-  await openScene(page, scene);
+  await openScene(page, keyedScene()); // 60 frames at 30 fps: two seconds
   await page.getByRole('button', { name: 'Play', exact: true }).click();
-  await expect(page.getByRole('button', { name: 'Stop', exact: true })).toBeVisible();
+  await expect
+    .poll(async () => Number(await slider(page).getAttribute('aria-valuenow')))
+    .toBeGreaterThan(0);
   await expect(page.getByRole('button', { name: 'Play', exact: true })).toBeVisible();
   await expectFrame(page, 0);
+  await expect(page.getByRole('button', { name: 'Stop', exact: true })).toHaveCount(0);
 });
 
 test('Duplicate names the copy like Blender, unique among its siblings', async ({ page }) => {
