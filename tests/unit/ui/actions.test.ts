@@ -72,11 +72,12 @@ function describeMenu(entries: MenuEntry[]): string[] {
 }
 
 describe('the action table', () => {
-  it('gives the menus File, Edit, Add and View with their items, separators and keys', () => {
+  it('gives the menus File, Edit, Add, View and Help with their items, separators and keys', () => {
     const app = makeApp({ cameraViews: true, grid: true });
     const menus = appMenus(app);
-    expect(menus.map((m) => m.label)).toEqual(['File', 'Edit', 'Add', 'View']);
-    const [file, edit, add, view] = menus.map((m) => describeMenu(m.items()));
+    expect(menus.map((m) => m.label)).toEqual(['File', 'Edit', 'Add', 'View', 'Help']);
+    const [file, edit, add, view, helpMenu] = menus.map((m) => describeMenu(m.items()));
+    expect(helpMenu).toEqual(['Keyboard shortcuts [? | ?]']);
     expect(file).toEqual([
       'New',
       'Open… [Ctrl+O | Control+O]',
@@ -167,19 +168,19 @@ describe('the action table', () => {
     const app = makeApp();
     let ran = 0;
     const help: AppAction = {
-      id: 'help.shortcuts',
+      id: 'help.about',
       menu: 'Help',
-      label: 'Keyboard shortcuts',
+      label: 'About',
       keys: ['Mod+Shift+K'],
       run: () => ran++,
     };
     const menus = appMenus(app, [...APP_ACTIONS, help]);
     expect(menus.map((m) => m.label)).toEqual(['File', 'Edit', 'Add', 'View', 'Help']);
-    const [item] = menus[4].items();
-    expect(describeMenu([item])).toEqual(['Keyboard shortcuts [Ctrl+Shift+K | Control+Shift+K]']);
+    const item = menus[4].items().at(-1)!;
+    expect(describeMenu([item])).toEqual(['About [Ctrl+Shift+K | Control+Shift+K]']);
     if (item.kind === 'item') item.run();
     expect(ran).toBe(1);
-    expect(bindings([...APP_ACTIONS, help]).get('MS+k')?.id).toBe('help.shortcuts');
+    expect(bindings([...APP_ACTIONS, help]).get('MS+k')?.id).toBe('help.about');
   });
 
   it('writes keys for menus and for aria-keyshortcuts', () => {

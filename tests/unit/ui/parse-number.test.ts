@@ -3,6 +3,7 @@ import {
   formatFixed,
   formatTrimmed,
   parseNumberExpression,
+  parseNumberInput,
 } from '../../../src/ui/kit/parse-number.ts';
 
 describe('parseNumberExpression', () => {
@@ -56,5 +57,21 @@ describe('formatting', () => {
     expect(formatTrimmed(29.97, 3)).toBe('29.97');
     expect(formatTrimmed(100, 2)).toBe('100');
     expect(formatTrimmed(1.5, 2)).toBe('1.5');
+  });
+});
+
+describe('parseNumberInput', () => {
+  it('gives the value, or the one reason every field shows', () => {
+    expect(parseNumberInput('2+3')).toEqual({ ok: true, value: 5 });
+    expect(parseNumberInput(' -1.5e2 ')).toEqual({ ok: true, value: -150 });
+    expect(parseNumberInput('')).toEqual({ ok: false, problem: 'Enter a number' });
+    expect(parseNumberInput('   ')).toEqual({ ok: false, problem: 'Enter a number' });
+    expect(parseNumberInput('abc')).toEqual({ ok: false, problem: '“abc” is not a number' });
+    expect(parseNumberInput('1,5')).toEqual({
+      ok: false,
+      problem: '“1,5” is not a number: use a point for decimals (1.5)',
+    });
+    expect(parseNumberInput('1e400')).toEqual({ ok: false, problem: '“1e400” is too large' });
+    expect(parseNumberInput('-1/0')).toEqual({ ok: false, problem: '“-1/0” is too large' });
   });
 });
