@@ -140,7 +140,7 @@ export function interpolateSegment(
  * Slerp kernel: slerpApply on each group of 4 of the stride, with the
  * constants `prepareSegment` wrote at prepared[at …] (3 per group).
  */
-export function slerpSegments(
+function slerpSegments(
   out: NumberBuffer,
   o: number,
   src: Float64Array,

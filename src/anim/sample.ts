@@ -27,7 +27,6 @@ import {
   lerpSegment,
   preparedLength,
   prepareSegment,
-  slerpSegments,
 } from './interpolant.ts';
 import { seekRegion } from './interval.ts';
 import type { Track } from './track.ts';
@@ -118,16 +117,7 @@ export function sampleSlerp<T extends NumberBuffer>(
   out: T,
   outOffset = 0,
 ): T {
-  const stride = track.stride;
-  const length = preparedLength('slerp', stride); // throws for a stride that is not 4k
-  const i = intervalAt(track, time);
-  if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
-  const o1 = i * stride;
-  const o2 = o1 + stride;
-  const at = intervalEntry(track, 'slerp', MODE_TAG.slerp, i, length);
-  const cache = track.intervalCache as Float64Array;
-  slerpSegments(out, outOffset, track.values, o1, o2, stride, cache, at, progress(track, i, time));
-  return out;
+  return samplePrepared(track, time, 'slerp', MODE_TAG.slerp, out, outOffset);
 }
 
 /** `sampleTrack(track, time, 'smooth', out, outOffset)`: a C¹ SQUAD spline through the quaternion keys. */
@@ -137,16 +127,29 @@ export function sampleSmooth<T extends NumberBuffer>(
   out: T,
   outOffset = 0,
 ): T {
+  return samplePrepared(track, time, 'smooth', MODE_TAG.smooth, out, outOffset);
+}
+
+/** The modes with per-interval constants (memoised in the interval cache): quaternion strides only. */
+function samplePrepared<T extends NumberBuffer>(
+  track: Track,
+  time: number,
+  mode: 'slerp' | 'smooth',
+  tag: number,
+  out: T,
+  outOffset: number,
+): T {
   const stride = track.stride;
-  const length = preparedLength('smooth', stride); // throws for a stride that is not 4k
+  const length = preparedLength(mode, stride); // throws for a stride that is not 4k
   const i = intervalAt(track, time);
   if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
-  const at = intervalEntry(track, 'smooth', MODE_TAG.smooth, i, length);
+  const at = intervalEntry(track, mode, tag, i, length);
   const cache = track.intervalCache as Float64Array;
   const o1 = i * stride;
   const o2 = o1 + stride;
+  // The outer neighbours (smooth) are read by intervalEntry's prepare, not here.
   const t = progress(track, i, time);
-  interpolateSegment('smooth', t, track.values, o1, o1, o2, o2, stride, cache, at, out, outOffset);
+  interpolateSegment(mode, t, track.values, o1, o1, o2, o2, stride, cache, at, out, outOffset);
   return out;
 }
 
