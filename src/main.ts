@@ -126,6 +126,13 @@ const view: ViewControls = {
     },
     set: (on) => viewport.setLayout(on ? 'quad' : 'single'),
   },
+  motionPath: viewport.motionPath,
+  onionSkin: {
+    get on() {
+      return viewport.onionSkin;
+    },
+    set: (on) => viewport.setOnionSkin(on),
+  },
 };
 // File ▸ Export video… / PNG sequence… / frame as PNG (src/ui/export over src/view/export).
 const renderOut = new RenderOut(editor, () => viewport.renderCamera);

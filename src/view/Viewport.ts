@@ -26,7 +26,9 @@ import { Gizmo } from './gizmo.ts';
 import { SceneGraph } from './graph.ts';
 import { buildGrid, disposeGrid } from './grid.ts';
 import { NODE_ID } from './lights.ts';
+import { MotionPath } from './motion-path.ts';
 import { AxisNavigator } from './navigator.ts';
+import { OnionSkin } from './onion-skin.ts';
 import { APPLY_MEASURE, MATRICES_MEASURE, MeasureTiming, RENDER_MEASURE } from './perf.ts';
 import { type QuadPane, QuadView } from './quad-view.ts';
 import type { RenderCamera } from './render-out.ts';
@@ -62,6 +64,9 @@ export class Viewport {
   readonly #gizmo: Gizmo;
   readonly #graph: SceneGraph;
   readonly #outline: SelectionOutline;
+  /** View ▸ Motion path and View ▸ Onion skin (off by default). */
+  readonly #motionPath: MotionPath;
+  readonly #onionSkin: OnionSkin;
   /** Drawn after the outline, so handles stay on top of it. */
   readonly #overlay = new THREE.Scene();
   readonly #grid: THREE.Group;
@@ -133,6 +138,9 @@ export class Viewport {
     this.#graph = new SceneGraph(this.#camera);
     this.#scene.add(this.#graph.root);
     this.#outline = new SelectionOutline(this.#graph);
+    this.#onionSkin = new OnionSkin(editor, this.#graph);
+    this.#scene.add(this.#onionSkin.root);
+    this.#motionPath = new MotionPath(editor, this.dom, canvas, () => this.requestRender());
 
     // The gizmo listens first, so a press on a handle disables orbiting before OrbitControls sees it.
     this.#gizmo = new Gizmo(editor, this.#camera, canvas, (dragging) => {
@@ -236,6 +244,21 @@ export class Viewport {
     return this.#grid.visible;
   }
 
+  /** View ▸ Motion path: the selected node's path with draggable key handles (motion-path.ts). */
+  get motionPath(): MotionPath {
+    return this.#motionPath;
+  }
+
+  /** View ▸ Onion skin: translucent copies of the selection at its previous and next keys (onion-skin.ts). */
+  get onionSkin(): boolean {
+    return this.#onionSkin.on;
+  }
+
+  setOnionSkin(on: boolean): void {
+    this.#onionSkin.set(on);
+    this.requestRender();
+  }
+
   /** 'quad': Four views (quad-view.ts) with their own cameras; 'single': the one free camera. */
   setLayout(layout: 'single' | 'quad'): void {
     if (layout === this.layout) return;
@@ -308,6 +331,8 @@ export class Viewport {
     this.#gizmo.dispose();
     this.#orbit.dispose();
     this.#outline.dispose();
+    this.#motionPath.dispose();
+    this.#onionSkin.dispose();
     this.#graph.dispose();
     disposeGrid(this.#grid);
     this.#renderer.dispose();
@@ -368,6 +393,7 @@ export class Viewport {
       const primary = ids.length > 0 ? ids[ids.length - 1] : null;
       this.#gizmo.attach(primary, primary === null ? undefined : this.#graph.object(primary));
     }
+    this.#onionSkin.update();
     if (this.#frameAllPending) {
       this.#frameAllPending = false;
       this.#graph.root.updateMatrixWorld(true);
@@ -420,6 +446,7 @@ export class Viewport {
     const renderer = this.#renderer;
     renderer.render(this.#scene, camera);
     this.#outline.render(renderer, this.#scene, camera);
+    this.#motionPath.render(renderer, camera, this.#quad === null);
     if (withGizmo && this.#gizmo.controls.object !== undefined) {
       renderer.autoClear = false;
       renderer.render(this.#overlay, camera);

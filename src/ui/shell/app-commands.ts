@@ -17,6 +17,10 @@ export interface ViewControls {
   grid?: { readonly visible: boolean; setVisible(visible: boolean): void };
   /** Four views (Top, Front, Right, Perspective) instead of the one free view. */
   fourViews?: { readonly on: boolean; set(on: boolean): void };
+  /** The selected node's motion path with draggable key handles (Blender's motion paths). */
+  motionPath?: { readonly on: boolean; set(on: boolean): void };
+  /** Translucent copies of the selection at its previous and next keys. */
+  onionSkin?: { readonly on: boolean; set(on: boolean): void };
 }
 
 export class AppCommands {
