@@ -3,8 +3,10 @@
 // frame plus any pending edit or drag preview) and edit through the editing
 // rules (editState: on a key, off a key pending, or auto-keyed). A label
 // scrub is one drag: beginDrag / previewDrag / commitDrag, one undo step.
+// Each row's key diamond is a button: it keys just that channel of the node
+// at the current frame (keyNodes), or unkeys it there (unkeyChannel).
 
-import type { Editor } from '../../editor/index.ts';
+import { CHANNEL_NAMES, type Editor } from '../../editor/index.ts';
 import {
   type NodePose,
   type NodeState,
@@ -52,10 +54,25 @@ export function channelKeyState(
   return count > 1 ? 'animated' : 'static';
 }
 
+/** The key button of `channel` of node `id`: keys that channel at the current frame, or unkeys it there. */
+export function channelKeyButton(
+  editor: Editor,
+  id: string,
+  channel: AnimatedChannel,
+): HTMLButtonElement {
+  return keyDiamond(`Key ${CHANNEL_NAMES[channel]}`, () => {
+    const node = editor.node(id);
+    if (node === undefined) return;
+    const frame = editor.displayFrame;
+    if (channelKeyState(node, channel, frame) === 'keyed') editor.unkeyChannel(id, channel, frame);
+    else editor.keyNodes([id], [channel]);
+  });
+}
+
 /** A row of three fields editing one vector channel of node `id`. */
 export function vectorRow(editor: Editor, id: string, channel: VectorChannel): InspectorPart {
   const ui = CHANNEL_UI[channel];
-  const diamond = keyDiamond();
+  const diamond = channelKeyButton(editor, id, channel);
   const name = (): string => editor.node(id)?.name ?? '';
   // The vector the scrub started from; the other two axes stay at these values.
   let dragBase: Vec3 | null = null;
@@ -126,7 +143,7 @@ export function vectorRow(editor: Editor, id: string, channel: VectorChannel): I
 
 /** The light's animated intensity: a single field with the row label as its scrub handle. */
 export function intensityRow(editor: Editor, id: string): InspectorPart {
-  const diamond = keyDiamond();
+  const diamond = channelKeyButton(editor, id, 'intensity');
   const name = (): string => editor.node(id)?.name ?? '';
   let dragging = false;
   const field = new NumberField({

@@ -32,13 +32,14 @@
 // keyLabel(a.keys[0]) and the label.
 
 import type { NewNodeKind } from '../../editor/index.ts';
+import { changeFrameRateDialog, scaleTimeDialog } from '../animation/index.ts';
 import type { AppCommands } from './app-commands.ts';
 import type { MenuEntry } from './menubar.ts';
 
-export type MenuName = 'File' | 'Edit' | 'Add' | 'View' | 'Help';
+export type MenuName = 'File' | 'Edit' | 'Add' | 'View' | 'Animation' | 'Help';
 
 /** The menus in menu-bar order; a menu without entries is left out. */
-export const MENU_ORDER: readonly MenuName[] = ['File', 'Edit', 'Add', 'View', 'Help'];
+export const MENU_ORDER: readonly MenuName[] = ['File', 'Edit', 'Add', 'View', 'Animation', 'Help'];
 
 /**
  * Where a shortcut works. Never while a dialog is open or a text field has
@@ -340,6 +341,47 @@ export const APP_ACTIONS: readonly AppAction[] = [
     run: (app) => app.view.grid?.setVisible(!app.view.grid.visible),
   },
 
+  // ---- Animation (keying, retiming; the dope sheet's own keys are in ui/animation/dope-sheet)
+  {
+    id: 'key.keyframe-it',
+    menu: 'Animation',
+    group: 'key',
+    label: 'Keyframe it',
+    keys: ['I'],
+    run: (app) => app.editor.keyframeIt(),
+  },
+  {
+    id: 'key.key-selected',
+    menu: 'Animation',
+    group: 'key',
+    label: 'Key selected',
+    enabled: editable,
+    keys: ['K'],
+    run: (app) => app.keySelected(),
+  },
+  {
+    id: 'animation.change-frame-rate',
+    menu: 'Animation',
+    group: 'retime',
+    label: 'Change frame rate…',
+    run: (app) => changeFrameRateDialog(app.editor),
+  },
+  {
+    id: 'animation.scale-time',
+    menu: 'Animation',
+    group: 'retime',
+    label: 'Scale time…',
+    run: (app) => scaleTimeDialog(app.editor),
+  },
+  {
+    id: 'animation.reverse-keys',
+    menu: 'Animation',
+    group: 'retime',
+    label: 'Reverse selected keys',
+    enabled: (app) => app.editor.keySelection.length > 0,
+    run: (app) => app.editor.reverseKeys(app.editor.keySelection),
+  },
+
   // ---- shortcuts without a menu item
   {
     id: 'playback.toggle',
@@ -347,12 +389,6 @@ export const APP_ACTIONS: readonly AppAction[] = [
     keys: ['Space'],
     scope: 'not-in-space-widget',
     run: (app) => app.editor.togglePlay(),
-  },
-  {
-    id: 'key.keyframe-it',
-    label: 'Keyframe it',
-    keys: ['I'],
-    run: (app) => app.editor.keyframeIt(),
   },
   {
     id: 'gizmo.translate',

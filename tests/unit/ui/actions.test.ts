@@ -72,11 +72,11 @@ function describeMenu(entries: MenuEntry[]): string[] {
 }
 
 describe('the action table', () => {
-  it('gives the menus File, Edit, Add, View and Help with their items, separators and keys', () => {
+  it('gives the menus File, Edit, Add, View, Animation and Help with their items, separators and keys', () => {
     const app = makeApp({ cameraViews: true, grid: true });
     const menus = appMenus(app);
-    expect(menus.map((m) => m.label)).toEqual(['File', 'Edit', 'Add', 'View', 'Help']);
-    const [file, edit, add, view, helpMenu] = menus.map((m) => describeMenu(m.items()));
+    expect(menus.map((m) => m.label)).toEqual(['File', 'Edit', 'Add', 'View', 'Animation', 'Help']);
+    const [file, edit, add, view, animation, helpMenu] = menus.map((m) => describeMenu(m.items()));
     expect(helpMenu).toEqual(['Keyboard shortcuts [? | ?]']);
     expect(file).toEqual([
       'New',
@@ -121,6 +121,14 @@ describe('the action table', () => {
       'Camera view ▸',
       '—',
       '✓ Show grid',
+    ]);
+    expect(animation).toEqual([
+      'Keyframe it [I | I]',
+      'Key selected [K | K] (disabled)',
+      '—',
+      'Change frame rate…',
+      'Scale time…',
+      'Reverse selected keys (disabled)',
     ]);
   });
 
@@ -175,8 +183,9 @@ describe('the action table', () => {
       run: () => ran++,
     };
     const menus = appMenus(app, [...APP_ACTIONS, help]);
-    expect(menus.map((m) => m.label)).toEqual(['File', 'Edit', 'Add', 'View', 'Help']);
-    const item = menus[4].items().at(-1)!;
+    expect(menus.map((m) => m.label)).toEqual(['File', 'Edit', 'Add', 'View', 'Animation', 'Help']);
+    // After the Help menu's own entries.
+    const item = menus[5].items().at(-1)!;
     expect(describeMenu([item])).toEqual(['About [Ctrl+Shift+K | Control+Shift+K]']);
     if (item.kind === 'item') item.run();
     expect(ran).toBe(1);
