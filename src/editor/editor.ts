@@ -95,8 +95,12 @@ export class Editor {
   readonly #keys: KeyEditing;
   #prefs: Readonly<EditorPrefs>;
   #frame = 0;
-  /** The file the document was opened from or last saved as; null for a new scene never saved. */
-  #sourceName: string | null;
+  /**
+   * Per document object, the file it was opened from or last saved as (absent:
+   * a new scene never saved). Keyed by the Scene so that undoing an Open
+   * brings back the previous document's file name along with it.
+   */
+  readonly #fileOf = new WeakMap<Scene, string>();
   /** The open batch (outermost level), or null. */
   #batch: BatchRecorder | null = null;
   /** The last `file` event's content, so it is only emitted on a change. */
@@ -108,7 +112,7 @@ export class Editor {
     this.#history = new History<Edit[]>({ limit: options.historyLimit, merge: mergeEdits });
     this.#sampler = new DisplaySampler(this.#store, this.#overlay);
     this.#prefs = patchPrefs(DEFAULT_PREFS, options.prefs ?? {}).prefs;
-    this.#sourceName = options.fileName ?? null;
+    if (options.fileName !== undefined) this.#fileOf.set(this.scene, options.fileName);
     if (options.unsaved === true) this.#history.markUnsaved();
     this.#lastFile = { name: this.sourceName, dirty: this.dirty };
     this.#playback = new Playback(this.#clock, {
@@ -545,7 +549,6 @@ export class Editor {
   // ------------------------------------------------------------ files
 
   newScene(): void {
-    this.#sourceName = null;
     this.#replaceDocument(createScene(), 'New scene');
   }
 
@@ -561,8 +564,9 @@ export class Editor {
    */
   openLoaded(name: string, loaded: LoadedFile): void {
     // Named before the document event, so listeners see the new file name with the new scene.
-    this.#sourceName = name;
-    this.#replaceDocument(structuredClone(loaded.scene), `Open ${name}`);
+    const scene = structuredClone(loaded.scene);
+    this.#fileOf.set(scene, name);
+    this.#replaceDocument(scene, `Open ${name}`);
     const summary = warningSummary(name, loaded.warnings);
     if (summary !== null) this.#notice('warning', summary);
   }
@@ -574,8 +578,8 @@ export class Editor {
    */
   save(fileName?: string): { fileName: string; text: string } {
     const text = serializeScene(this.scene);
-    const name = jsonFileName(fileName ?? this.#sourceName ?? this.fileName);
-    this.#sourceName = name;
+    const name = jsonFileName(fileName ?? this.sourceName);
+    this.#fileOf.set(this.scene, name);
     this.#history.markSaved();
     this.#emitFile();
     return { fileName: name, text };
@@ -605,7 +609,7 @@ export class Editor {
 
   /** The file last opened or saved (or given to the constructor); fileName for a new scene never saved. */
   get sourceName(): string {
-    return this.#sourceName ?? this.fileName;
+    return this.#fileOf.get(this.scene) ?? this.fileName;
   }
 
   get dirty(): boolean {

@@ -169,6 +169,17 @@ describe('the document file (sourceName)', () => {
     expect(events.of('file').at(-1)).toEqual({ name: 'saved1.json', dirty: false });
   });
 
+  it('follows the document through undo and redo of an Open', () => {
+    const { editor } = makeEditor();
+    editor.openFile('first.json', otherSceneText());
+    editor.openFile('second.txt', LEGACY_TEXT);
+    expect(editor.sourceName).toBe('second.txt');
+    editor.undo();
+    expect(editor.sourceName).toBe('first.json');
+    editor.redo();
+    expect(editor.sourceName).toBe('second.txt');
+  });
+
   it('Save As names it; a legacy file saves as .json; a new scene is named after itself until saved', () => {
     const { editor } = makeEditor();
     editor.openFile('house.txt', LEGACY_TEXT);
