@@ -190,7 +190,8 @@ test('Save As… renames, downloads <name>.json, and opening it gives the same s
   await menu(page, 'File', 'Open sample', 'Robot arm');
   await expect(treeItem(page, 'Crate')).toHaveCount(0);
   await page.getByLabel('Open scene file').setInputFiles(await download.path());
-  await expect(page).toHaveTitle('Round trip.json — Keyframe Editor');
+  // The title names the file opened: Playwright keeps downloads under a generated name.
+  await expect(page).toHaveTitle(`${basename(await download.path())} — Keyframe Editor`);
   expect(await treeNames(page)).toEqual(before);
   // Saving the reopened scene writes the same file.
   const again = page.waitForEvent('download');

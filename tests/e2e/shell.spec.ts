@@ -70,7 +70,7 @@ test('a splitter resizes the outliner with the keyboard', async ({ page }) => {
   await expect.poll(async () => (await outliner.boundingBox())!.width).toBe(before + 32);
 });
 
-test('the title shows the scene name, and a marker while there are unsaved changes', async ({
+test('the title shows the file name, and a marker while there are unsaved changes', async ({
   page,
 }) => {
   await expect(page).toHaveTitle('Test scene.json — Keyframe Editor');
