@@ -85,6 +85,12 @@ async function checked(page: Page, name: string): Promise<string | null> {
   return value;
 }
 
+/** Opens View ▸ Motion path range. */
+async function rangeMenu(page: Page): Promise<void> {
+  await menu(page, 'View');
+  await page.getByRole('menuitem', { name: 'Motion path range', exact: true }).click();
+}
+
 async function setUp(page: Page): Promise<void> {
   await openApp(page);
   await openScene(page, pathScene());
@@ -141,6 +147,25 @@ test('drag a motion-path key handle: the key moves in its parent space, one undo
   expect((await handles(page)).find((h) => h.frame === 12)).toEqual(key);
   await page.keyboard.press('Control+Shift+z');
   await expect.poll(() => translation(page)).toEqual(moved);
+});
+
+test('View ▸ Motion path range: ±10 frames draws fewer key handles around the playhead', async ({
+  page,
+}) => {
+  await setUp(page);
+  await viewCheck(page, 'Motion path');
+  expect((await handles(page)).map((h) => h.frame)).toEqual([0, 12, 28, 40]);
+  await goToFrame(page, 20);
+  await rangeMenu(page);
+  await page.getByRole('menuitemcheckbox', { name: '±10 frames' }).click();
+  await expect.poll(async () => (await handles(page)).map((h) => h.frame)).toEqual([12, 28]);
+  await rangeMenu(page);
+  await expect(page.getByRole('menuitemcheckbox', { name: '±10 frames' })).toHaveAttribute(
+    'aria-checked',
+    'true',
+  );
+  await page.getByRole('menuitemcheckbox', { name: 'Whole timeline' }).click();
+  await expect.poll(async () => (await handles(page)).map((h) => h.frame)).toEqual([0, 12, 28, 40]);
 });
 
 test('Escape during a handle drag puts the key back and records nothing', async ({ page }) => {

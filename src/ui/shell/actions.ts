@@ -35,6 +35,13 @@ import type { NewNodeKind } from '../../editor/index.ts';
 import type { AppCommands } from './app-commands.ts';
 import type { MenuEntry } from './menubar.ts';
 
+/** View ▸ Motion path range: Blender's "Scene frame range" or "Around frame" (± frames). */
+const MOTION_PATH_RANGES: readonly { label: string; range: 'scene' | number }[] = [
+  { label: 'Whole timeline', range: 'scene' },
+  { label: '±10 frames', range: 10 },
+  { label: '±25 frames', range: 25 },
+];
+
 export type MenuName = 'File' | 'Edit' | 'Add' | 'View' | 'Help';
 
 /** The menus in menu-bar order; a menu without entries is left out. */
@@ -304,6 +311,20 @@ export const APP_ACTIONS: readonly AppAction[] = [
     visible: (app) => app.view.motionPath !== undefined,
     checked: (app) => app.view.motionPath?.on ?? false,
     run: (app) => app.view.motionPath?.set(!app.view.motionPath.on),
+  },
+  {
+    id: 'view.motion-path-range',
+    menu: 'View',
+    group: 'animation',
+    label: 'Motion path range',
+    visible: (app) => app.view.motionPath !== undefined,
+    submenu: (app) =>
+      MOTION_PATH_RANGES.map(({ label, range }) => ({
+        kind: 'check' as const,
+        label,
+        checked: app.view.motionPath?.range === range,
+        run: () => app.view.motionPath?.setRange(range),
+      })),
   },
   {
     id: 'view.onion-skin',

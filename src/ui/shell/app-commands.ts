@@ -18,7 +18,13 @@ export interface ViewControls {
   /** Four views (Top, Front, Right, Perspective) instead of the one free view. */
   fourViews?: { readonly on: boolean; set(on: boolean): void };
   /** The selected node's motion path with draggable key handles (Blender's motion paths). */
-  motionPath?: { readonly on: boolean; set(on: boolean): void };
+  motionPath?: {
+    readonly on: boolean;
+    set(on: boolean): void;
+    /** 'scene': the whole timeline; a number N: N frames either side of the current frame. */
+    readonly range: 'scene' | number;
+    setRange(range: 'scene' | number): void;
+  };
   /** Translucent copies of the selection at its previous and next keys. */
   onionSkin?: { readonly on: boolean; set(on: boolean): void };
 }

@@ -144,6 +144,24 @@ describe('redrawn on document and selection changes only, not per frame of playb
     expect(path.update()).toBe(true);
   });
 
+  test('±N frames: the path covers the frames around the stopped playhead and follows it', () => {
+    const { editor, path } = setUp();
+    const pointCount = () => (path.scene.children[0] as THREE.Line).geometry.drawRange.count;
+    path.set(true);
+    editor.select('hand');
+    path.update();
+    expect(pointCount()).toBe(41);
+    path.setRange(10);
+    editor.goToFrame(20);
+    expect(path.update()).toBe(true);
+    expect(pointCount()).toBe(21);
+    editor.goToFrame(35); // clamped to the end frame: 25..40
+    expect(path.update()).toBe(true);
+    expect(pointCount()).toBe(16);
+    path.setRange(0); // not a range: ignored
+    expect(path.range).toBe(10);
+  });
+
   test('the onion skin: ghosts of the subtree at the neighbouring keys, hidden while playing', () => {
     const { editor, clock, onion } = setUp();
     onion.set(true);
