@@ -7,6 +7,9 @@
 //   viewport.toggleGrid();               // show / hide the floor grid, returns the new state
 //   viewport.setLayout('quad');          // Four views: Top / Front / Right (ortho) + Perspective, the
 //                                        // original modeler's default cameras (quad-view.ts); 'single' back
+//   viewport.motionPath.set(true);       // View ▸ Motion path: the selected node's world path, frame dots and
+//                                        // draggable key handles (motion-path.ts); .setRange('scene' | N)
+//   viewport.setOnionSkin(true);         // View ▸ Onion skin: the selection ghosted at its previous / next keys
 //   viewport.resize();                   // follows its element by itself (ResizeObserver)
 //   viewport.dispose();
 //
