@@ -45,6 +45,13 @@ describe('setKeyTranslation', () => {
     editor.setKeyTranslation('arm', 30, [9, 9, 9], { preview: true });
     editor.cancelDrag();
     expect(snapshot(editor)).toBe(before);
+    editor.setKeyTranslation('arm', 30, [9, 9, 9], { preview: true });
+    editor.goToFrame(5);
+    expect(snapshot(editor)).toBe(before);
+    editor.setKeyTranslation('arm', 30, [9, 9, 9], { preview: true });
+    editor.play();
+    expect(snapshot(editor)).toBe(before);
+    editor.stop();
 
     editor.renameNode('box', 'Crate');
     const renamed = snapshot(editor);
