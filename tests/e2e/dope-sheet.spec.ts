@@ -495,7 +495,7 @@ test('Animation ▸ Change frame rate… (keep timing or frames), Scale time…,
   ).toBeChecked();
   await dialog.getByRole('button', { name: 'Change' }).click();
   await expect(dialog).toBeHidden();
-  expect(await page.evaluate(() => window.keyframeEditor.scene.fps)).toBe(fps * 2);
+  await expect.poll(() => page.evaluate(() => window.keyframeEditor.scene.fps)).toBe(fps * 2);
   expect(await channelFrames(page, 'Crate', 'translation')).toEqual([0, 20, 80]);
   await page.keyboard.press('Control+z');
   expect(await channelFrames(page, 'Crate', 'translation')).toEqual([0, 10, 40]);
@@ -504,14 +504,16 @@ test('Animation ▸ Change frame rate… (keep timing or frames), Scale time…,
   await dialog.getByLabel('Frames per second').fill(String(fps * 2));
   await dialog.getByRole('radio', { name: 'Keep frames (play faster or slower)' }).check();
   await dialog.getByRole('button', { name: 'Change' }).click();
-  expect(await page.evaluate(() => window.keyframeEditor.scene.fps)).toBe(fps * 2);
+  // The dialog applies its value when it has closed (the close event comes a task later).
+  await expect.poll(() => page.evaluate(() => window.keyframeEditor.scene.fps)).toBe(fps * 2);
   expect(await channelFrames(page, 'Crate', 'translation')).toEqual([0, 10, 40]);
 
   await menu(page, 'Animation', 'Scale time…');
   const scale = page.getByRole('dialog', { name: 'Scale time' });
   await scale.getByLabel('Factor').fill('0.5');
   await scale.getByLabel('Factor').press('Enter');
-  expect(await channelFrames(page, 'Crate', 'translation')).toEqual([0, 5, 20]);
+  await expect(scale).toBeHidden();
+  await expect.poll(() => channelFrames(page, 'Crate', 'translation')).toEqual([0, 5, 20]);
   await page.keyboard.press('Control+z');
   expect(await channelFrames(page, 'Crate', 'translation')).toEqual([0, 10, 40]);
 
