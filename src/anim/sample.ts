@@ -159,7 +159,9 @@ function intervalAt(track: Track, time: number): number {
   let i = track.cursor as number;
   // Still inside the cursor's interval? (A stale cursor reads undefined: no.)
   if (!(time >= times[i] && time < times[i + 1])) {
-    i = seekRegion(times, track.index, i, time);
+    // Playback's common case, the next interval, inline (seekRegion would find it too, one call deeper).
+    if (time >= times[i + 1] && time < times[i + 2]) i += 1;
+    else i = seekRegion(times, track.index, i, time);
     track.cursor = i;
   }
   return i;
