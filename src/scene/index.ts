@@ -24,6 +24,7 @@ export {
   sceneJsonSchema,
   sceneJsonSchemaText,
 } from './io/schema.ts';
+export { searchKeys } from './model/frames.ts';
 export { newId, newIds, slugify } from './model/ids.ts';
 export {
   hasKey,
