@@ -2,7 +2,7 @@
 // frame-0 rule, and the wording of their messages.
 
 import { hasKey, type SceneNode } from '../../scene/index.ts';
-import { CHANNEL_NAMES, isKeyRef, type KeyRef, keyRefId } from '../key-refs.ts';
+import { CHANNEL_NAMES, isKeyRef, type KeyRef } from '../key-refs.ts';
 import type { Transaction } from './edits.ts';
 import type { ChannelValue } from './key-table.ts';
 import { requireNode } from './nodes.ts';
@@ -23,12 +23,24 @@ export interface NodeRefs {
 export function checkRefs(tx: Transaction, refs: readonly KeyRef[]): Map<string, NodeRefs> {
   if (!Array.isArray(refs as unknown)) refuse('Keys must be a list of { nodeId, channel, frame }');
   const groups = new Map<string, NodeRefs>();
-  const seen = new Set<string>();
+  // Per node and channel, the frames already taken (numbers, not id strings: 10 000 refs are common).
+  const seen = new Map<string, Map<string, Set<number>>>();
+  let count = 0;
   for (const ref of refs) {
     if (!isKeyRef(ref)) refuse(`Not a key: ${JSON.stringify(ref)} (needs nodeId, channel, frame)`);
-    const id = keyRefId(ref.nodeId, ref.channel, ref.frame);
-    if (seen.has(id)) continue;
-    seen.add(id);
+    let channels = seen.get(ref.nodeId);
+    if (channels === undefined) {
+      channels = new Map();
+      seen.set(ref.nodeId, channels);
+    }
+    let frames = channels.get(ref.channel);
+    if (frames === undefined) {
+      frames = new Set();
+      channels.set(ref.channel, frames);
+    }
+    if (frames.has(ref.frame)) continue;
+    frames.add(ref.frame);
+    count++;
     let group = groups.get(ref.nodeId);
     if (group === undefined) {
       group = { node: requireNode(tx, ref.nodeId), refs: [] };
@@ -39,7 +51,7 @@ export function checkRefs(tx: Transaction, refs: readonly KeyRef[]): Map<string,
     }
     group.refs.push({ nodeId: ref.nodeId, channel: ref.channel, frame: ref.frame });
   }
-  if (seen.size === 0) refuse('No keys selected');
+  if (count === 0) refuse('No keys selected');
   return groups;
 }
 

@@ -49,20 +49,20 @@ function retime(
       .map((ref) => ({ ref, value: table.get(ref.channel, ref.frame)!, to: target(ref.frame) }))
       .sort((a, b) => a.ref.frame - b.ref.frame);
     if (!keepOriginals) for (const { ref } of moving) table.delete(ref.channel, ref.frame);
-    const landedHere = new Set<string>();
+    // Per channel, the frames landed on so far (numbers: no id strings in this loop).
+    const landedHere = new Map<string, Set<number>>();
     for (const { ref, value, to } of moving) {
-      const id = keyRefId(node.id, ref.channel, to);
-      if (landedHere.has(id)) result.merged++;
-      else result.landed.push({ nodeId: node.id, channel: ref.channel, frame: to });
-      landedHere.add(id);
-      table.set(ref.channel, to, value);
-      if (!keepOriginals) {
-        result.moves.set(keyRefId(node.id, ref.channel, ref.frame), {
-          nodeId: node.id,
-          channel: ref.channel,
-          frame: to,
-        });
+      let frames = landedHere.get(ref.channel);
+      if (frames === undefined) {
+        frames = new Set();
+        landedHere.set(ref.channel, frames);
       }
+      const landed: KeyRef = { nodeId: node.id, channel: ref.channel, frame: to };
+      if (frames.has(to)) result.merged++;
+      else result.landed.push(landed);
+      frames.add(to);
+      table.set(ref.channel, to, value);
+      if (!keepOriginals) result.moves.set(keyRefId(node.id, ref.channel, ref.frame), landed);
     }
     tx.replaceKeys(node, table.toKeys());
   }
