@@ -140,9 +140,11 @@ export class KeySelection {
 
   /** Keeps only the refs `keep` accepts. Returns whether it changed. */
   prune(keep: (ref: KeyRef) => boolean): boolean {
+    // Most document changes drop nothing: check first, build only when needed.
+    if (this.#refs.every(keep)) return false;
     const next = new Map<string, KeyRef>();
     for (const [id, ref] of this.#byId) if (keep(ref)) next.set(id, ref);
-    return next.size !== this.#byId.size && this.#set(next);
+    return this.#set(next);
   }
 
   /** Renames refs that moved (`moved`: old id -> new ref), keeps the rest, drops those `keep` rejects. */
@@ -170,18 +172,15 @@ export class KeySelection {
       if (same) return false;
     }
     // Refs already selected are our own frozen copies: kept, not copied again.
-    // A literal, not a spread: V8 freezes a spread copy ~10x slower.
-    const byId = new Map<string, KeyRef>();
+    // A literal, not a spread: V8 freezes a spread copy ~10x slower. Replacing
+    // the values in place keeps `next`'s order and saves building another Map.
     for (const [id, ref] of next) {
-      byId.set(
-        id,
-        current.get(id) === ref
-          ? ref
-          : Object.freeze({ nodeId: ref.nodeId, channel: ref.channel, frame: ref.frame }),
-      );
+      if (current.get(id) !== ref) {
+        next.set(id, Object.freeze({ nodeId: ref.nodeId, channel: ref.channel, frame: ref.frame }));
+      }
     }
-    this.#byId = byId;
-    this.#refs = Object.freeze([...byId.values()]);
+    this.#byId = next;
+    this.#refs = Object.freeze([...next.values()]);
     return true;
   }
 }
