@@ -108,12 +108,11 @@ layout.fill(layout.animation, new AnimationPanel(editor).dom);
 // The viewport frames the scene by itself after New / Open.
 // File ▸ Export glTF (.glb)… / Import glTF… and dropped .glb / .gltf (src/gltf).
 const gltf = new GltfFiles(editor, alerts, {
-  // src/gltf reads the scene only but is typed for a mutable one (to widen to ReadonlyScene there).
-  exportGlb: (s) => exportGlb(s as Scene),
+  exportGlb: (s) => exportGlb(s),
   download: downloadBlob,
   importModel: async (bytes, name, s) => {
     const model = await readGltfModel(bytes, name, { fps: s.fps, interpolation: s.interpolation });
-    const { group } = modelToSceneNodes(model, s as Scene);
+    const { group } = modelToSceneNodes(model);
     return { group, lastFrame: model.lastFrame, warnings: model.warnings };
   },
 });

@@ -25,7 +25,6 @@ import {
   type ReadonlyScene,
   type ReadonlySceneNode,
   type Scene,
-  type SceneNode,
   serializeScene,
   type Vec3,
 } from '../scene/index.ts';
@@ -401,8 +400,8 @@ export class Editor {
     return id;
   }
 
-  /** Inserts a prepared, detached subtree (fresh ids from this scene) under `parentId` ?? root; selects it. */
-  insertNodes(node: SceneNode, parentId?: string, label = `Add ${node.name}`): string {
+  /** Inserts a copy of a detached subtree (fresh ids given here) under `parentId` ?? root; selects it. */
+  insertNodes(node: ReadonlySceneNode, parentId?: string, label = `Add ${node.name}`): string {
     const parent = parentId ?? this.scene.root.id;
     const id = this.#run((tx) => nodes.insertSubtree(tx, node, parent, label))?.ids?.[0];
     if (id === undefined) return '';

@@ -7,6 +7,8 @@ import {
   createGroup,
   createLight,
   createMesh,
+  newId,
+  type ReadonlySceneNode,
   type SceneNode,
   walkSubtree,
 } from '../../scene/index.ts';
@@ -88,28 +90,26 @@ export function addNodeUnder(tx: Transaction, kind: NewNodeKind, parentId: strin
 }
 
 /**
- * Inserts a detached subtree built elsewhere (e.g. an imported model) under
- * `parentId`. Refused when one of its ids is already in the document or
- * repeats, or a node lacks its frame-0 key.
+ * Inserts a copy of a detached subtree built elsewhere (e.g. an imported
+ * model) under `parentId`, every node with a fresh id of this document (the
+ * given ids only need to be unique within the subtree). Refused when a node
+ * lacks its frame-0 key.
  */
 export function insertSubtree(
   tx: Transaction,
-  node: SceneNode,
+  node: ReadonlySceneNode,
   parentId: string,
   label: string,
 ): CommandInfo {
   requireNode(tx, parentId);
-  const seen = new Set<string>();
-  for (const part of walkSubtree(node)) {
-    if (seen.has(part.id) || tx.store.node(part.id) !== undefined) {
-      refuse(`Cannot insert '${node.name}': the id '${part.id}' is taken`);
-    }
-    seen.add(part.id);
+  const copy = structuredClone(node) as SceneNode;
+  for (const part of walkSubtree(copy)) {
     if (part.keys[0]?.frame !== 0)
       refuse(`Cannot insert '${node.name}': '${part.name}' has no frame-0 key`);
   }
-  tx.insert(parentId, node);
-  return { label, ids: [node.id] };
+  for (const part of walkSubtree(copy)) part.id = newId(tx.scene, part.name);
+  tx.insert(parentId, copy);
+  return { label, ids: [copy.id] };
 }
 
 export function removeNodes(tx: Transaction, ids: readonly string[]): CommandInfo {

@@ -28,10 +28,11 @@ import { KHRLightsPunctual, type Light } from '@gltf-transform/extensions';
 import type { Track } from '../../anim/index.ts';
 import {
   buildNodeTracks,
+  type DeepReadonly,
   type Interpolation,
   type LightNode,
-  type Scene,
-  type SceneNode,
+  type ReadonlyScene,
+  type ReadonlySceneNode,
 } from '../../scene/index.ts';
 import { KHRAnimationPointer } from './animation-pointer.ts';
 import { type ChannelKeys, type SamplerData, type SegmentMode, samplerFor } from './curves.ts';
@@ -92,7 +93,7 @@ function addSampler(context: Context, keys: ChannelKeys, mode: SegmentMode, stri
   return sampler;
 }
 
-function exportNode(context: Context, node: SceneNode): Node {
+function exportNode(context: Context, node: ReadonlySceneNode): Node {
   const tracks = buildNodeTracks(node);
   const rest = (track: Track) => Array.from(track.values.subarray(0, track.stride));
   const gltfNode = context.document
@@ -125,7 +126,7 @@ function exportNode(context: Context, node: SceneNode): Node {
 
 function exportLight(
   context: Context,
-  node: LightNode,
+  node: DeepReadonly<LightNode>,
   gltfNode: Node,
   color: Track | undefined,
   intensity: Track | undefined,
@@ -181,7 +182,7 @@ function exportLight(
 
 /** Builds the glTF document of `scene` (see the header for what maps to what). */
 export function buildGltfDocument(
-  scene: Scene,
+  scene: ReadonlyScene,
   options: GltfExportOptions = {},
 ): { document: Document; notes: string[] } {
   const document = new Document();
@@ -212,7 +213,7 @@ export function buildGltfDocument(
 
 /** `scene` as one binary glTF (.glb). */
 export async function exportGlb(
-  scene: Scene,
+  scene: ReadonlyScene,
   options: GltfExportOptions = {},
 ): Promise<GltfExport> {
   const { document, notes } = buildGltfDocument(scene, options);

@@ -24,14 +24,22 @@ import {
 } from '@gltf-transform/core';
 import type * as THREE from 'three';
 import { buildGeometry, buildPlaceholderEdges, primitiveKey } from '../../geometry/index.ts';
-import { type Color, type MeshNode, type Scene, walkNodes } from '../../scene/index.ts';
+import {
+  type Color,
+  type DeepReadonly,
+  type MeshNode,
+  type ReadonlyScene,
+  walkNodes,
+} from '../../scene/index.ts';
+
+type ReadonlyMesh = DeepReadonly<MeshNode>;
 
 function clamp01(value: number): number {
   return Number.isFinite(value) ? Math.min(1, Math.max(0, value)) : 0;
 }
 
 /** Sum of the lights' scene-wide ambient terms, as the viewport lights the scene. */
-export function sceneAmbient(scene: Scene): Color {
+export function sceneAmbient(scene: ReadonlyScene): Color {
   const sum: Color = [0, 0, 0];
   for (const node of walkNodes(scene)) {
     const a = node.type === 'light' ? node.light.ambient : undefined;
@@ -59,13 +67,13 @@ export class MeshTable {
     { position: Accessor; normal?: Accessor; indices?: Accessor }
   >();
 
-  constructor(document: Document, buffer: Buffer, scene: Scene) {
+  constructor(document: Document, buffer: Buffer, scene: ReadonlyScene) {
     this.#document = document;
     this.#buffer = buffer;
     this.#ambient = sceneAmbient(scene);
   }
 
-  meshFor(node: MeshNode): Mesh {
+  meshFor(node: ReadonlyMesh): Mesh {
     const placeholder = node.primitive.kind === 'placeholder';
     const geometryKey = primitiveKey(node.primitive);
     const material = this.#materialFor(node, placeholder);
@@ -85,7 +93,7 @@ export class MeshTable {
     return mesh;
   }
 
-  #geometryFor(node: MeshNode, key: string, placeholder: boolean) {
+  #geometryFor(node: ReadonlyMesh, key: string, placeholder: boolean) {
     let accessors = this.#geometries.get(key);
     if (accessors !== undefined) return accessors;
     const geometry = placeholder ? buildPlaceholderEdges() : buildGeometry(node.primitive);
@@ -142,7 +150,7 @@ export class MeshTable {
     return this.#document.createAccessor().setType('VEC3').setArray(out).setBuffer(this.#buffer);
   }
 
-  #materialFor(node: MeshNode, placeholder: boolean): Material {
+  #materialFor(node: ReadonlyMesh, placeholder: boolean): Material {
     const m = node.material;
     const doubleSided = node.primitive.kind === 'plane';
     const emissive = m.ambient.map((a, c) => clamp01(a * this.#ambient[c])) as Color;

@@ -13,10 +13,10 @@ import { KHRONOS_EXTENSIONS } from '@gltf-transform/extensions';
 import { type InterpolationMode, quatToEuler } from '../../anim/index.ts';
 import {
   createGroup,
+  createScene,
   type GroupNode,
   type Interpolation,
   type Key,
-  type Scene,
   type Vec3,
 } from '../../scene/index.ts';
 import { checkGltfFile, GltfImportError } from './check.ts';
@@ -225,8 +225,13 @@ export interface ImportedNodes {
   readonly gltfNodes: Map<string, number>;
 }
 
-/** The model as new scene nodes (fresh ids in `scene`, not added to it). */
-export function modelToSceneNodes(model: GltfModel, scene: Scene): ImportedNodes {
+/**
+ * The model as a detached subtree of scene groups, ids unique within it
+ * (Editor.insertNodes gives them the document's fresh ids as it inserts).
+ */
+export function modelToSceneNodes(model: GltfModel): ImportedNodes {
+  // Ids are drawn from a scratch scene: unique among themselves, nothing reserved in a document.
+  const scene = createScene();
   const group = createGroup(scene, model.name);
   const gltfNodes = new Map<string, number>();
   const toScene = (node: ModelNode): GroupNode => {

@@ -1,12 +1,12 @@
 // An imported model enters the document through Editor.insertNodes as ONE
-// undo step; a subtree with a taken id is refused with a notice.
+// undo step, with fresh document ids; a malformed subtree is refused.
 
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, test } from 'vitest';
 import { Editor } from '../../../src/editor/index.ts';
 import { modelToSceneNodes, readGltfModel } from '../../../src/gltf/index.ts';
-import { createScene, findNode, type Scene, walkNodes } from '../../../src/scene/index.ts';
+import { createScene, findNode, walkNodes } from '../../../src/scene/index.ts';
 import { REPO } from './helpers.ts';
 
 async function lampFor(editor: Editor) {
@@ -15,8 +15,7 @@ async function lampFor(editor: Editor) {
     fps: editor.scene.fps,
     interpolation: editor.scene.interpolation,
   });
-  // modelToSceneNodes reserves fresh ids in the scene it is given (an id allocation outside a command).
-  return modelToSceneNodes(model, editor.scene as Scene);
+  return modelToSceneNodes(model);
 }
 
 describe('Editor.insertNodes with an imported model', () => {
@@ -24,7 +23,7 @@ describe('Editor.insertNodes with an imported model', () => {
     const editor = new Editor({ scene: createScene({ name: 'Desk' }) });
     const { group } = await lampFor(editor);
     const id = editor.insertNodes(group, undefined, 'Import desk-lamp.glb');
-    expect(id).toBe(group.id);
+    expect(findNode(editor.scene, id)?.name).toBe('desk-lamp');
     expect(editor.selection).toEqual([id]);
     expect(editor.undoLabel).toBe('Import desk-lamp.glb');
     const head = [...walkNodes(editor.scene)].find((n) => n.name === 'Head')!;
@@ -38,16 +37,27 @@ describe('Editor.insertNodes with an imported model', () => {
     expect(findNode(editor.scene, id)).toBeDefined();
   });
 
-  test('a subtree whose id is already in the document is refused, nothing changes', async () => {
+  test("ids are the document's own: the same model twice gives two copies, no id shared", async () => {
+    const editor = new Editor({ scene: createScene() });
+    const { group } = await lampFor(editor);
+    const first = editor.insertNodes(group);
+    const second = editor.insertNodes(group);
+    expect(first).not.toBe(second);
+    const ids = [...walkNodes(editor.scene)].map((n) => n.id);
+    expect(new Set(ids).size).toBe(ids.length);
+    expect(ids.length).toBe(1 + 2 * 14);
+  });
+
+  test('a node without its frame-0 key is refused with a notice, nothing changes', async () => {
     const editor = new Editor({ scene: createScene() });
     const notices: string[] = [];
     editor.on('notice', (n) => notices.push(n.message));
     const { group } = await lampFor(editor);
-    editor.insertNodes(group);
-    const again = structuredClone(group);
+    const broken = structuredClone(group);
+    broken.children[0].keys[0].frame = 5;
     const before = JSON.stringify(editor.scene);
-    expect(editor.insertNodes(again)).toBe('');
+    expect(editor.insertNodes(broken)).toBe('');
     expect(JSON.stringify(editor.scene)).toBe(before);
-    expect(notices.at(-1)).toMatch(/is taken/);
+    expect(notices.at(-1)).toMatch(/has no frame-0 key/);
   });
 });

@@ -36,7 +36,7 @@ async function roundTrip(source: Scene, interpolation: Interpolation) {
     interpolation,
   });
   const target = createScene({ fps: source.fps, interpolation, endFrame: source.endFrame });
-  const { group, gltfNodes } = modelToSceneNodes(model, target);
+  const { group, gltfNodes } = modelToSceneNodes(model);
   addNode(target, ROOT_ID, group);
   return { model, target, gltfNodes };
 }
