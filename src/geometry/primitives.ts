@@ -46,6 +46,9 @@ export function primitiveKey(primitive: Primitive): string {
     case 'placeholder':
       // Every placeholder is the same wire box whatever it stood for.
       return 'placeholder';
+    case 'model':
+      // The view draws the asset's own meshes; this box only stands in for them.
+      return 'placeholder';
     default:
       throw new TypeError(`Unknown primitive '${String(primitive satisfies never as unknown)}'`);
   }
@@ -108,6 +111,7 @@ export function buildGeometry(primitive: Primitive): THREE.BufferGeometry {
     case 'teapot':
       return buildTeapot(len(primitive.size));
     case 'placeholder':
+    case 'model':
       return new THREE.BoxGeometry(PLACEHOLDER_SIZE, PLACEHOLDER_SIZE, PLACEHOLDER_SIZE);
     default:
       throw new TypeError(`Unknown primitive '${String(primitive satisfies never as unknown)}'`);

@@ -109,6 +109,8 @@ export function defaultPrimitive(kind: PrimitiveKind): Primitive {
       return { kind, size: 0.5 };
     case 'placeholder':
       return { kind, sourceType: 'unknown' };
+    case 'model':
+      throw new TypeError('A model mesh has no default: it comes from an imported glTF asset');
     default:
       throw new TypeError(`Unknown primitive kind '${String(kind satisfies never)}'`);
   }
@@ -150,6 +152,7 @@ const PRIMITIVE_NAMES: Record<PrimitiveKind, string> = {
   plane: 'Plane',
   teapot: 'Teapot',
   placeholder: 'Placeholder',
+  model: 'Model',
 };
 
 const LIGHT_NAMES: Record<LightKind, string> = {

@@ -47,8 +47,59 @@ export interface NodeState {
 }
 
 /**
+ * How the segment that LEAVES a key interpolates one channel (format v2).
+ * 'auto' (also: absent) follows the scene's `interpolation` exactly as format
+ * v1 did: linear or Catmull-Rom for vectors, slerp for quaternion rotations.
+ * 'smooth' is for rotations only (a C¹ quaternion spline through the keys).
+ */
+export type KeyInterpolation = 'auto' | 'constant' | 'linear' | 'catmull-rom' | 'bezier' | 'smooth';
+export const KEY_INTERPOLATIONS: readonly KeyInterpolation[] = [
+  'auto',
+  'constant',
+  'linear',
+  'catmull-rom',
+  'bezier',
+  'smooth',
+];
+
+/** Blender's Bezier handle types. Absent means 'auto-clamped'. */
+export type HandleType = 'auto-clamped' | 'aligned' | 'free' | 'vector';
+export const HANDLE_TYPES: readonly HandleType[] = ['auto-clamped', 'aligned', 'free', 'vector'];
+
+/**
+ * A remap of the leaving segment's progress before it is interpolated: a CSS
+ * preset or cubic-bezier(x1, y1, x2, y2) control points (x1, x2 in [0, 1]).
+ */
+export type KeyEasing = 'ease-in' | 'ease-out' | 'ease-in-out' | [number, number, number, number];
+
+/** A Bezier handle of one component: an offset from its key, in (frames, value units). */
+export type Handle = [number, number];
+
+/** One component's two handles: `in` (frame offset ≤ 0) and `out` (frame offset ≥ 0). */
+export interface ComponentHandles {
+  in: Handle;
+  out: Handle;
+}
+
+/**
+ * Per-key, per-channel curve settings (format v2). Every field is optional:
+ * a key without `curves` (or a channel without an entry) is 'auto' with no
+ * easing, exactly as in format v1. `handles` has one entry per component of
+ * the channel (3 for vectors, 1 for intensity); when absent they are computed
+ * from the neighbouring keys by the handle type's rule (scenes/README.md).
+ */
+export interface ChannelCurve {
+  interpolation?: KeyInterpolation;
+  easing?: KeyEasing;
+  handleType?: HandleType;
+  handles?: ComponentHandles[];
+}
+
+/**
  * One key of one node. `frame` is an integer >= 0. A key carries any subset of
  * the node's channels; each channel interpolates over the keys that carry it.
+ * `curves` holds per-channel interpolation settings for channels the key
+ * carries (format v2; absent on most keys).
  */
 export interface Key {
   frame: number;
@@ -57,7 +108,16 @@ export interface Key {
   scale?: Vec3;
   color?: Color;
   intensity?: number;
+  curves?: Partial<Record<Channel, ChannelCurve>>;
 }
+
+/**
+ * How a node's rotation channel interpolates (like Blender's rotation modes).
+ * 'quaternion' (the default, format v1's rule): keys are converted to
+ * quaternions and interpolated on the shortest arc. 'euler': the three Euler
+ * angles interpolate per component, so 0° → 720° spins twice.
+ */
+export type RotationMode = 'quaternion' | 'euler';
 
 /** Mesh primitives and their size parameters (scene units). */
 export type Primitive =
@@ -74,7 +134,13 @@ export type Primitive =
   /** The classic teapot, up +Y, spout toward +X; `size` is its half-width in X. */
   | { kind: 'teapot'; size: number }
   /** A mesh type we cannot build (e.g. the old modeler's Spline / RevMesh). Drawn as a wire box. */
-  | { kind: 'placeholder'; sourceType: string };
+  | { kind: 'placeholder'; sourceType: string }
+  /**
+   * An imported model's mesh: glTF node `node` (index into the asset's
+   * `nodes`) of the asset `asset` (a key of Scene.assets), drawn as three.js
+   * draws it (its own PBR materials; the node's `material` is unused).
+   */
+  | { kind: 'model'; asset: string; node: number };
 
 export type PrimitiveKind = Primitive['kind'];
 
@@ -111,6 +177,8 @@ interface NodeBase {
   keys: Key[];
   /** In order. */
   children: SceneNode[];
+  /** Absent means 'quaternion' (format v1's rule). */
+  rotationMode?: RotationMode;
 }
 
 export interface GroupNode extends NodeBase {
@@ -141,6 +209,20 @@ export interface Scene {
   /** Absent means 'physical' (files from before the field, new scenes); legacy imports are 'classic'. */
   lighting?: Lighting;
   root: SceneNode;
+  /**
+   * Binary files the scene uses (format v2), keyed by the lower-case hex
+   * SHA-256 of their bytes. Absent when there are none.
+   */
+  assets?: Record<string, Asset>;
+}
+
+/** An embedded file: today a glTF binary (.glb) that 'model' meshes draw from. */
+export interface Asset {
+  /** The file name it was imported from, for display. */
+  name: string;
+  mediaType: 'model/gltf-binary';
+  /** The file's bytes, base64 (standard alphabet, padded). */
+  data: string;
 }
 
 /** What evaluateScene returns per node. */

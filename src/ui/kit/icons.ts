@@ -19,6 +19,8 @@ const PATHS = {
   teapot:
     '<path d="M4 7h7v3.5a2.5 2.5 0 0 1-2.5 2.5h-2A2.5 2.5 0 0 1 4 10.5z"/><path d="M11 8h1.2a1.6 1.6 0 0 1 0 3.2H10.6M4 8.5 1.8 6.6M6.5 7a1 1 0 0 1 2 0M7.5 5V4.6"/>',
   placeholder: '<path d="M3 3h10v10H3z" stroke-dasharray="2 1.6"/>',
+  model:
+    '<path d="M8 1.8 13.5 5v6L8 14.2 2.5 11V5z"/><path d="M2.5 5 8 8.2 13.5 5M8 8.2v6M5.2 3.4l5.5 3.2"/>',
   pointLight:
     '<circle cx="8" cy="8" r="2.5"/><path d="M8 1.5v2M8 12.5v2M1.5 8h2M12.5 8h2M3.4 3.4l1.4 1.4M11.2 11.2l1.4 1.4M3.4 12.6l1.4-1.4M11.2 4.8l1.4-1.4"/>',
   directionalLight:
