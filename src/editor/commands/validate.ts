@@ -48,6 +48,14 @@ export type PrimitivePatch = Partial<Primitive>;
  */
 export function patchPrimitive(current: Primitive, patch: PrimitivePatch): Primitive {
   const kind = patch?.kind ?? current.kind;
+  if (kind === 'model') {
+    // A model mesh draws a glTF node of an embedded asset: only an import makes one.
+    refuse(
+      current.kind === 'model'
+        ? 'A model mesh has no sizes to edit: it is drawn from its imported glTF file'
+        : 'A model mesh comes only from importing a glTF file (File ▸ Import glTF…)',
+    );
+  }
   if (!PRIMITIVE_KINDS.has(kind)) refuse(`Unknown primitive ${JSON.stringify(patch)}`);
   const base: Primitive = kind === current.kind ? current : defaultPrimitive(kind);
   const next: Record<string, unknown> = { kind };

@@ -3,9 +3,13 @@
 // recursive descent never meets a 10 000-deep or cyclic tree, and, after zod,
 // unique ids, key order and duplicate frames, the frame-0 key and light-only
 // channels (repaired with a warning), and unknown fields (ignored, one warning).
+// The rules of format v2's curves and assets are in format-curves.ts and
+// format-assets.ts; this walk applies them.
 
 import { defaultState, nodeChannels } from '../model/model.ts';
-import type { Channel, Key, SceneNode, WarningHandler } from '../model/types.ts';
+import type { Asset, Channel, Key, SceneNode, WarningHandler } from '../model/types.ts';
+import { AssetRules } from './format-assets.ts';
+import { CurveRules } from './format-curves.ts';
 import { childPath, fail, isRecord, type SceneFormatProblem } from './format-errors.ts';
 import { SCENE_LIMITS } from './schema.ts';
 
@@ -87,13 +91,19 @@ const KNOWN_TOP = new Set([
   'interpolation',
   'lighting',
   'root',
+  'assets',
 ]);
+const NODE_BASE = ['type', 'id', 'name', 'rotationMode', 'keys', 'children'];
 const KNOWN_NODE: Record<SceneNode['type'], Set<string>> = {
-  group: new Set(['type', 'id', 'name', 'keys', 'children']),
-  mesh: new Set(['type', 'id', 'name', 'keys', 'children', 'primitive', 'material']),
-  light: new Set(['type', 'id', 'name', 'keys', 'children', 'light']),
+  group: new Set(NODE_BASE),
+  mesh: new Set([...NODE_BASE, 'primitive', 'material']),
+  light: new Set([...NODE_BASE, 'light']),
 };
-const KNOWN_KEY = new Set(['frame', ...ALL_CHANNELS]);
+const KNOWN_KEY = new Set(['frame', ...ALL_CHANNELS, 'curves']);
+const KNOWN_CURVES = new Set(ALL_CHANNELS);
+const KNOWN_CURVE = new Set(['interpolation', 'easing', 'handleType', 'handles']);
+const KNOWN_HANDLES = new Set(['in', 'out']);
+const KNOWN_ASSET = new Set(['name', 'mediaType', 'data']);
 const KNOWN_MATERIAL = new Set(['color', 'ambient', 'specular', 'shininess', 'opacity']);
 const KNOWN_LIGHT = new Set(['kind', 'distance', 'angleDeg', 'penumbra', 'ambient']);
 
@@ -107,6 +117,30 @@ class UnknownFields {
       if (known.has(field) || !Object.hasOwn(raw, field)) continue;
       this.count += 1;
       if (this.examples.length < 5) this.examples.push(childPath(path(), field));
+    }
+  }
+}
+
+/** Unknown fields of a key's curves (raw: the key as the file has it, already schema-checked). */
+function checkCurveFields(
+  rawKey: Record<string, unknown>,
+  unknown: UnknownFields,
+  path: () => string,
+) {
+  const curves = rawKey.curves;
+  if (!isRecord(curves)) return;
+  const at = () => `${path()}.curves`;
+  unknown.check(curves, KNOWN_CURVES, at);
+  for (const channel of ALL_CHANNELS) {
+    const curve = curves[channel];
+    if (!isRecord(curve)) continue;
+    unknown.check(curve, KNOWN_CURVE, () => `${at()}.${channel}`);
+    const handles = curve.handles;
+    if (!Array.isArray(handles)) continue;
+    for (let j = 0; j < handles.length; j++) {
+      if (isRecord(handles[j])) {
+        unknown.check(handles[j], KNOWN_HANDLES, () => `${at()}.${channel}.handles[${j}]`);
+      }
     }
   }
 }
@@ -127,6 +161,7 @@ function checkKeys(
 ): void {
   const keys = node.keys;
   const isLight = node.type === 'light';
+  const curves = new CurveRules(node.rotationMode ?? 'quaternion');
   let ordered = true;
   let strippedLightChannels = 0;
   for (let i = 0; i < keys.length; i++) {
@@ -139,7 +174,9 @@ function checkKeys(
     // An object input may hold `rotation: undefined`, which zod passes through;
     // the document has no undefined-valued fields (they would not round-trip).
     for (const ch of ALL_CHANNELS) if (ch in key && key[ch] === undefined) delete key[ch];
+    curves.visit(key, i);
   }
+  curves.report(warn, path);
   if (strippedLightChannels > 0) {
     warn(
       `${path}.keys: removed color/intensity from ${strippedLightChannels} key(s) of a ${node.type} (only lights animate them)`,
@@ -203,14 +240,30 @@ function checkKeys(
   }
 }
 
+/** What checkSemantics found: the problems to throw, and the assets the nodes use. */
+export interface SemanticsResult {
+  problems: SceneFormatProblem[];
+  /** The referenced assets; undefined when the nodes use none. */
+  assets: Record<string, Asset> | undefined;
+}
+
 export function checkSemantics(
   raw: Record<string, unknown>,
   root: SceneNode,
+  fileAssets: Readonly<Record<string, Asset>>,
   warn: WarningHandler,
-): SceneFormatProblem[] {
+): SemanticsResult {
   const problems: SceneFormatProblem[] = [];
   const unknown = new UnknownFields();
   unknown.check(raw, KNOWN_TOP, () => '');
+  const rawAssets = raw.assets;
+  if (isRecord(rawAssets)) {
+    for (const hash of Object.keys(rawAssets)) {
+      const asset = rawAssets[hash];
+      if (isRecord(asset)) unknown.check(asset, KNOWN_ASSET, () => childPath('assets', hash));
+    }
+  }
+  const assetRules = new AssetRules(fileAssets);
   const ids = new Map<string, string>();
   const stack: { node: SceneNode; raw: Record<string, unknown>; at: NodeAt }[] = [
     { node: root, raw: raw.root as Record<string, unknown>, at: { parent: null, index: 0 } },
@@ -229,6 +282,7 @@ export function checkSemantics(
     }
 
     unknown.check(rawNode, KNOWN_NODE[node.type], () => path);
+    if ('rotationMode' in node && node.rotationMode === undefined) delete node.rotationMode;
     if (node.type === 'mesh') {
       const prim = rawNode.primitive as Record<string, unknown>;
       unknown.check(
@@ -247,10 +301,13 @@ export function checkSemantics(
       for (const field of KNOWN_LIGHT)
         if (field in params && params[field] === undefined) delete params[field];
     }
+    assetRules.visit(node, path); // after the primitive's field check: it may replace it
     const rawKeys = rawNode.keys;
     if (Array.isArray(rawKeys)) {
       for (let i = 0; i < rawKeys.length; i++) {
-        unknown.check(rawKeys[i] as Record<string, unknown>, KNOWN_KEY, () => `${path}.keys[${i}]`);
+        const rawKey = rawKeys[i] as Record<string, unknown>;
+        unknown.check(rawKey, KNOWN_KEY, () => `${path}.keys[${i}]`);
+        checkCurveFields(rawKey, unknown, () => `${path}.keys[${i}]`);
       }
     }
 
@@ -271,5 +328,5 @@ export function checkSemantics(
       `ignored ${unknown.count} unknown field(s) (${unknown.examples.join(', ')}${more}); they are not kept when saving`,
     );
   }
-  return problems;
+  return { problems, assets: assetRules.finish(warn) };
 }

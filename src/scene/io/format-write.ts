@@ -8,11 +8,21 @@
 // - fields come out in a fixed order and only the format's fields are
 //   written, whatever else an in-memory node carries;
 // - a non-finite number or a cyclic tree is an error naming the path, not a
-//   silent `null` or a stack overflow.
+//   silent `null` or a stack overflow;
+// - format v2's additions cost nothing where unused: a key without curves is
+//   written exactly as in version 1, a curve holds only the fields it has,
+//   one line per channel, and only the assets some model mesh uses are
+//   written, last, so the scene stays readable at the top of the file.
 // It is written for speed (plain string appends, no per-value path tracking):
 // the path of a bad number is found by a second walk only when one is met.
 
-import type { ReadonlyKey, ReadonlyScene, ReadonlySceneNode } from '../model/readonly.ts';
+import type {
+  DeepReadonly,
+  ReadonlyKey,
+  ReadonlyScene,
+  ReadonlySceneNode,
+} from '../model/readonly.ts';
+import type { ChannelCurve, ComponentHandles } from '../model/types.ts';
 import { formatPath, type PathSegment, SceneFormatError } from './format-errors.ts';
 import { SCENE_FORMAT, SCENE_FORMAT_VERSION, SCENE_LIMITS } from './schema.ts';
 
@@ -63,6 +73,41 @@ function vector(v: readonly number[]): string {
   return `${out}]`;
 }
 
+function handles(list: readonly DeepReadonly<ComponentHandles>[]): string {
+  let out = '[';
+  for (let i = 0; i < list.length; i++) {
+    if (i > 0) out += ', ';
+    out += `{"in": ${vector(list[i].in)}, "out": ${vector(list[i].out)}}`;
+  }
+  return `${out}]`;
+}
+
+/** One channel's curve on one line, absent fields omitted; '' when it has none. */
+function curve(c: DeepReadonly<ChannelCurve>): string {
+  const parts: string[] = [];
+  if (c.interpolation !== undefined) parts.push(`"interpolation": ${text(c.interpolation)}`);
+  if (c.easing !== undefined) {
+    parts.push(`"easing": ${typeof c.easing === 'string' ? text(c.easing) : vector(c.easing)}`);
+  }
+  if (c.handleType !== undefined) parts.push(`"handleType": ${text(c.handleType)}`);
+  if (c.handles !== undefined) parts.push(`"handles": ${handles(c.handles)}`);
+  return parts.length === 0 ? '' : `{${parts.join(', ')}}`;
+}
+
+function curves(k: ReadonlyKey, indent: string): string {
+  const all = k.curves;
+  if (all === undefined) return '';
+  const inner = `${indent}  `;
+  let body = '';
+  for (const channel of CHANNEL_FIELDS) {
+    const c = all[channel];
+    const written = c === undefined ? '' : curve(c);
+    if (written === '') continue;
+    body += `${body === '' ? '' : ','}\n${inner}"${channel}": ${written}`;
+  }
+  return body === '' ? '' : `,\n${indent}"curves": {${body}\n${indent}}`;
+}
+
 function key(k: ReadonlyKey, indent: string): string {
   const inner = `${indent}  `;
   let out = `{\n${inner}"frame": ${num(k.frame)}`;
@@ -71,6 +116,7 @@ function key(k: ReadonlyKey, indent: string): string {
     if (v === undefined) continue;
     out += `,\n${inner}"${channel}": ${typeof v === 'number' ? num(v) : vector(v)}`;
   }
+  out += curves(k, inner);
   return `${out}\n${indent}}`;
 }
 
@@ -89,6 +135,7 @@ function node(n: ReadonlySceneNode, indent: string, depth: number): string {
   } else if (n.type === 'light') {
     out += `,\n${inner}"light": ${value(n.light, inner, LIGHT_FIELDS)}`;
   }
+  if (n.rotationMode !== undefined) out += `,\n${inner}"rotationMode": ${text(n.rotationMode)}`;
   out += `,\n${inner}"keys": `;
   if (n.keys.length === 0) out += '[]';
   else {
@@ -114,6 +161,37 @@ function node(n: ReadonlySceneNode, indent: string, depth: number): string {
 
 class TooDeep extends Error {}
 
+/** Hashes of the assets the model meshes use, in tree order (iterative: the tree depth is checked by node()). */
+function referencedAssets(root: ReadonlySceneNode): Set<string> {
+  const used = new Set<string>();
+  const stack: ReadonlySceneNode[] = [root];
+  let visited = 0;
+  while (stack.length > 0) {
+    const n = stack.pop()!;
+    // A node inside itself: node() reports it; stop here rather than loop forever.
+    if (++visited > 4 * SCENE_LIMITS.maxNodes) break;
+    if (n.type === 'mesh' && n.primitive.kind === 'model') used.add(n.primitive.asset);
+    for (let i = n.children.length - 1; i >= 0; i--) stack.push(n.children[i]);
+  }
+  return used;
+}
+
+/** The `assets` member (with its leading comma), or '' when no node uses one the scene has. */
+function assets(scene: ReadonlyScene): string {
+  const all = scene.assets;
+  if (all === undefined) return '';
+  const used = referencedAssets(scene.root);
+  let body = '';
+  for (const hash of Object.keys(all)) {
+    if (!used.has(hash)) continue;
+    const a = all[hash];
+    body +=
+      `${body === '' ? '' : ','}\n    ${text(hash)}: {\n      "name": ${text(a.name)},` +
+      `\n      "mediaType": ${text(a.mediaType)},\n      "data": ${text(a.data)}\n    }`;
+  }
+  return body === '' ? '' : `,\n  "assets": {${body}\n  }`;
+}
+
 /** Path of the first non-finite number in `v` (only called after the writer met one). */
 function findBadNumber(v: unknown, path: PathSegment[], depth = 0): string | undefined {
   if (typeof v === 'number') return Number.isFinite(v) ? undefined : formatPath(path);
@@ -138,7 +216,7 @@ export function serializeScene(scene: ReadonlyScene): string {
       `\n  "name": ${text(scene.name)},\n  "fps": ${num(scene.fps)},` +
       `\n  "endFrame": ${num(scene.endFrame)},\n  "interpolation": ${text(scene.interpolation)},` +
       (scene.lighting === undefined ? '' : `\n  "lighting": ${text(scene.lighting)},`) +
-      `\n  "root": ${node(scene.root, '  ', 1)}\n}\n`
+      `\n  "root": ${node(scene.root, '  ', 1)}${assets(scene)}\n}\n`
     );
   } catch (error) {
     if (error instanceof BadNumber) {

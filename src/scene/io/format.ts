@@ -12,15 +12,24 @@
 //   4. the zod schema (schema.ts), the structural source of truth;
 //   5. rules JSON Schema cannot express: unique ids, key order, duplicate
 //      frames, the frame-0 key (repaired), light-only channels (repaired),
-//      unknown fields (ignored, reported once).
+//      curves a channel does not allow (dropped), model meshes without their
+//      asset (placeholders), unused assets (dropped), unknown fields
+//      (ignored, reported once).
 // Every failure is a SceneFormatError listing `path: problem` lines; any other
 // exception escaping these steps is converted into one.
 //
-// Steps 3 and 5 live in format-rules.ts, locating a JSON syntax error the
+// A file carrying embedded models (format v2 `assets`) may be longer than
+// SCENE_LIMITS.maxTextLength by its models' base64 text, and only by that:
+// step 1 lets such a text through only when it mentions "assets", and after
+// parsing the rest of it is held to the plain limit.
+//
+// Steps 3 and 5 live in format-rules.ts (with format-curves.ts and
+// format-assets.ts), locating a JSON syntax error the
 // engine gives no position for in format-json-syntax.ts. See scenes/README.md
 // for the format and what is repaired vs rejected.
 
-import type { Scene, SceneNode, WarningHandler } from '../model/types.ts';
+import type { Asset, Scene, SceneNode, WarningHandler } from '../model/types.ts';
+import { checkSceneTextSize } from './format-assets.ts';
 import {
   asSceneFormatError,
   cappedWarnings,
@@ -37,6 +46,7 @@ import { checkSemantics, checkTreeShape } from './format-rules.ts';
 import {
   SCENE_FORMAT,
   SCENE_FORMAT_VERSION,
+  SCENE_LIMITS,
   SceneFileSchema,
   VECTOR_MESSAGE_PREFIX,
 } from './schema.ts';
@@ -93,8 +103,22 @@ function jsonSyntaxProblem(text: string, error: unknown): SceneFormatProblem {
   return { path: '', message: `malformed JSON${where}: ${reason}${hint}` };
 }
 
+/**
+ * Longest text with embedded models: the plain limit plus the base64 of the
+ * largest total of models, plus 1 MB for their keys and names.
+ */
+const MAX_TEXT_WITH_ASSETS =
+  SCENE_LIMITS.maxTextLength + Math.ceil(SCENE_LIMITS.maxTotalAssetBytes / 3) * 4 + 1_000_000;
+
+function checkTextLength(text: string): void {
+  if (text.length <= SCENE_LIMITS.maxTextLength) return;
+  // Without an embedded model the plain limit holds, and the text is refused unparsed.
+  if (!text.includes('"assets"')) checkTextSize(text);
+  checkTextSize(text, MAX_TEXT_WITH_ASSETS);
+}
+
 function parseJsonText(text: string): unknown {
-  checkTextSize(text);
+  checkTextLength(text);
   const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
   if (!/\S/.test(body)) fail('', 'the file is empty');
   try {
@@ -146,6 +170,8 @@ interface ZodIssueLike {
   options?: readonly unknown[];
   discriminator?: string;
   path?: readonly PropertyKey[];
+  /** invalid_key: what is wrong with the key itself. */
+  issues?: readonly { message?: string }[];
 }
 
 const DISCRIMINATED: Record<string, string> = { type: 'node type', kind: 'primitive kind' };
@@ -188,6 +214,8 @@ function issueMessage(issue: ZodIssueLike): string | undefined {
       }
       case 'invalid_value':
         return `expected ${(issue.values ?? []).map((v) => JSON.stringify(v)).join(' or ')}, got ${got}`;
+      case 'invalid_key':
+        return issue.issues?.[0]?.message;
       case 'invalid_union': {
         const what = DISCRIMINATED[issue.discriminator ?? ''];
         if (what === undefined) return undefined;
@@ -228,7 +256,12 @@ function schemaProblems(raw: unknown, issues: readonly ZodIssueLike[]): SceneFor
 
 // ---------------------------------------------------------------- entry points
 
-function validateDocument(raw: unknown, warn: WarningHandler): Scene {
+/** `textLength`: the JSON text's length, or undefined for an object input. */
+function validateDocument(
+  raw: unknown,
+  textLength: number | undefined,
+  warn: WarningHandler,
+): Scene {
   checkEnvelope(raw);
   checkTreeShape(raw.root);
   const result = SceneFileSchema.safeParse(raw, { error: issueMessage as never });
@@ -236,8 +269,10 @@ function validateDocument(raw: unknown, warn: WarningHandler): Scene {
     throw new SceneFormatError(schemaProblems(raw, result.error.issues as ZodIssueLike[]));
   }
   const file = result.data;
+  const fileAssets: Record<string, Asset> = file.assets ?? {};
+  if (textLength !== undefined) checkSceneTextSize(textLength, fileAssets);
   const root = file.root as SceneNode;
-  const problems = checkSemantics(raw, root, warn);
+  const { problems, assets } = checkSemantics(raw, root, fileAssets, warn);
   if (problems.length > 0) throw new SceneFormatError(problems);
   return {
     name: file.name,
@@ -246,6 +281,7 @@ function validateDocument(raw: unknown, warn: WarningHandler): Scene {
     interpolation: file.interpolation,
     ...(file.lighting === undefined ? {} : { lighting: file.lighting }),
     root,
+    ...(assets === undefined ? {} : { assets }),
   };
 }
 
@@ -259,8 +295,9 @@ export function parseScene(textOrObject: string | unknown, options: SceneReadOpt
   const { warn, flush } = cappedWarnings(options.onWarning);
   let scene: Scene;
   try {
-    const raw = typeof textOrObject === 'string' ? parseJsonText(textOrObject) : textOrObject;
-    scene = validateDocument(raw, warn);
+    const isText = typeof textOrObject === 'string';
+    const raw = isText ? parseJsonText(textOrObject) : textOrObject;
+    scene = validateDocument(raw, isText ? textOrObject.length : undefined, warn);
   } catch (error) {
     throw asSceneFormatError(error);
   }

@@ -6,23 +6,48 @@
 // (unique ids, sorted keys, the frame-0 key carrying every channel) are
 // checked or repaired in format.ts after this schema has passed, and are
 // described in scenes/README.md.
-//
-// Documentation lives in a private registry rather than zod's global one so
-// that re-evaluating this module (Vite HMR, two copies of the bundle) cannot
-// collide on a registered id.
+// The per-key curves (format v2) are in schema-curves.ts, the helpers in
+// schema-doc.ts.
 
 import { z } from 'zod';
 import { formatLimit, VALUE_LIMITS, type ValueRange } from '../model/limits.ts';
+import { KeyCurvesSchema } from './schema-curves.ts';
+import { doc, finite, ranged, rangeWords, sceneSchemaRegistry } from './schema-doc.ts';
+
+export { sceneSchemaRegistry } from './schema-doc.ts';
 
 /** Value of the file's `format` field. */
 export const SCENE_FORMAT = 'keyframe-editor-scene';
-/** The newest format version this code reads and the one it writes. */
-export const SCENE_FORMAT_VERSION = 1;
+/**
+ * The newest format version this code reads and the one it writes. Version 2
+ * added per-key curves, node rotationMode, embedded assets and model meshes;
+ * a version-1 file is a version-2 file without them and reads unchanged.
+ */
+export const SCENE_FORMAT_VERSION = 2;
+
+const MIB = 1024 * 1024;
 
 /** Hard limits of the loaders; everything beyond them is rejected with a SceneFormatError. */
 export const SCENE_LIMITS = {
-  /** Longest accepted text in characters (UTF-16 code units; = bytes for ASCII): 48 MB. Room for a 100 000-key scene pretty-printed with full-precision numbers. */
+  /**
+   * Longest accepted text in characters (UTF-16 code units; = bytes for
+   * ASCII), not counting embedded model data: 48 MB. Room for a 100 000-key
+   * scene pretty-printed with full-precision numbers.
+   */
   maxTextLength: 48_000_000,
+  /**
+   * Largest embedded model, decoded: 100 MiB, the glTF importer's limit
+   * (src/gltf MAX_MODEL_BYTES), so every model it accepts can be saved and read
+   * back. Its base64 text is 4/3 as long (139.8 million characters).
+   */
+  maxAssetBytes: 100 * MIB,
+  /**
+   * All embedded models together, decoded: 200 MiB (two of the largest). The
+   * file text may then reach 48 MB + 280 MB; a JavaScript string holds up to
+   * 2^29 − 24 (≈ 537 million) characters in V8, and the tab holds the text,
+   * the parsed strings and the decoded bytes at once.
+   */
+  maxTotalAssetBytes: 200 * MIB,
   /**
    * Longest legacy (YAML) file in characters: 1 MB, some 45 times the largest
    * known modeler file. YAML parses far slower than JSON (about 1–2 MB/s, and
@@ -42,14 +67,6 @@ export const SCENE_LIMITS = {
   maxIdLength: 256,
 } as const;
 
-/** Registry the JSON Schema generator reads `id` / `description` from. */
-export const sceneSchemaRegistry = z.registry<{ id?: string; description?: string }>();
-
-function doc<T extends z.ZodType>(schema: T, description: string, id?: string): T {
-  sceneSchemaRegistry.add(schema, id === undefined ? { description } : { id, description });
-  return schema;
-}
-
 // Messages of vector-valued fields. format.ts reports a bad element at the
 // field's own path (`…rotation`, not `…rotation[1]`), recognising these by
 // their shared prefix.
@@ -60,26 +77,9 @@ function triple<T extends z.ZodType>(element: T, message: string) {
   return z.tuple([element, element, element], { error: message });
 }
 
-const finite = (message: string) => z.number({ error: message });
-
-/** A number in `range` (model/limits.ts); every failure reads `message` when given, else zod's bound messages. */
-function ranged(range: ValueRange, message?: string) {
-  const error = message === undefined ? undefined : { error: message };
-  let n = (message === undefined ? z.number() : finite(message))
-    .min(range.min, error)
-    .max(range.max, error);
-  const m = range.minMagnitude;
-  if (m !== undefined) {
-    n = n.refine((v) => Math.abs(v) >= m, {
-      error: message ?? `must be at least ${formatLimit(m)} in magnitude`,
-    });
-  }
-  return n;
-}
-
 /** Three numbers in `range`, with the vector message format.ts reports at the field's path. */
 function rangedTriple(range: ValueRange, description: string) {
-  const bounds = `between ${formatLimit(range.min)} and ${formatLimit(range.max)}`;
+  const bounds = rangeWords(range);
   const magnitude =
     range.minMagnitude === undefined
       ? ''
@@ -140,6 +140,7 @@ export const KeySchema = doc(
       ranged(VALUE_LIMITS.intensity).optional(),
       `Lights only: brightness multiplier, 0 to ${formatLimit(VALUE_LIMITS.intensity.max)}.`,
     ),
+    curves: KeyCurvesSchema.optional(),
   }),
   'A key: the node channels set at one frame. Any subset of channels; the frame-0 key carries all of them.',
   'Key',
@@ -184,6 +185,14 @@ export const PrimitiveSchema = doc(
       }),
       'A mesh type that cannot be built (e.g. the old modeler’s Spline); drawn as a wire box.',
     ),
+    doc(
+      z.object({
+        kind: z.literal('model'),
+        asset: z.string().min(1).max(SCENE_LIMITS.maxIdLength),
+        node: z.number().int().min(0),
+      }),
+      'Format version 2: glTF node `node` (an index into the glTF nodes array) of the embedded model `asset` (a key of the file’s assets), drawn with its own materials. A model whose asset the file lacks is read as a placeholder.',
+    ),
   ]),
   `Mesh shape and its sizes in scene units, each from ${formatLimit(VALUE_LIMITS.size.min)} to ${formatLimit(VALUE_LIMITS.size.max)} (a cylinder radius may be 0).`,
   'Primitive',
@@ -227,6 +236,10 @@ const NameSchema = doc(
   z.string().max(SCENE_LIMITS.maxNameLength),
   'Display name; need not be unique.',
 );
+const RotationModeSchema = doc(
+  z.enum(['quaternion', 'euler']).optional(),
+  "Format version 2: how the rotation channel interpolates. 'quaternion' (the default when absent): keys as quaternions on the shortest arc. 'euler': the three keyed angles per component, so 0° → 720° spins twice.",
+);
 const KeysSchema = doc(
   z.array(KeySchema).default([]),
   'Keys sorted by frame, strictly increasing; the first is at frame 0 and carries every channel of the node.',
@@ -239,6 +252,7 @@ const GroupNodeSchema = z.object({
   id: IdSchema,
   name: NameSchema,
   type: z.literal('group'),
+  rotationMode: RotationModeSchema,
   keys: KeysSchema,
   get children() {
     return z.array(SceneNodeSchema).default([]);
@@ -251,6 +265,7 @@ const MeshNodeSchema = z.object({
   type: z.literal('mesh'),
   primitive: PrimitiveSchema,
   material: MaterialSchema,
+  rotationMode: RotationModeSchema,
   keys: KeysSchema,
   get children() {
     return z.array(SceneNodeSchema).default([]);
@@ -262,11 +277,58 @@ const LightNodeSchema = z.object({
   name: NameSchema,
   type: z.literal('light'),
   light: LightParamsSchema,
+  rotationMode: RotationModeSchema,
   keys: KeysSchema,
   get children() {
     return z.array(SceneNodeSchema).default([]);
   },
 });
+
+/** How many bytes a valid, padded base64 text decodes to (computed, not decoded). */
+export function base64ByteLength(data: string): number {
+  const padding = data.endsWith('==') ? 2 : data.endsWith('=') ? 1 : 0;
+  return (data.length / 4) * 3 - padding;
+}
+
+// One character class per character: a backtracking-free scan (about 0.4 s
+// for the 140 million characters of a 100 MiB model in V8).
+const BASE64 = /^[A-Za-z0-9+/]*={0,2}$/;
+const BASE64_MESSAGE =
+  'not valid base64 (the characters A–Z, a–z, 0–9, + and /, padded with = to a multiple of 4)';
+
+export const AssetSchema = doc(
+  z.object({
+    name: doc(
+      z.string().max(SCENE_LIMITS.maxNameLength),
+      'The file name it was imported from, for display.',
+    ),
+    mediaType: z.literal('model/gltf-binary'),
+    data: doc(
+      z
+        .string()
+        .min(1, { error: 'empty (an embedded model has bytes)' })
+        .regex(BASE64, { error: BASE64_MESSAGE })
+        .refine((data) => data.length % 4 === 0, { error: BASE64_MESSAGE })
+        .refine((data) => base64ByteLength(data) <= SCENE_LIMITS.maxAssetBytes, {
+          error: (issue) =>
+            `the model is ${(base64ByteLength(String(issue.input)) / MIB).toFixed(1)} MiB; the limit is ${SCENE_LIMITS.maxAssetBytes / MIB} MiB`,
+        }),
+      'The file’s bytes, base64 (standard alphabet, padded).',
+    ),
+  }),
+  'An embedded file: a glTF binary (.glb) that model meshes draw from.',
+  'Asset',
+);
+
+const AssetsSchema = doc(
+  z.record(
+    z.string().regex(/^[0-9a-f]{64}$/, {
+      error: 'an asset key is the SHA-256 of its bytes: 64 lower-case hex digits',
+    }),
+    AssetSchema,
+  ),
+  'Format version 2: embedded files by the lower-case hex SHA-256 of their bytes. Only assets some node uses are written; a reader drops the others with a warning.',
+);
 
 export const SceneNodeSchema = doc(
   z.discriminatedUnion('type', [GroupNodeSchema, MeshNodeSchema, LightNodeSchema]),
@@ -280,8 +342,8 @@ export const SceneFileSchema = doc(
     $schema: z.string().optional(),
     format: z.literal(SCENE_FORMAT),
     version: doc(
-      z.literal(SCENE_FORMAT_VERSION),
-      'Format version. A reader rejects versions newer than it knows.',
+      z.literal([1, SCENE_FORMAT_VERSION]),
+      'Format version: 2 is written; 1 (without curves, rotationMode, assets and model meshes) is read unchanged. A reader rejects versions newer than it knows.',
     ),
     name: NameSchema,
     fps: doc(
@@ -298,6 +360,7 @@ export const SceneFileSchema = doc(
       "How the viewport lights the scene: 'physical' (the default when absent) or 'classic' (the 2013 modeler's Blinn-Phong, no tone mapping, black background).",
     ),
     root: SceneNodeSchema,
+    assets: AssetsSchema.optional(),
   }),
   'A keyframe-editor scene. Lengths in scene units, angles in degrees, colours linear RGB, frames integers.',
 );

@@ -44,6 +44,23 @@ export const VALUE_LIMITS = {
   frame: { min: 0, max: 1_000_000, integer: true },
   /** Frames per second. */
   fps: { min: 1, max: 240 },
+  /**
+   * A Bezier handle's frame offset from its key (format v2; `in` also ≤ 0,
+   * `out` ≥ 0): as long as the longest interval. Longer offsets change nothing,
+   * as evaluation clamps a handle's frame into its interval.
+   */
+  handleFrames: { min: -1e6, max: 1e6 },
+  /**
+   * A Bezier handle's value offset (scene units, degrees, colour or intensity
+   * units): ten times the value range, so every handle the editor's handle
+   * rules compute fits, while the curve stays far inside float32's range.
+   */
+  handleValue: { min: -1e7, max: 1e7 },
+  /**
+   * y1 and y2 of a custom cubic-bezier easing (x1 and x2 are in [0, 1]). CSS
+   * allows any y; a y of 1000 already overshoots the segment some 400 times.
+   */
+  easingY: { min: -1000, max: 1000 },
 } as const satisfies Record<string, ValueRange>;
 
 export type LimitedValue = keyof typeof VALUE_LIMITS;

@@ -55,4 +55,14 @@ describe('setPrimitive', () => {
     expect(snapshot(editor)).toBe(before);
     expect(events.of('notice').map((n) => n.level)).toEqual(['warning', 'warning']);
   });
+
+  it('refuses turning a mesh into a model mesh (only a glTF import makes one), with a notice', () => {
+    const { editor, events } = makeEditor();
+    const before = snapshot(editor);
+    editor.setPrimitive('box', { kind: 'model', asset: 'a'.repeat(64), node: 0 });
+    expect(snapshot(editor)).toBe(before);
+    expect(events.of('notice').map((n) => n.message)).toEqual([
+      'A model mesh comes only from importing a glTF file (File ▸ Import glTF…)',
+    ]);
+  });
 });

@@ -107,8 +107,8 @@ describe('the envelope', () => {
 
   it('a version newer than this code reads', () => {
     expectFormatError(
-      () => parseScene({ ...validFile(), version: 2, root: { something: 'new' } }),
-      'version: this file was made by a newer version of the editor (format version 2',
+      () => parseScene({ ...validFile(), version: 3, root: { something: 'new' } }),
+      'version: this file was made by a newer version of the editor (format version 3; this one reads up to version 2)',
     );
   });
 

@@ -46,7 +46,7 @@ describe('serializeScene', () => {
     const text = serializeScene(builtScene());
     expect(
       text.startsWith(
-        '{\n  "format": "keyframe-editor-scene",\n  "version": 1,\n  "name": "Built",',
+        '{\n  "format": "keyframe-editor-scene",\n  "version": 2,\n  "name": "Built",',
       ),
     ).toBe(true);
     expect(text.endsWith('}\n')).toBe(true);

@@ -37,10 +37,13 @@ describe('scenes/scene.schema.json', () => {
       'root',
     ]);
     expect(schema.properties.format.const).toBe(SCENE_FORMAT);
-    expect(schema.properties.version.const).toBe(1);
+    expect(schema.properties.version.enum).toEqual([1, 2]);
     expect(schema.properties.root).toEqual({ $ref: '#/$defs/SceneNode' });
     expect(Object.keys(schema.$defs).sort()).toEqual([
+      'Asset',
+      'ComponentHandles',
       'Key',
+      'KeyCurves',
       'LightParams',
       'Material',
       'Primitive',
@@ -69,6 +72,7 @@ describe('scenes/scene.schema.json', () => {
       'plane',
       'teapot',
       'placeholder',
+      'model',
     ]);
     const frame = schema.$defs.Key.properties.frame;
     expect(frame).toMatchObject({ type: 'integer', minimum: 0, maximum: SCENE_LIMITS.maxFrame });
