@@ -46,10 +46,22 @@ const SOLVE_STEPS = 40;
 export function cubicBezierEase(x1: number, y1: number, x2: number, y2: number, t: number): number {
   if (!(t > 0)) return 0;
   if (t >= 1) return 1;
+  return bezierAt(y1, y2, solveBezierParameter(x1, x2, t));
+}
+
+/**
+ * The curve parameter s ∈ [0, 1] at which the unit cubic Bezier with inner
+ * x control values x1, x2 ∈ [0, 1] reaches x(s) = t, for t in (0, 1) (0 for
+ * t ≤ 0, 1 for t ≥ 1): the easing's solve, shared by the Bezier interpolation
+ * kernel (bezier.ts) so that both solve exactly alike.
+ */
+export function solveBezierParameter(x1: number, x2: number, t: number): number {
+  if (!(t > 0)) return 0;
+  if (t >= 1) return 1;
   let s = t;
   for (let n = 0; n < 8; n++) {
     const dx = bezierAt(x1, x2, s) - t;
-    if (Math.abs(dx) < SOLVE_EPSILON) return bezierAt(y1, y2, s);
+    if (Math.abs(dx) < SOLVE_EPSILON) return s;
     const slope = bezierSlope(x1, x2, s);
     if (Math.abs(slope) < 1e-6) break;
     s -= dx / slope;
@@ -66,7 +78,7 @@ export function cubicBezierEase(x1: number, y1: number, x2: number, y2: number, 
     else hi = s;
     s = 0.5 * (lo + hi);
   }
-  return bezierAt(y1, y2, s);
+  return s;
 }
 
 /**

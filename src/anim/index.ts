@@ -2,6 +2,7 @@
 // and numbers in, numbers out; no three.js, no DOM, no other src/ folder.
 // Angles are DEGREES in the Euler API and quaternions are [x, y, z, w].
 export { TrackBank } from './bank.ts';
+export { bezierSegment, clampHandleFrame, setIntervalBezier } from './bezier.ts';
 export { bracket, type KeyIndex } from './bracket.ts';
 export { catmullRom } from './catmull-rom.ts';
 export {
@@ -12,7 +13,9 @@ export {
   setIntervalEasing,
 } from './easing.ts';
 export { eulerToQuat, quatToEuler } from './euler.ts';
+export { alignHandle, type ComputedHandleType, computeHandles } from './handles.ts';
 export { locateKey } from './interval.ts';
+export { type IntervalMode, setIntervalMode } from './modes.ts';
 export { alignQuatHemispheres, normalizeQuat, quatDot, quatMultiply } from './quat.ts';
 export {
   resetTrackCaches,

@@ -36,6 +36,12 @@ import { buildKeyIndex, type KeyIndex } from './bracket.ts';
  *   (x1, y1, x2, y2; x1 = NaN for none) that remaps the interval's progress
  *   before its kernel (easing.ts); null when no interval is eased. Set it
  *   with `setIntervalEasing`.
+ * - `modes` (data): per key interval, the mode it interpolates with (a
+ *   modes.ts code; 0 = the mode the sampler is called with); null when every
+ *   interval uses the sampler's. Set it with `setIntervalMode`.
+ * - `bezier` (data): per key interval, 4 numbers per component (bezier.ts:
+ *   x1, y1, x2, y2 of its control points) for the intervals whose mode is
+ *   'bezier'; null when none is. Set it with `setIntervalBezier`.
  * Hence a track object must stay writable (not frozen).
  */
 export type Track = {
@@ -45,6 +51,8 @@ export type Track = {
   cursor?: number;
   intervalCache?: Float64Array | null;
   easing?: Float64Array | null;
+  modes?: Uint8Array | null;
+  bezier?: Float64Array | null;
   index?: KeyIndex | null;
 };
 
@@ -129,6 +137,8 @@ export function createTrack(
     cursor: 0,
     intervalCache: null,
     easing: null,
+    modes: null,
+    bezier: null,
     index: buildKeyIndex(timesCopy),
   };
 }

@@ -24,12 +24,14 @@ import {
   type NodeState,
   type ReadonlyScene,
   type ReadonlySceneNode,
+  type RotationMode,
   type Scene,
   serializeScene,
   type Vec3,
 } from '../scene/index.ts';
 import { BatchRecorder, type ChangeOptions } from './batch.ts';
 import { systemClock } from './clock.ts';
+import * as curves from './commands/curves.ts';
 import { applyEdits, type Edit, mergeEdits, revertEdits, Transaction } from './commands/edits.ts';
 import { setFpsKeepTiming } from './commands/key-commands.ts';
 import { moveKeyframeTo, removeKeyframeAt } from './commands/keys.ts';
@@ -387,6 +389,23 @@ export class Editor {
 
   cancelKeyDrag(): void {
     this.#keys.cancelDrag();
+  }
+
+  // ------------------------------------------------------------ per-key curves (commands/curves.ts)
+
+  /** The keys' interpolation, easing and / or handle type (the segment leaving each key): one undo step. */
+  setKeyInterpolation(refs: readonly KeyRef[], patch: curves.KeyCurvePatch): void {
+    this.#run((tx) => curves.setKeyInterpolation(tx, refs, patch));
+  }
+
+  /** How the node's rotation keys interpolate: as quaternions (default) or per Euler angle. */
+  setRotationMode(nodeId: string, mode: RotationMode): void {
+    this.#run((tx) => curves.setRotationMode(tx, nodeId, mode));
+  }
+
+  /** One component's Bezier handles of one key; a stream of calls on the same handle merges into one step. */
+  setKeyHandles(ref: KeyRef, component: number, handles: curves.HandlePatch): void {
+    this.#run((tx) => curves.setKeyHandles(tx, ref, component, handles));
   }
 
   // ------------------------------------------------------------ node commands

@@ -1,5 +1,12 @@
 // Public face of the headless editor core (src/editor): see CONTRACT.md.
 export { ManualClock, systemClock } from './clock.ts';
+export {
+  EASING_NAMES,
+  HANDLE_TYPE_NAMES,
+  type HandlePatch,
+  INTERPOLATION_NAMES,
+  type KeyCurvePatch,
+} from './commands/curves.ts';
 export type { PrimitivePatch } from './commands/validate.ts';
 export { Editor, type EditorOptions } from './editor.ts';
 export { type LoadedFile, loadSceneFile } from './files.ts';

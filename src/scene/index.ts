@@ -3,6 +3,16 @@
 
 // --- model, ids, keyframes, evaluation, compile (scene core) ---
 export { type CompiledScene, compileScene, LIGHT_STRIDE, POSE_STRIDE } from './eval/compile.ts';
+export {
+  alignedHandle,
+  allowedInterpolations,
+  CHANNEL_COMPONENTS,
+  channelHasHandles,
+  HANDLE_LIMITS,
+  type KeyHandles,
+  keyHandles,
+  segmentInterpolation,
+} from './eval/curves.ts';
 export { evaluateNode, evaluateScene, stateAt } from './eval/evaluate.ts';
 export { buildNodeTracks, type NodeTracks } from './eval/tracks.ts';
 export {

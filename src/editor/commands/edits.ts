@@ -17,6 +17,7 @@ import {
   type LightParams,
   type Material,
   type Primitive,
+  type RotationMode,
   removeNode,
   type Scene,
   type SceneNode,
@@ -29,6 +30,8 @@ export interface NodeFields {
   primitive: Primitive;
   material: Material;
   light: LightParams;
+  /** undefined: the field is removed (absent = 'quaternion'). */
+  rotationMode: RotationMode | undefined;
 }
 
 /** Scene-wide settings. */
@@ -67,6 +70,9 @@ function requireNode(store: DocumentStore, id: string): SceneNode {
 function assignFields(node: SceneNode, fields: Partial<NodeFields>): void {
   // Field presence was checked against the node type when the edit was made.
   Object.assign(node, fields);
+  // Optional fields set to undefined are removed, so the document stays as a file has it.
+  const record = node as unknown as Record<string, unknown>;
+  for (const name of Object.keys(fields)) if (record[name] === undefined) delete record[name];
 }
 
 function moveTo(store: DocumentStore, id: string, place: Place): void {
