@@ -32,6 +32,7 @@ import { BatchRecorder, type ChangeOptions } from './batch.ts';
 import { systemClock } from './clock.ts';
 import { applyEdits, type Edit, mergeEdits, revertEdits, Transaction } from './commands/edits.ts';
 import { setFpsKeepTiming } from './commands/key-commands.ts';
+import { type KeyValueEdit, setKeyValues } from './commands/key-values.ts';
 import { moveKeyframeTo, removeKeyframeAt } from './commands/keys.ts';
 import * as nodes from './commands/nodes.ts';
 import * as props from './commands/props.ts';
@@ -56,6 +57,7 @@ import { KeyTranslationEditing } from './key-translation.ts';
 import { Playback } from './playback.ts';
 import { DisplaySampler, overlayPose, PoseOverlay } from './pose.ts';
 import { patchPrefs } from './prefs.ts';
+import { PreviewBatch } from './preview-batch.ts';
 import { Selection, type SelectMode } from './selection.ts';
 import {
   type Clock,
@@ -97,6 +99,7 @@ export class Editor {
   readonly #editing: StateEditing;
   readonly #keys: KeyEditing;
   readonly #keyTranslation: KeyTranslationEditing;
+  readonly #preview = new PreviewBatch();
   #prefs: Readonly<EditorPrefs>;
   #frame = 0;
   /** The file the document was opened from or last saved as; null for a new scene never saved. */
@@ -263,6 +266,7 @@ export class Editor {
   cancelDrag(): void {
     this.#editing.cancelDrag();
     this.#keyTranslation.cancel();
+    this.cancelPreview();
   }
 
   /** The motion path's key handles (key-translation.ts): the translation of `nodeId`'s key at `frame`, in its
@@ -274,6 +278,70 @@ export class Editor {
     options?: { preview?: boolean },
   ): void {
     this.#keyTranslation.set(nodeId, frame, translation, options?.preview === true);
+  }
+
+  // ------------------------------------------------------------ key values, previewed batches (graph editor)
+
+  /** 'Edit N keys': single components of keys at any frame (rotation: the key's Euler angle, degrees). */
+  setKeyValues(edits: readonly KeyValueEdit[]): void {
+    this.stop();
+    this.#run((tx) => setKeyValues(tx, edits));
+  }
+
+  /** Runs `fn`'s commands as a live preview (preview-batch.ts): the document shows them, no undo step yet;
+   *  a later call replaces the preview; commitPreview() makes ONE step, cancelPreview() reverts. */
+  previewBatch(label: string, fn: () => void): boolean {
+    if (this.#batch !== null) {
+      this.#notice('warning', 'A preview cannot start inside a batch');
+      return false;
+    }
+    if (this.#refusedWhileHeld()) return false;
+    this.stop();
+    const reverted = this.#revertPreview();
+    this.#preview.begin(this.keySelection);
+    this.#preview.open = true;
+    let ok: boolean;
+    try {
+      ok = this.batch(label, fn);
+    } finally {
+      this.#preview.open = false;
+    }
+    if (reverted !== null && this.#preview.held === null) {
+      this.#documentChanged(`Cancel ${reverted.label}`, {});
+    }
+    return ok;
+  }
+
+  /** Makes the held preview ONE undo step with its label (nothing held: nothing happens); ends the gesture. */
+  commitPreview(): void {
+    if (this.#preview.open) return;
+    const held = this.#preview.take(true);
+    if (held === null) return;
+    this.#history.push(held.label, [...held.edits], undefined, this.#clock.now());
+    this.#documentChanged(held.label, {});
+  }
+
+  /** Reverts the held preview and the key selection it moved; ends the gesture. */
+  cancelPreview(): void {
+    if (this.#preview.open || !this.#preview.active) return;
+    const reverted = this.#revertPreview();
+    this.#preview.take(true);
+    if (reverted !== null) this.#documentChanged(`Cancel ${reverted.label}`, {});
+  }
+
+  /** The label of the preview being shown, or null. */
+  get previewing(): string | null {
+    return this.#preview.held?.label ?? null;
+  }
+
+  /** Undoes the held preview's edits without telling anyone yet; puts back the gesture's first selection. */
+  #revertPreview(): { label: string } | null {
+    const held = this.#preview.take(false);
+    if (held === null) return null;
+    revertEdits(this.#store, held.edits);
+    this.#keys.documentChanged();
+    this.#keys.select(held.keySelection, 'replace');
+    return held;
   }
 
   // ------------------------------------------------------------ keyframe commands
@@ -521,6 +589,11 @@ export class Editor {
   }
 
   #finishBatch(label: string, batch: BatchRecorder): void {
+    if (this.#preview.open && batch.edits.length > 0) {
+      this.#preview.hold(label, batch.edits);
+      this.#documentChanged(`Preview ${label}`, batch.options, batch.selectionChanged);
+      return;
+    }
     if (batch.edits.length > 0) {
       // No merge key: a batch is a gesture of its own, never folded into the previous step.
       this.#history.push(label, batch.edits, undefined, this.#clock.now());
@@ -746,6 +819,7 @@ export class Editor {
   #run(build: (tx: Transaction) => CommandInfo, options: ChangeOptions = {}): CommandInfo | null {
     if (this.#refusedWhileHeld()) return null;
     this.#keyTranslation.cancel();
+    this.cancelPreview();
     const tx = new Transaction(this.#store);
     let info: CommandInfo;
     try {

@@ -1,5 +1,6 @@
 // Public face of the headless editor core (src/editor): see CONTRACT.md.
 export { ManualClock, systemClock } from './clock.ts';
+export { CHANNEL_COMPONENTS, type KeyValueEdit } from './commands/key-values.ts';
 export type { PrimitivePatch } from './commands/validate.ts';
 export { Editor, type EditorOptions } from './editor.ts';
 export { type LoadedFile, loadSceneFile } from './files.ts';
