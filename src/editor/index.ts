@@ -7,6 +7,7 @@ export {
   INTERPOLATION_NAMES,
   type KeyCurvePatch,
 } from './commands/curves.ts';
+export type { KeyValueEdit } from './commands/key-values.ts';
 export type { PrimitivePatch } from './commands/validate.ts';
 export { Editor, type EditorOptions } from './editor.ts';
 export { type LoadedFile, loadSceneFile } from './files.ts';

@@ -5,10 +5,7 @@
 export { type CompiledScene, compileScene, LIGHT_STRIDE, POSE_STRIDE } from './eval/compile.ts';
 export {
   alignedHandle,
-  allowedInterpolations,
-  CHANNEL_COMPONENTS,
   channelHasHandles,
-  HANDLE_LIMITS,
   type KeyHandles,
   keyHandles,
   segmentInterpolation,
@@ -34,6 +31,7 @@ export {
   sceneJsonSchema,
   sceneJsonSchemaText,
 } from './io/schema.ts';
+export { allowedInterpolations, CHANNEL_COMPONENTS } from './model/curves.ts';
 export { searchKeys } from './model/frames.ts';
 export { newId, newIds, slugify } from './model/ids.ts';
 export {

@@ -24,6 +24,7 @@ import {
   clampHandleFrame,
   computeHandles,
 } from '../../anim/index.ts';
+import { allowedInterpolations, CHANNEL_COMPONENTS } from '../model/curves.ts';
 import { defaultState } from '../model/model.ts';
 import type { ReadonlyKey, ReadonlySceneNode } from '../model/readonly.ts';
 import type {
@@ -34,39 +35,6 @@ import type {
   KeyInterpolation,
   RotationMode,
 } from '../model/types.ts';
-
-/**
- * Bounds of a stored handle offset: frames within the format's frame range,
- * values within ±1e6 (the channels' own range). The editor refuses handles
- * outside them.
- */
-export const HANDLE_LIMITS = { frames: 1_000_000, value: 1e6 } as const;
-
-/** Numbers per key of each channel (rotation: the three Euler angles). */
-export const CHANNEL_COMPONENTS: Readonly<Record<Channel, number>> = {
-  translation: 3,
-  rotation: 3,
-  scale: 3,
-  color: 3,
-  intensity: 1,
-};
-
-const QUATERNION_ROTATION: readonly KeyInterpolation[] = ['auto', 'constant', 'linear', 'smooth'];
-const PER_COMPONENT: readonly KeyInterpolation[] = [
-  'auto',
-  'constant',
-  'linear',
-  'catmull-rom',
-  'bezier',
-];
-
-/** The interpolations a key of `channel` may have on a node with `rotationMode` (absent = 'quaternion'). */
-export function allowedInterpolations(
-  channel: Channel,
-  rotationMode: RotationMode | undefined,
-): readonly KeyInterpolation[] {
-  return channel === 'rotation' && rotationMode !== 'euler' ? QUATERNION_ROTATION : PER_COMPONENT;
-}
 
 /** Whether `channel` of `node` has Bezier handles at all (every channel but a quaternion rotation). */
 export function channelHasHandles(node: ReadonlySceneNode, channel: Channel): boolean {
