@@ -219,7 +219,7 @@ describe('setKeyHandles', () => {
     h.editor.setKeyHandles(r, 0, { in: [1, 0] });
     h.editor.setKeyHandles(r, 0, { out: [-1, 0] });
     h.editor.setKeyHandles(r, 0, { out: [1, Number.POSITIVE_INFINITY] });
-    h.editor.setKeyHandles(r, 0, { out: [1, 2e6] });
+    h.editor.setKeyHandles(r, 0, { out: [1, 2e7] });
     h.editor.setKeyHandles(ref('arm', 'rotation', 30), 0, { out: [1, 1] });
     h.editor.setKeyHandles(ref('arm', 'translation', 31), 0, { out: [1, 1] });
     expect(h.events.notices()).toHaveLength(8);
