@@ -117,8 +117,8 @@ const gltf = new GltfFiles(editor, alerts, {
   download: downloadBlob,
   importModel: async (bytes, name, s) => {
     const model = await readGltfModel(bytes, name, { fps: s.fps, interpolation: s.interpolation });
-    const { group } = modelToSceneNodes(model);
-    return { group, lastFrame: model.lastFrame, warnings: model.warnings };
+    const { group, assets } = modelToSceneNodes(model);
+    return { group, assets, lastFrame: model.lastFrame, warnings: model.warnings };
   },
 });
 layout.overlays.append(gltf.dom);

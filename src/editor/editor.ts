@@ -11,6 +11,7 @@
 // ephemeral state (frame, playback, selection, pending edits, drag).
 
 import {
+  type Asset,
   type Channel,
   type CompiledScene,
   createScene,
@@ -399,10 +400,18 @@ export class Editor {
     return id;
   }
 
-  /** Inserts a copy of a detached subtree (fresh ids given here) under `parentId` ?? root; selects it. */
-  insertNodes(node: ReadonlySceneNode, parentId?: string, label = `Add ${node.name}`): string {
+  /**
+   * Inserts a copy of a detached subtree (fresh ids given here) under `parentId` ?? root; selects it.
+   * `assets`: files its 'model' meshes draw from, added to Scene.assets in the same undo step.
+   */
+  insertNodes(
+    node: ReadonlySceneNode,
+    parentId?: string,
+    label = `Add ${node.name}`,
+    assets?: Readonly<Record<string, Readonly<Asset>>>,
+  ): string {
     const parent = parentId ?? this.scene.root.id;
-    const id = this.#run((tx) => nodes.insertSubtree(tx, node, parent, label))?.ids?.[0];
+    const id = this.#run((tx) => nodes.insertSubtree(tx, node, parent, label, assets))?.ids?.[0];
     if (id === undefined) return '';
     this.select(id);
     return id;

@@ -24,6 +24,17 @@ export {
   sceneJsonSchema,
   sceneJsonSchemaText,
 } from './io/schema.ts';
+export {
+  assetBytes,
+  base64ToBytes,
+  bytesToBase64,
+  glbJsonText,
+  isGlb,
+  type ModelNodeSummary,
+  modelNodeSummary,
+  sha256Hex,
+  usedAssetKeys,
+} from './model/assets.ts';
 export { searchKeys } from './model/frames.ts';
 export { newId, newIds, slugify } from './model/ids.ts';
 export {

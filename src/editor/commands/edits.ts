@@ -31,8 +31,11 @@ export interface NodeFields {
   light: LightParams;
 }
 
-/** Scene-wide settings. */
-export type SceneFields = Pick<Scene, 'name' | 'fps' | 'endFrame' | 'interpolation' | 'lighting'>;
+/** Scene-wide settings, and the asset table (replaced whole, never edited in place). */
+export type SceneFields = Pick<
+  Scene,
+  'name' | 'fps' | 'endFrame' | 'interpolation' | 'lighting' | 'assets'
+>;
 
 export interface Place {
   parentId: string;

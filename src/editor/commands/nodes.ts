@@ -3,6 +3,7 @@
 // then they edit through the Transaction, which records where each node was.
 
 import {
+  type Asset,
   cloneNode,
   createGroup,
   createLight,
@@ -100,12 +101,35 @@ export function insertSubtree(
   node: ReadonlySceneNode,
   parentId: string,
   label: string,
+  assets: Readonly<Record<string, Readonly<Asset>>> = {},
 ): CommandInfo {
   requireNode(tx, parentId);
   const copy = structuredClone(node) as SceneNode;
+  const known = tx.scene.assets ?? {};
   for (const part of walkSubtree(copy)) {
     if (part.keys[0]?.frame !== 0)
       refuse(`Cannot insert '${node.name}': '${part.name}' has no frame-0 key`);
+    if (part.type === 'mesh' && part.primitive.kind === 'model') {
+      const key = part.primitive.asset;
+      if (known[key] === undefined && assets[key] === undefined)
+        refuse(`Cannot insert '${node.name}': the model file of '${part.name}' was not given`);
+    }
+  }
+  for (const [key, asset] of Object.entries(assets)) {
+    if (
+      !/^[0-9a-f]{64}$/.test(key) ||
+      asset?.mediaType !== 'model/gltf-binary' ||
+      typeof asset.data !== 'string' ||
+      typeof asset.name !== 'string'
+    )
+      refuse(`Cannot insert '${node.name}': '${asset?.name ?? key}' is not a glTF binary asset`);
+  }
+  // Assets are content-addressed: one already in the document is the same file.
+  const added = Object.keys(assets).filter((key) => known[key] === undefined);
+  if (added.length > 0) {
+    const merged: Record<string, Asset> = { ...known };
+    for (const key of added) merged[key] = { ...assets[key] };
+    tx.setSceneFields({ assets: merged });
   }
   for (const part of walkSubtree(copy)) part.id = newId(tx.scene, part.name);
   tx.insert(parentId, copy);

@@ -4,6 +4,8 @@
 // 100 MB. Each refusal is a GltfImportError with a message that names the
 // file and the problem, for the user.
 
+import { glbJsonText, isGlb } from '../../scene/index.ts';
+
 export class GltfImportError extends Error {
   override readonly name = 'GltfImportError';
 }
@@ -35,9 +37,6 @@ export const SUPPORTED_REQUIRED_EXTENSIONS: ReadonlySet<string> = new Set([
   'EXT_mesh_gpu_instancing',
 ]);
 
-const GLB_MAGIC = 0x46546c67; // 'glTF' little-endian
-const JSON_CHUNK = 0x4e4f534a; // 'JSON'
-
 /** The parts of the glTF JSON the checks read. */
 export interface GltfJson {
   asset?: { version?: string };
@@ -64,8 +63,8 @@ export function checkGltfFile(bytes: Uint8Array, fileName: string): CheckedFile 
     );
   }
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  const binary = bytes.byteLength >= 4 && view.getUint32(0, true) === GLB_MAGIC;
-  const json = binary ? glbJson(view, fileName) : gltfJson(bytes, fileName);
+  const binary = isGlb(bytes);
+  const json = binary ? glbJson(view, bytes, fileName) : gltfJson(bytes, fileName);
   const version = json.asset?.version;
   if (typeof version !== 'string' || !version.startsWith('2.')) {
     throw new GltfImportError(
@@ -99,14 +98,12 @@ function notGltf(fileName: string): GltfImportError {
   );
 }
 
-function glbJson(view: DataView, fileName: string): GltfJson {
+function glbJson(view: DataView, bytes: Uint8Array, fileName: string): GltfJson {
   if (view.byteLength < 20 || view.getUint32(4, true) !== 2) {
     throw new GltfImportError(`'${fileName}' is a binary glTF of a version other than 2.`);
   }
-  const length = view.getUint32(12, true);
-  if (view.getUint32(16, true) !== JSON_CHUNK || 20 + length > view.byteLength)
-    throw notGltf(fileName);
-  const text = new TextDecoder().decode(new Uint8Array(view.buffer, view.byteOffset + 20, length));
+  const text = glbJsonText(bytes);
+  if (text === undefined) throw notGltf(fileName);
   return parseJson(text, fileName);
 }
 

@@ -5,18 +5,26 @@
 //
 // Each model node remembers its glTF node index (its position in the file's
 // `nodes`), which is how the document refers to the part of the model it
-// draws. Meshes are not converted: the viewport draws them from the original
-// bytes with three.js's GLTFLoader.
+// draws. Meshes are not converted: the file's .glb bytes become an asset of
+// the document (Scene.assets, keyed by their SHA-256; a .gltf with embedded
+// buffers is rewritten as .glb by gltf-transform) and a node with a mesh
+// becomes a 'model' mesh that the viewport draws from those bytes with
+// three.js's GLTFLoader.
 
-import { type Accessor, type Node, WebIO } from '@gltf-transform/core';
+import { type Accessor, type Document, type Node, WebIO } from '@gltf-transform/core';
 import { KHRONOS_EXTENSIONS } from '@gltf-transform/extensions';
 import { type InterpolationMode, quatToEuler } from '../../anim/index.ts';
 import {
+  type Asset,
+  bytesToBase64,
   createGroup,
+  createMesh,
   createScene,
   type GroupNode,
   type Interpolation,
   type Key,
+  type MeshNode,
+  sha256Hex,
   type Vec3,
 } from '../../scene/index.ts';
 import { checkGltfFile, GltfImportError } from './check.ts';
@@ -39,6 +47,8 @@ export interface GltfModel {
   readonly name: string;
   readonly binary: boolean;
   readonly roots: ModelNode[];
+  /** The file as a .glb asset and its key in Scene.assets (the SHA-256 of the .glb bytes). */
+  readonly asset: { readonly key: string; readonly value: Asset };
   /** The last keyed frame (0 for a still model). */
   readonly lastFrame: number;
   /** For the user: what was approximated or left out. */
@@ -159,7 +169,31 @@ export async function readGltfModel(
   const scene = root.getDefaultScene() ?? root.listScenes()[0];
   const roots = scene?.listChildren().map(toModelNode) ?? [];
   if (roots.length === 0) throw new GltfImportError(`'${fileName}' has no nodes to import.`);
-  return { name: baseName(fileName), binary, roots, lastFrame, warnings };
+  // The original bytes when they are a .glb already (what the user gave, bit for bit).
+  const glb = binary ? bytes : await writeGlb(document, fileName);
+  const asset: Asset = {
+    name: fileName.replace(/^.*[\\/]/, '').replace(/\.gltf$/i, '.glb'),
+    mediaType: 'model/gltf-binary',
+    data: bytesToBase64(glb),
+  };
+  return {
+    name: baseName(fileName),
+    binary,
+    roots,
+    asset: { key: await sha256Hex(glb), value: asset },
+    lastFrame,
+    warnings,
+  };
+}
+
+async function writeGlb(document: Document, fileName: string): Promise<Uint8Array> {
+  try {
+    return await new WebIO().registerExtensions(KHRONOS_EXTENSIONS).writeBinary(document);
+  } catch (error) {
+    throw new GltfImportError(
+      `'${fileName}' could not be converted to .glb: ${error instanceof Error ? error.message : String(error)}`,
+    );
+  }
 }
 
 /** The node's keys: the rest TRS at frame 0, then every animated channel's keys. */
@@ -221,6 +255,8 @@ function resamplingWarnings(
 export interface ImportedNodes {
   /** The new group named after the file, holding the model's nodes. */
   readonly group: GroupNode;
+  /** The asset the group's 'model' meshes draw from, to add to Scene.assets with it. */
+  readonly assets: Record<string, Asset>;
   /** Scene node id → glTF node index, for every node that stands for a glTF node. */
   readonly gltfNodes: Map<string, number>;
 }
@@ -234,14 +270,16 @@ export function modelToSceneNodes(model: GltfModel): ImportedNodes {
   const scene = createScene();
   const group = createGroup(scene, model.name);
   const gltfNodes = new Map<string, number>();
-  const toScene = (node: ModelNode): GroupNode => {
-    // createGroup reserves its id at once: siblings of the same name get -2, -3, …
-    const created = createGroup(scene, node.name);
+  const toScene = (node: ModelNode): GroupNode | MeshNode => {
+    // The create* factories reserve ids at once: siblings of the same name get -2, -3, …
+    const created = node.hasMesh
+      ? createMesh(scene, { kind: 'model', asset: model.asset.key, node: node.gltfNode }, node.name)
+      : createGroup(scene, node.name);
     gltfNodes.set(created.id, node.gltfNode);
     created.keys = node.keys.map((key) => structuredClone(key));
     created.children = node.children.map(toScene);
     return created;
   };
   group.children = model.roots.map(toScene);
-  return { group, gltfNodes };
+  return { group, assets: { [model.asset.key]: model.asset.value }, gltfNodes };
 }

@@ -4,12 +4,11 @@
 // file, one undo step. src/gltf is injected (main.ts passes it in: ui never
 // imports gltf), so this stays the thin UI layer: ask, download or insert,
 // tell the user what did not carry over. A refused file changes nothing.
-//
-// Not yet: the model's meshes are not drawn (the document has no `assets`
-// table for the file's bytes yet; see the glTF issue).
+// The file's .glb bytes join Scene.assets in the same undo step (the model's
+// meshes draw from them).
 
 import type { Editor } from '../../editor/index.ts';
-import type { GroupNode, ReadonlyScene } from '../../scene/index.ts';
+import type { Asset, GroupNode, ReadonlyScene } from '../../scene/index.ts';
 import { h } from '../kit/index.ts';
 import type { Alerts } from './alerts.ts';
 
@@ -27,14 +26,20 @@ export interface GltfServices {
   exportGlb(scene: ReadonlyScene): Promise<{ bytes: Uint8Array; notes: string[] }>;
   download(blob: Blob, fileName: string): void;
   /**
-   * The model in `bytes` as a detached group for `scene` (fresh ids), its last
-   * keyed frame and warnings; rejects with a message for the user.
+   * The model in `bytes` as a detached group for `scene` (fresh ids), the
+   * assets its meshes draw from, its last keyed frame and warnings; rejects
+   * with a message for the user.
    */
   importModel(
     bytes: Uint8Array,
     fileName: string,
     scene: ReadonlyScene,
-  ): Promise<{ group: GroupNode; lastFrame: number; warnings: string[] }>;
+  ): Promise<{
+    group: GroupNode;
+    assets: Record<string, Asset>;
+    lastFrame: number;
+    warnings: string[];
+  }>;
 }
 
 export class GltfFiles {
@@ -76,14 +81,14 @@ export class GltfFiles {
     try {
       const bytes = new Uint8Array(await file.arrayBuffer());
       const editor = this.#editor;
-      const { group, lastFrame, warnings } = await this.#services.importModel(
+      const { group, assets, lastFrame, warnings } = await this.#services.importModel(
         bytes,
         file.name,
         editor.scene,
       );
       editor.batch(`Import ${file.name}`, () => {
-        editor.insertNodes(group, undefined, `Import ${file.name}`);
-        if (lastFrame > editor.scene.endFrame) editor.setEndFrame(lastFrame);
+        const inserted = editor.insertNodes(group, undefined, `Import ${file.name}`, assets);
+        if (inserted !== '' && lastFrame > editor.scene.endFrame) editor.setEndFrame(lastFrame);
       });
       if (warnings.length > 0) this.#alerts.toast('warning', warnings.join(' '));
     } catch (error) {
