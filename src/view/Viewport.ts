@@ -135,7 +135,7 @@ export class Viewport {
     this.#scene.add(this.#camera); // the fallback headlight rides on the camera
     this.#grid = buildGrid();
     this.#scene.add(this.#grid);
-    this.#graph = new SceneGraph(this.#camera);
+    this.#graph = new SceneGraph(this.#camera, () => this.#invalidate('structure'));
     this.#scene.add(this.#graph.root);
     this.#outline = new SelectionOutline(this.#graph);
     this.#onionSkin = new OnionSkin(editor, this.#graph);

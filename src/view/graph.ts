@@ -6,7 +6,10 @@
 // a placeholder wire box, a light rig, or nothing for groups) with an identity
 // matrix that is never recomposed; the node's children's groups follow.
 // Keeping content apart from the transform group means a primitive or
-// material change swaps one child and leaves the hierarchy alone.
+// material change swaps one child and leaves the hierarchy alone. A 'model'
+// mesh's content is a group of the imported glTF node's own meshes
+// (model-assets.ts), each pickable as the scene node; until its asset has
+// decoded it is the placeholder box.
 //
 // sync() reconciles the graph with the document incrementally (O(n), cheap
 // string keys; unchanged nodes keep their objects). applyPoses() writes a
@@ -27,6 +30,7 @@ import {
 } from '../scene/index.ts';
 import { buildLightRig, type LightRig, lightKey, NODE_ID, PICK_ONLY } from './lights.ts';
 import { MaterialCache } from './materials.ts';
+import { type ModelAssets, sharedModelAssets } from './model-assets.ts';
 import { GeometryCache } from './primitives.ts';
 
 interface Entry {
@@ -37,6 +41,10 @@ interface Entry {
   mesh: THREE.Mesh | null;
   /** Placeholders: the wire box drawn instead of the (invisible, pickable) mesh. */
   wire: THREE.LineSegments | null;
+  /** 'model' meshes once their asset has decoded: the glTF node's meshes (mesh is null then). */
+  model: THREE.Group | null;
+  /** Asset key and glTF node `model` draws. */
+  modelKey: string;
   light: LightRig | null;
   /** A plane primitive (see bounds' skipPlanes). */
   plane: boolean;
@@ -70,6 +78,12 @@ export class SceneGraph {
   readonly #fallback: THREE.Group;
   #pass = 0;
   #hasSceneLights = false;
+  readonly #models: ModelAssets;
+  readonly #onModelReady: () => void;
+  /** The assets of the scene being synced, and the keys this graph draws from (retained in #models). */
+  #sceneAssets: ReadonlyScene['assets'];
+  #assetsInUse = new Set<string>();
+  #assetsSeen = new Set<string>();
 
   /** Groups in compiled.nodeIds order (null for an id the graph does not know). */
   #byIndex: (THREE.Group | null)[] = [];
@@ -77,7 +91,14 @@ export class SceneGraph {
   #lightsByIndex: (LightRig | null)[] = [];
   #compiled: CompiledScene | null = null;
 
-  constructor(headlightParent: THREE.Object3D) {
+  /** `onModelReady`: an imported model has decoded, sync again to draw it. */
+  constructor(
+    headlightParent: THREE.Object3D,
+    onModelReady: () => void = () => {},
+    models: ModelAssets = sharedModelAssets,
+  ) {
+    this.#models = models;
+    this.#onModelReady = onModelReady;
     this.root.name = 'document';
     // A faint sky/ground fill plus a headlight riding on the camera, used only
     // while the document has no lights of its own: the original rendered with
@@ -122,6 +143,8 @@ export class SceneGraph {
     const lighting = scene.lighting ?? 'physical';
     const sceneAmbient = this.#sceneAmbient(scene, lighting);
     this.pickables.length = 0;
+    this.#sceneAssets = scene.assets;
+    this.#assetsSeen = new Set();
     // Iterative pre-order walk: deep chains do not overflow the stack.
     const stack: [ReadonlySceneNode, THREE.Object3D][] = [[scene.root, this.root]];
     while (stack.length > 0) {
@@ -129,6 +152,7 @@ export class SceneGraph {
       const entry = this.#syncNode(node, sceneAmbient, lighting, pass);
       if (entry.group.parent !== parent) parent.add(entry.group);
       if (entry.mesh !== null) this.pickables.push(entry.mesh);
+      if (entry.model !== null) this.pickables.push(...entry.model.children);
       if (entry.light !== null) this.pickables.push(entry.light.pick);
       for (let i = node.children.length - 1; i >= 0; i--) {
         stack.push([node.children[i], entry.group]);
@@ -142,6 +166,7 @@ export class SceneGraph {
     }
     this.#geometries.sweep();
     this.#materials.sweep();
+    this.#retainAssets(this.#assetsSeen);
     this.#fallback.visible = !this.#hasSceneLights;
     this.#headlight.visible = !this.#hasSceneLights;
     this.#compiled = null;
@@ -191,6 +216,8 @@ export class SceneGraph {
         group,
         mesh: null,
         wire: null,
+        model: null,
+        modelKey: '',
         light: null,
         plane: false,
         seen: 0,
@@ -210,7 +237,9 @@ export class SceneGraph {
     sceneAmbient: Color,
     lighting: Lighting,
   ): void {
-    const placeholder = node.primitive.kind === 'placeholder';
+    if (node.primitive.kind === 'model' && this.#syncModel(entry, node)) return;
+    this.#clearModel(entry);
+    const placeholder = node.primitive.kind === 'placeholder' || node.primitive.kind === 'model';
     entry.plane = node.primitive.kind === 'plane';
     const geometry = this.#geometries.get(node.primitive);
     const material = placeholder
@@ -242,6 +271,48 @@ export class SceneGraph {
     }
   }
 
+  /**
+   * Draws a 'model' mesh's glTF node once its asset has decoded (its own
+   * materials, whatever the lighting: they are lit by the same lights);
+   * false while it loads, or when the asset is missing or cannot be drawn.
+   */
+  #syncModel(entry: Entry, node: DeepReadonly<MeshNode>): boolean {
+    if (node.primitive.kind !== 'model') return false;
+    const { asset: key, node: gltfNode } = node.primitive;
+    const asset = this.#sceneAssets?.[key];
+    if (asset === undefined) return false;
+    this.#assetsSeen.add(key);
+    const modelKey = `${key}#${gltfNode}`;
+    if (entry.model !== null && entry.modelKey === modelKey) return true;
+    const built = this.#models.instance(key, asset, gltfNode, this.#onModelReady);
+    if (built === 'loading' || built === null) return false;
+    this.#clearModel(entry);
+    entry.mesh?.removeFromParent();
+    entry.wire?.removeFromParent();
+    entry.mesh = null;
+    entry.wire = null;
+    entry.plane = false;
+    built.matrixAutoUpdate = false;
+    for (const part of built.children) part.userData[NODE_ID] = node.id;
+    entry.model = built;
+    entry.modelKey = modelKey;
+    entry.group.add(built);
+    return true;
+  }
+
+  #clearModel(entry: Entry): void {
+    entry.model?.removeFromParent();
+    entry.model = null;
+    entry.modelKey = '';
+  }
+
+  /** Tells the shared model cache which assets this graph now draws from. */
+  #retainAssets(keys: Set<string>): void {
+    for (const key of keys) if (!this.#assetsInUse.has(key)) this.#models.retain(key);
+    for (const key of this.#assetsInUse) if (!keys.has(key)) this.#models.release(key);
+    this.#assetsInUse = keys;
+  }
+
   #syncLight(entry: Entry, node: DeepReadonly<LightNode>): void {
     if (entry.light !== null && entry.light.key === lightKey(node.light)) return;
     if (entry.light !== null) {
@@ -255,6 +326,7 @@ export class SceneGraph {
   }
 
   #clearContent(entry: Entry): void {
+    this.#clearModel(entry);
     entry.mesh?.removeFromParent();
     entry.wire?.removeFromParent();
     if (entry.light !== null) {
@@ -325,6 +397,11 @@ export class SceneGraph {
         if (geometry.boundingBox === null) geometry.computeBoundingBox();
         scratchBox.copy(geometry.boundingBox!).applyMatrix4(entry.mesh.matrixWorld);
         (skipPlanes && entry.plane ? planes : box).union(scratchBox);
+      } else if (entry.model !== null) {
+        for (const part of entry.model.children as THREE.Mesh[]) {
+          if (part.geometry.boundingBox === null) part.geometry.computeBoundingBox();
+          box.union(scratchBox.copy(part.geometry.boundingBox!).applyMatrix4(part.matrixWorld));
+        }
       } else if (entry.light !== null) {
         lights.expandByPoint(scratchPoint.setFromMatrixPosition(object.matrixWorld));
       }
@@ -336,6 +413,7 @@ export class SceneGraph {
 
   dispose(): void {
     for (const entry of this.#entries.values()) this.#clearContent(entry);
+    this.#retainAssets(new Set());
     this.#entries.clear();
     this.#geometries.dispose();
     this.#materials.dispose();

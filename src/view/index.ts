@@ -43,6 +43,13 @@
 // meshes use the 2013 modeler's Blinn-Phong instead (classic-material.ts) on
 // a black background.
 //
+// Imported models ('model' meshes): each asset's .glb is decoded once per
+// hash with three's GLTFLoader (model-assets.ts, shared by the viewport and
+// the exporter); a scene node draws its glTF node's own meshes with the
+// file's PBR materials and textures (in both lighting modes: they are lit by
+// the same lights), is picked and outlined as that node, and shows the
+// placeholder wire box until the asset has decoded.
+//
 // Four views: each view is a region named "Top view", "Front view", "Right
 // view", "Perspective view" over its quarter of the canvas; the active one
 // has aria-current="true" and an accent outline.

@@ -63,6 +63,7 @@ export class FrameRenderer {
   /** Rows as WebGL reads them (bottom-up), flipped into the caller's buffer. */
   readonly #rows: Uint8Array;
   readonly #probe = new Uint8Array(4);
+  #disposed = false;
 
   /**
    * Builds the three.js objects for `scene` (read, never written). Throws
@@ -99,7 +100,13 @@ export class FrameRenderer {
 
     this.#camera = new THREE.PerspectiveCamera(DEFAULT_FOV_DEG, width / height, 0.01, 1000);
     this.#scene.add(this.#camera); // the fallback headlight rides on the camera, as in the viewport
-    this.#graph = new SceneGraph(this.#camera);
+    // A model still decoding (the viewport usually has it already) is drawn from the next frame on.
+    this.#graph = new SceneGraph(this.#camera, () => {
+      if (this.#disposed) return;
+      this.#graph.sync(scene);
+      hideLightIcons(this.#graph.root);
+      this.#graph.bind(this.#compiled);
+    });
     this.#graph.sync(scene);
     hideLightIcons(this.#graph.root);
     this.#scene.add(this.#graph.root);
@@ -145,6 +152,7 @@ export class FrameRenderer {
   }
 
   dispose(): void {
+    this.#disposed = true;
     this.#graph.dispose();
     if (this.#grid !== null) disposeGrid(this.#grid);
     this.#renderer.dispose();
