@@ -11,6 +11,7 @@ import type { ReadonlySceneNode } from '../../scene/index.ts';
 import { h, icon, nodeIcon } from '../kit/index.ts';
 import './inspector.css';
 import { type InspectorPart, vectorRow } from './channels.ts';
+import { modelMeshSection } from './model-mesh.ts';
 import { lightSection, meshSections } from './object.ts';
 import { section } from './property-rows.ts';
 
@@ -19,6 +20,7 @@ function typeCaption(node: ReadonlySceneNode): string {
     case 'group':
       return 'Group';
     case 'mesh':
+      if (node.primitive.kind === 'model') return 'Model mesh';
       return node.primitive.kind === 'placeholder'
         ? `Mesh · ${node.primitive.sourceType}`
         : `Mesh · ${node.primitive.kind[0].toUpperCase()}${node.primitive.kind.slice(1)}`;
@@ -145,7 +147,10 @@ export class Inspector {
         transform.map((p) => p.el),
       ),
     );
-    if (node.type === 'mesh') this.#parts.push(meshSections(editor, id));
+    if (node.type === 'mesh')
+      this.#parts.push(
+        node.primitive.kind === 'model' ? modelMeshSection(editor, id) : meshSections(editor, id),
+      );
     if (node.type === 'light') this.#parts.push(lightSection(editor, id));
     for (const part of this.#parts.slice(transform.length)) this.#body.append(part.el);
   }
