@@ -4,7 +4,10 @@
 // Layout, per slot (one slot per tab, see autosave.ts):
 //   `<slot>/manifest`     the scene settings, the tree (ids + parent indices)
 //                         and, per node, the key of the record holding it;
-//   `<slot>/node/<r>.<n>` one node without its children (fields + keys).
+//   `<slot>/node/<r>.<n>` one node without its children (fields + keys);
+//   `<slot>/asset/<sha256>` one imported file (Scene.assets) as a Blob, written
+//                         once, when a save first needs it: the node records
+//                         and manifests name it by hash, never copy it.
 // Node records are never overwritten: a node whose content changed gets a
 // record under a new key (r = the manifest revision that wrote it), and the
 // records no manifest references any more are deleted in the transaction
@@ -21,6 +24,9 @@
 // typical save clones one node record plus the small manifest.
 
 import {
+  type Asset,
+  assetBytes,
+  bytesToBase64,
   type DeepReadonly,
   type Interpolation,
   type Lighting,
@@ -35,6 +41,7 @@ import {
   SCENE_FORMAT_VERSION,
   type Scene,
   type SceneNode,
+  usedAssetKeys,
 } from '../scene/index.ts';
 
 export const AUTOSAVE_FORMAT = 'keyframe-editor-autosave';
@@ -67,6 +74,27 @@ export interface AutosaveManifest {
   parents: number[];
   /** Store key of each node's record. */
   records: string[];
+  /** Hashes of the assets the scene's model meshes use (each in `<slot>/asset/<hash>`); absent = none. */
+  assets?: string[];
+}
+
+/** An asset as stored: its bytes as a Blob of its media type (IndexedDB keeps Blobs as they are). */
+export interface AssetRecord {
+  name: string;
+  data: Blob;
+}
+
+export function assetKey(slot: string, hash: string): string {
+  return `${slot}/asset/${hash}`;
+}
+
+/** The stored asset record as Scene.assets holds it, or undefined when it is not one. */
+export async function readAssetRecord(value: unknown): Promise<Asset | undefined> {
+  const record = value as Partial<AssetRecord> | null;
+  if (typeof record?.name !== 'string' || !(record.data instanceof Blob)) return undefined;
+  if (record.data.type !== 'model/gltf-binary') return undefined;
+  const bytes = new Uint8Array(await record.data.arrayBuffer());
+  return { name: record.name, mediaType: 'model/gltf-binary', data: bytesToBase64(bytes) };
 }
 
 /** A node without its children: exactly the scene-file fields. */
@@ -108,6 +136,7 @@ export function isManifest(value: unknown): value is AutosaveManifest {
     Array.isArray(m.ids) &&
     Array.isArray(m.parents) &&
     Array.isArray(m.records) &&
+    (m.assets === undefined || Array.isArray(m.assets)) &&
     m.ids.length > 0 &&
     m.parents.length === m.ids.length &&
     m.records.length === m.ids.length
@@ -119,7 +148,11 @@ export function isManifest(value: unknown): value is AutosaveManifest {
  * back through parseScene like any file: validated and repaired, or a
  * SceneFormatError. Throws a TypeError when the tree itself is malformed.
  */
-export function decodeSnapshot(manifest: AutosaveManifest, records: readonly unknown[]): Scene {
+export function decodeSnapshot(
+  manifest: AutosaveManifest,
+  records: readonly unknown[],
+  assets: Readonly<Record<string, Asset>> = {},
+): Scene {
   const nodes: Record<string, unknown>[] = [];
   for (let i = 0; i < manifest.ids.length; i++) {
     const record = records[i];
@@ -140,6 +173,7 @@ export function decodeSnapshot(manifest: AutosaveManifest, records: readonly unk
     version: SCENE_FORMAT_VERSION,
     ...manifest.scene,
     root: nodes[0],
+    ...(Object.keys(assets).length > 0 ? { assets } : {}),
   });
 }
 
@@ -194,10 +228,17 @@ export interface PlannedRecord {
   cost: number;
 }
 
-/** A captured snapshot: the manifest and the records that are not in the store yet. */
+/** An asset record to write (with the manifest that first names it). */
+export interface PlannedAsset {
+  key: string;
+  value: AssetRecord;
+}
+
+/** A captured snapshot: the manifest and the records and assets that are not in the store yet. */
 export interface SnapshotPlan {
   manifest: AutosaveManifest;
   records: PlannedRecord[];
+  assets: PlannedAsset[];
 }
 
 export interface SnapshotMeta {
@@ -259,6 +300,15 @@ export class SnapshotWriter {
       for (const child of node.children) visit(child, index);
     };
     visit(scene.root, -1);
+    const hashes = [...usedAssetKeys(scene)].filter((hash) => scene.assets?.[hash] !== undefined);
+    const assets: PlannedAsset[] = [];
+    for (const hash of hashes) {
+      const key = assetKey(this.slot, hash);
+      if (this.#stored.has(key)) continue;
+      const asset = scene.assets![hash];
+      const data = new Blob([assetBytes(asset)], { type: asset.mediaType });
+      assets.push({ key, value: { name: asset.name, data } });
+    }
     const { name, fps, endFrame, interpolation, lighting } = scene;
     const manifest: AutosaveManifest = {
       format: AUTOSAVE_FORMAT,
@@ -276,18 +326,25 @@ export class SnapshotWriter {
       ids,
       parents,
       records: keys,
+      ...(hashes.length > 0 ? { assets: hashes.sort() } : {}),
     };
-    return { manifest, records };
+    return { manifest, records, assets };
   }
 
   /** The records `plan` references that the store may not keep once its manifest commits. */
   garbage(manifest: AutosaveManifest): string[] {
     const live = new Set(manifest.records);
+    for (const hash of manifest.assets ?? []) live.add(assetKey(this.slot, hash));
     return [...this.#stored].filter((key) => !live.has(key));
   }
 
-  /** A transaction wrote `records` and deleted `deleted`. */
-  committed(records: readonly PlannedRecord[], deleted: readonly string[] = []): void {
+  /** A transaction wrote `records` (and the assets `assetKeys`) and deleted `deleted`. */
+  committed(
+    records: readonly PlannedRecord[],
+    deleted: readonly string[] = [],
+    assetKeys: readonly string[] = [],
+  ): void {
+    for (const key of assetKeys) this.#stored.add(key);
     for (const r of records) {
       this.#stored.add(r.key);
       this.#written.set(r.node, { record: r.key, ...r.fields });

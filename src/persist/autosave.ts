@@ -22,13 +22,15 @@
 // document is untouched; later changes keep trying quietly.
 
 import type { Editor, Unsubscribe } from '../editor/index.ts';
-import type { ReadonlySceneNode, Scene } from '../scene/index.ts';
+import type { Asset, ReadonlySceneNode, Scene } from '../scene/index.ts';
 import {
   type AutosaveManifest,
+  assetKey,
   decodeSnapshot,
   isManifest,
   manifestKey,
   type PlannedRecord,
+  readAssetRecord,
   type SnapshotPlan,
   SnapshotWriter,
   slotOfKey,
@@ -174,7 +176,11 @@ export async function startAutosave(options: StartOptions): Promise<AutosaveStar
   for (const manifest of restoreCandidates(manifests, held)) {
     if (!(await presence.claim(manifest.slot))) continue;
     try {
-      const scene = decodeSnapshot(manifest, await store.getMany(manifest.records));
+      const scene = decodeSnapshot(
+        manifest,
+        await store.getMany(manifest.records),
+        await readAssets(store, manifest),
+      );
       return {
         store,
         slot: manifest.slot,
@@ -197,6 +203,21 @@ export async function startAutosave(options: StartOptions): Promise<AutosaveStar
   let slot = options.newSlot();
   while (!(await presence.claim(slot))) slot = options.newSlot();
   return { store, slot, restored: null, otherTabs, problem: null, resume: none };
+}
+
+/** The assets a manifest names, as Scene.assets holds them (a missing one is left out: its meshes load as placeholders). */
+async function readAssets(
+  store: AutosaveStore,
+  manifest: AutosaveManifest,
+): Promise<Record<string, Asset>> {
+  const hashes = manifest.assets ?? [];
+  const values = await store.getMany(hashes.map((hash) => assetKey(manifest.slot, hash)));
+  const assets: Record<string, Asset> = {};
+  for (let i = 0; i < hashes.length; i++) {
+    const asset = await readAssetRecord(values[i]);
+    if (asset !== undefined) assets[hashes[i]] = asset;
+  }
+  return assets;
 }
 
 function keysOfSlot(keys: readonly string[], slot: string): string[] {
@@ -398,8 +419,17 @@ export class Autosave {
     const last = slices.at(-1) ?? [];
     // Computed now, not at planning: earlier saves may have committed records since.
     const garbage = writer.garbage(plan.manifest);
-    await store.write([...entries(last), [manifestKey(writer.slot), plan.manifest]], garbage);
-    writer.committed(last, garbage);
+    // New assets commit with the first manifest that names them.
+    const assets = plan.assets.map((a) => [a.key, a.value] as [string, unknown]);
+    await store.write(
+      [...entries(last), ...assets, [manifestKey(writer.slot), plan.manifest]],
+      garbage,
+    );
+    writer.committed(
+      last,
+      garbage,
+      plan.assets.map((a) => a.key),
+    );
   }
 
   #slices(records: readonly PlannedRecord[]): PlannedRecord[][] {
