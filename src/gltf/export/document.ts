@@ -15,6 +15,10 @@
 // Colour and intensity animate through KHR_animation_pointer. glTF lights fall
 // off with distance² (the viewport's do not) and have no ambient kind: an
 // ambient light is exported as an empty node (listed in `notes`).
+//
+// Imported models: a 'model' mesh gets its glTF node's mesh and materials
+// copied from the asset (models.ts); one whose asset is missing or cannot be
+// read is exported as the placeholder box, with a note.
 
 import {
   type Accessor,
@@ -24,23 +28,27 @@ import {
   type Node,
   WebIO,
 } from '@gltf-transform/core';
-import { KHRLightsPunctual, type Light } from '@gltf-transform/extensions';
+import { KHRLightsPunctual, KHRONOS_EXTENSIONS, type Light } from '@gltf-transform/extensions';
 import type { Track } from '../../anim/index.ts';
 import {
   buildNodeTracks,
   type DeepReadonly,
   type Interpolation,
   type LightNode,
+  type MeshNode,
   type ReadonlyScene,
   type ReadonlySceneNode,
 } from '../../scene/index.ts';
 import { KHRAnimationPointer } from './animation-pointer.ts';
 import { type ChannelKeys, type SamplerData, type SegmentMode, samplerFor } from './curves.ts';
 import { MeshTable } from './meshes.ts';
+import { ModelMeshes, type ModelSources, readModelSources } from './models.ts';
 
 export interface GltfExportOptions {
   /** Overrides the scene's interpolation (translation, scale, colour, intensity). */
   interpolation?: Interpolation;
+  /** The model assets' documents (exportGlb reads them; without them model meshes export as boxes). */
+  models?: ModelSources;
 }
 
 export interface GltfExport {
@@ -53,6 +61,9 @@ interface Context {
   readonly document: Document;
   readonly buffer: Buffer;
   readonly meshes: MeshTable;
+  readonly models: ModelMeshes;
+  /** Model meshes exported as boxes (their asset missing or unreadable). */
+  boxedModels: number;
   readonly lights: KHRLightsPunctual;
   readonly pointers: KHRAnimationPointer;
   readonly animation: Animation;
@@ -118,10 +129,19 @@ function exportNode(context: Context, node: ReadonlySceneNode): Node {
         .setSampler(sampler),
     );
   }
-  if (node.type === 'mesh') gltfNode.setMesh(context.meshes.meshFor(node));
+  if (node.type === 'mesh') gltfNode.setMesh(meshOf(context, node));
   if (node.type === 'light') exportLight(context, node, gltfNode, tracks.color, tracks.intensity);
   for (const child of node.children) gltfNode.addChild(exportNode(context, child));
   return gltfNode;
+}
+
+function meshOf(context: Context, node: DeepReadonly<MeshNode>) {
+  const primitive = node.primitive;
+  if (primitive.kind !== 'model') return context.meshes.meshFor(node);
+  const copied = context.models.meshOf(primitive.asset, primitive.node);
+  if (copied !== null) return copied;
+  context.boxedModels++;
+  return context.meshes.meshFor(node);
 }
 
 function exportLight(
@@ -192,6 +212,8 @@ export function buildGltfDocument(
     document,
     buffer,
     meshes: new MeshTable(document, buffer, scene),
+    models: new ModelMeshes(document, buffer, options.models ?? new Map()),
+    boxedModels: 0,
     lights: document.createExtension(KHRLightsPunctual),
     pointers: document.createExtension(KHRAnimationPointer),
     animation: document.createAnimation(scene.name),
@@ -202,6 +224,11 @@ export function buildGltfDocument(
     lightCount: 0,
   };
   const gltfScene = document.createScene(scene.name).addChild(exportNode(context, scene.root));
+  if (context.boxedModels > 0) {
+    context.notes.push(
+      `${context.boxedModels} model mesh(es) whose glTF file is missing or unreadable were exported as boxes.`,
+    );
+  }
   document.getRoot().setDefaultScene(gltfScene);
   // Only what is used: no empty animation, no unused extension declared.
   if (context.animation.listSamplers().length === 0) context.animation.dispose();
@@ -216,8 +243,10 @@ export async function exportGlb(
   scene: ReadonlyScene,
   options: GltfExportOptions = {},
 ): Promise<GltfExport> {
-  const { document, notes } = buildGltfDocument(scene, options);
-  const io = new WebIO().registerExtensions([KHRLightsPunctual, KHRAnimationPointer]);
+  const models = options.models ?? (await readModelSources(scene));
+  const { document, notes } = buildGltfDocument(scene, { ...options, models });
+  // Every Khronos extension: a copied model's materials may use any of them.
+  const io = new WebIO().registerExtensions([...KHRONOS_EXTENSIONS, KHRAnimationPointer]);
   const bytes = await io.writeBinary(document);
   return { bytes, notes };
 }
