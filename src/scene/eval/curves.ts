@@ -33,7 +33,6 @@ import type {
   Handle,
   HandleType,
   KeyInterpolation,
-  RotationMode,
 } from '../model/types.ts';
 
 /** Whether `channel` of `node` has Bezier handles at all (every channel but a quaternion rotation). */
