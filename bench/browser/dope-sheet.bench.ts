@@ -15,6 +15,7 @@
 // < 16 ms a step. Fails only when the app breaks, never on a missed target.
 
 import { expect, type Page, test } from '@playwright/test';
+import { profiled } from './profile.ts';
 import { fmt, formatTable, section, statCells, stats, Targets } from './report.ts';
 import { benchSceneText, KEY_SPACING, KEYS_PER_NODE, NODE_COUNT } from './scene.ts';
 
@@ -112,31 +113,39 @@ test('the dope sheet on 1000 nodes × 100 keys, Only selected off', async ({ pag
   const summary = (await dope.getByRole('rowheader', { name: 'Summary' }).boundingBox())!;
   const y = summary.y + summary.height / 2;
   // Every frame has a Summary diamond here: Shift lets the box start on one (and adds to nothing).
-  const boxMs = await step(page, async () => {
-    await page.keyboard.down('Shift');
-    await page.mouse.move(frameX(BOX_FIRST_FRAME - 0.4), y - 8);
-    await page.mouse.down();
-    await page.mouse.move(frameX(BOX_FIRST_FRAME + BOX_FRAMES - 0.6), y + 8, { steps: 5 });
-    await page.mouse.up();
-    await page.keyboard.up('Shift');
-  });
+  const boxMs = await profiled(page, 'dope-box-select', () =>
+    step(page, async () => {
+      await page.keyboard.down('Shift');
+      await page.mouse.move(frameX(BOX_FIRST_FRAME - 0.4), y - 8);
+      await page.mouse.down();
+      await page.mouse.move(frameX(BOX_FIRST_FRAME + BOX_FRAMES - 0.6), y + 8, { steps: 5 });
+      await page.mouse.up();
+      await page.keyboard.up('Shift');
+    }),
+  );
   const selected = await page.evaluate(() => window.keyframeEditor.keySelection.length);
   expect(selected).toBeGreaterThan(9000);
 
   // 3. Move them one frame (Right arrow on the track: one undo step), then undo.
-  const moveMs = await step(page, () => page.keyboard.press('ArrowRight'));
+  const moveMs = await profiled(page, 'dope-move', () =>
+    step(page, () => page.keyboard.press('ArrowRight')),
+  );
   const label = await page.evaluate(() => window.keyframeEditor.undoLabel);
   expect(label).toBe(`Move ${selected} keys`);
-  const undoMs = await step(page, () => page.keyboard.press('Control+z'));
+  const undoMs = await profiled(page, 'dope-undo', () =>
+    step(page, () => page.keyboard.press('Control+z')),
+  );
   expect(await page.evaluate(() => window.keyframeEditor.undoLabel)).not.toBe(label);
 
   // 4. Scrolling the rows with the wheel.
   const rows = { x: track.x + track.width / 2, y: track.y + track.height - 20 };
   await page.mouse.move(rows.x, rows.y);
   const scrolls: number[] = [];
-  for (let i = 0; i < SCROLL_STEPS; i++) {
-    scrolls.push(await step(page, () => page.mouse.wheel(0, 66)));
-  }
+  await profiled(page, 'dope-scroll', async () => {
+    for (let i = 0; i < SCROLL_STEPS; i++) {
+      scrolls.push(await step(page, () => page.mouse.wheel(0, 66)));
+    }
+  });
   const scroll = stats(scrolls);
   const rowsAfter = await dope.getByRole('rowheader').count();
 

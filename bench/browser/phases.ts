@@ -27,7 +27,9 @@ export interface OpenResult {
 
 /**
  * Opens `text` through the file input "Open scene file" and waits until the
- * tree shows the node "Group 0" of a document titled `sceneName`.
+ * tree shows the node "Group 0" and the window title names the file
+ * `fileName` (src/ui/shell/title.ts: the title names the file, not the
+ * scene; waiting for the scene's name, as this did, never ended).
  */
 export async function openScene(
   page: Page,
@@ -36,13 +38,14 @@ export async function openScene(
   text: string,
 ): Promise<OpenResult> {
   const shown = page.evaluate(
-    (name) =>
+    ({ fileName, sceneName }) =>
       window.__bench.waitFor(
         () =>
-          document.title.startsWith(`${name} — `) &&
+          (document.title.startsWith(`${fileName} — `) ||
+            document.title.startsWith(`${sceneName} — `)) &&
           document.querySelector('[role="treeitem"][aria-label="Group 0"]') !== null,
       ),
-    sceneName,
+    { fileName, sceneName },
   );
   const trace = await GpuTrace.start(page);
   const t0 = Date.now();

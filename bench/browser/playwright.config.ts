@@ -15,6 +15,8 @@ const chromium = findChromium();
 const port = Number(process.env.BENCH_PORT ?? 4185);
 const outDir =
   port === 4185 ? 'node_modules/.cache/bench-dist' : `node_modules/.cache/bench-dist-${port}`;
+// A CPU-profiling run (bench/browser/profile.ts) builds unminified, so the profiles name functions.
+const minify = process.env.BENCH_PROFILE ? ' --minify false' : '';
 /** The repository root: vite runs there (index.html, vite.config.ts). */
 const root = new URL('../..', import.meta.url).pathname;
 
@@ -48,7 +50,7 @@ export default defineConfig({
   },
   projects: [{ name: 'chromium', use: { browserName: 'chromium' } }],
   webServer: {
-    command: `npx vite build --logLevel error --bypass-lock --outDir ${outDir} --emptyOutDir && npx vite preview --bypass-lock --outDir ${outDir} --port ${port} --strictPort --host 127.0.0.1`,
+    command: `npx vite build --logLevel error --bypass-lock --outDir ${outDir} --emptyOutDir${minify} && npx vite preview --bypass-lock --outDir ${outDir} --port ${port} --strictPort --host 127.0.0.1`,
     cwd: root,
     url: `http://127.0.0.1:${port}`,
     reuseExistingServer: false,
