@@ -59,6 +59,8 @@ export class DopeSheet implements TimelineHost {
   readonly #offs: Unsubscribe[] = [];
   readonly #expanded = new Set<string>();
   #rows: DopeRow[] = [];
+  /** Whether #rows must be rebuilt (see #invalidateRows). */
+  #rowsStale = false;
   /** A message that replaces the count until the selection changes ("Copied 3 keys"). */
   #statusNote: string | null = null;
 
@@ -78,7 +80,7 @@ export class DopeSheet implements TimelineHost {
       'aria-label': 'Only selected',
     });
     this.#onlySelected.checked = true;
-    this.#onlySelected.addEventListener('change', () => this.#rebuild());
+    this.#onlySelected.addEventListener('change', () => this.#invalidateRows());
     const corner = h(
       'label',
       'ds-corner',
@@ -107,9 +109,9 @@ export class DopeSheet implements TimelineHost {
     this.#offs.push(
       editor.on('document', () => {
         this.#marks.documentChanged();
-        this.#rebuild();
+        this.#invalidateRows();
       }),
-      editor.on('selection', () => this.#rebuild()),
+      editor.on('selection', () => this.#selectionChanged()),
       editor.on('keySelection', () => {
         this.#statusNote = null;
         this.#updateStatus();
@@ -118,7 +120,7 @@ export class DopeSheet implements TimelineHost {
       editor.on('keyDrag', () => this.#gestures.dragChanged()),
     );
     if (this.#nodeLines !== undefined)
-      this.#offs.push(this.#nodeLines.onChange(() => this.#rebuild()));
+      this.#offs.push(this.#nodeLines.onChange(() => this.#invalidateRows()));
     this.#rebuild();
   }
 
@@ -132,6 +134,7 @@ export class DopeSheet implements TimelineHost {
   }
 
   get rows(): readonly DopeRow[] {
+    this.#ensureRows();
     return this.#rows;
   }
 
@@ -139,7 +142,7 @@ export class DopeSheet implements TimelineHost {
     if (expanded === this.#expanded.has(nodeId)) return;
     if (expanded) this.#expanded.add(nodeId);
     else this.#expanded.delete(nodeId);
-    this.#rebuild();
+    this.#invalidateRows();
   }
 
   /** Shows `note` in the status line until the key selection changes. */
@@ -155,6 +158,7 @@ export class DopeSheet implements TimelineHost {
 
   /** The row under viewport y `clientY`, if any. */
   rowAt(clientY: number): DopeRow | undefined {
+    this.#ensureRows();
     const index = this.#rowIndexAt(clientY);
     return index === undefined ? undefined : this.#rows[index];
   }
@@ -173,6 +177,7 @@ export class DopeSheet implements TimelineHost {
 
   /** The keys drawn inside the viewport rectangle: the rows it touches, the frames it spans. */
   refsInBox(x0: number, y0: number, x1: number, y1: number) {
+    this.#ensureRows();
     const top = Math.min(y0, y1);
     const bottom = Math.max(y0, y1);
     const n = this.#rows.length;
@@ -195,6 +200,7 @@ export class DopeSheet implements TimelineHost {
   // ---------------------------------------------------------------- TimelineHost
 
   trackRows(heightPx: number): TrackRows {
+    this.#ensureRows();
     const scrollTop = this.#headers.scrollTop;
     const first = Math.max(0, Math.floor(scrollTop / ROW_HEIGHT_PX));
     const count = Math.ceil((heightPx - RULER_HEIGHT_PX) / ROW_HEIGHT_PX) + 1;
@@ -246,13 +252,41 @@ export class DopeSheet implements TimelineHost {
     return this.#nodeLines?.lines() ?? allNodeLines(this.#editor.scene.root);
   }
 
+  /**
+   * The rows are out of date: rebuilt once, when first asked for or at the
+   * end of the current task, however many changes led here (a document
+   * change arrives both directly and through the outliner's rows).
+   */
+  #invalidateRows(): void {
+    if (this.#rowsStale) return;
+    this.#rowsStale = true;
+    queueMicrotask(() => this.#ensureRows());
+  }
+
+  #ensureRows(): void {
+    if (this.#rowsStale) this.#rebuild();
+  }
+
   #rebuild(): void {
+    this.#rowsStale = false;
     const editor = this.#editor;
     for (const id of this.#expanded) if (editor.node(id) === undefined) this.#expanded.delete(id);
-    this.#rows = buildDopeRows(editor, this.#lines(), this.#onlySelected.checked, this.#expanded);
-    this.#headers.setRows(this.#rows, new Set(editor.selection));
+    const rows = buildDopeRows(editor, this.#lines(), this.#onlySelected.checked, this.#expanded);
+    // Most document changes (keys moved, a value edited) leave the rows as they were.
+    if (sameRows(rows, this.#rows)) {
+      this.#headers.setSelectedNodes(new Set(editor.selection));
+    } else {
+      this.#rows = rows;
+      this.#headers.setRows(rows, new Set(editor.selection));
+    }
     this.#updateStatus();
     this.timeline.requestPaint();
+  }
+
+  /** The node selection changed: it picks the rows while "Only selected" is on, else it only marks headers. */
+  #selectionChanged(): void {
+    if (this.#onlySelected.checked) this.#invalidateRows();
+    else if (!this.#rowsStale) this.#headers.setSelectedNodes(new Set(this.#editor.selection));
   }
 
   #activateRow(row: DopeRow, e: MouseEvent | KeyboardEvent): void {
@@ -266,4 +300,23 @@ export class DopeSheet implements TimelineHost {
     const text = this.#statusNote ?? (n === 0 ? '' : `${n} ${n === 1 ? 'key' : 'keys'} selected`);
     if (this.#status.textContent !== text) this.#status.textContent = text;
   }
+}
+
+/** Whether two row lists show the same thing (rows are plain values). */
+function sameRows(a: readonly DopeRow[], b: readonly DopeRow[]): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) {
+    const x = a[i];
+    const y = b[i];
+    if (
+      x.key !== y.key ||
+      x.level !== y.level ||
+      x.label !== y.label ||
+      x.name !== y.name ||
+      x.expanded !== y.expanded
+    ) {
+      return false;
+    }
+  }
+  return true;
 }

@@ -80,6 +80,12 @@ export class RowHeaders {
     this.#render();
   }
 
+  /** Marks `selectedNodes` as selected on the rows as they are. */
+  setSelectedNodes(selectedNodes: ReadonlySet<string>): void {
+    this.#selectedNodes = selectedNodes;
+    this.#render();
+  }
+
   /** Vertical scroll of the rows, CSS px. */
   get scrollTop(): number {
     return this.dom.scrollTop;
