@@ -32,7 +32,12 @@ export class RowHeaders {
   readonly #spacer: HTMLElement;
   readonly #list: VirtualRows<string>;
   readonly #actions: HeaderActions;
+  readonly #resizeObserver: ResizeObserver;
   #rows: readonly DopeRow[] = [];
+  /** See the scrollTop getter. */
+  #scrollTop = 0;
+  /** The scroll container's height at the last resize, CSS px. */
+  #viewHeight = 0;
   #indexOf = new Map<string, number>();
   #selectedNodes: ReadonlySet<string> = new Set();
   /** The row with tabindex 0 (roving tabindex). */
@@ -48,6 +53,19 @@ export class RowHeaders {
     });
     this.#spacer = h('div', 'ds-spacer');
     this.dom.append(this.#spacer);
+    // Before VirtualRows' own listener: it changes the DOM, and a read after that would lay the page out.
+    this.dom.addEventListener(
+      'scroll',
+      () => {
+        this.#scrollTop = this.dom.scrollTop;
+        this.#actions.scrolled();
+      },
+      { passive: true },
+    );
+    this.#resizeObserver = new ResizeObserver(() => {
+      this.#viewHeight = this.dom.clientHeight;
+    });
+    this.#resizeObserver.observe(this.dom);
     this.#list = new VirtualRows(this.dom, this.#spacer, {
       count: () => this.#rows.length,
       key: (i) => this.#rows[i].key,
@@ -55,8 +73,6 @@ export class RowHeaders {
       update: (el, i) => this.#update(el, this.#rows[i]),
       pinned: () => [this.#focusKey === null ? undefined : this.#indexOf.get(this.#focusKey)],
     });
-    // VirtualRows renders the rows on scroll itself; the track follows.
-    this.dom.addEventListener('scroll', () => this.#actions.scrolled(), { passive: true });
     this.dom.addEventListener('pointerdown', this.#onPointerDown);
     this.dom.addEventListener('dblclick', this.#onDoubleClick);
     this.dom.addEventListener('keydown', this.#onKeyDown);
@@ -67,6 +83,7 @@ export class RowHeaders {
   }
 
   dispose(): void {
+    this.#resizeObserver.disconnect();
     this.#list.dispose();
   }
 
@@ -86,15 +103,25 @@ export class RowHeaders {
     this.#render();
   }
 
-  /** Vertical scroll of the rows, CSS px. */
+  /**
+   * Vertical scroll of the rows, CSS px, as last seen in a scroll event or
+   * set by scrollBy: the track reads it in every paint, and reading the
+   * element's would make the browser lay the page out first.
+   */
   get scrollTop(): number {
-    return this.dom.scrollTop;
+    return this.#scrollTop;
   }
 
   /** Scrolls the rows by `dy` CSS px; false when they all fit (nothing to scroll: the wheel zooms instead). */
   scrollBy(dy: number): boolean {
-    if (this.dom.scrollHeight <= this.dom.clientHeight) return false;
-    this.dom.scrollTop += dy;
+    // The spacer is rows × ROW_HEIGHT_PX tall (VirtualRows.setCount); no layout read needed.
+    const max = this.#rows.length * ROW_HEIGHT_PX - this.#viewHeight;
+    if (max <= 0) return false;
+    const next = Math.min(max, Math.max(0, this.#scrollTop + dy));
+    if (next !== this.#scrollTop) {
+      this.dom.scrollTop = next;
+      this.#scrollTop = next;
+    }
     return true;
   }
 
