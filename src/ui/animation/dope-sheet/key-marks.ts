@@ -63,9 +63,40 @@ function channelCount(key: ReadonlyKey): number {
   return n;
 }
 
+/**
+ * The key selection grouped for drawing: its frames (the Summary row's
+ * selected diamonds) and its refs per node. One Map look-up per ref, no
+ * string keys: a box select of 10 000 keys is indexed in well under a
+ * millisecond, and a row's own set is made only when the row is drawn.
+ */
+class SelectionIndex {
+  readonly frames = new Set<number>();
+  readonly #byNode = new Map<string, KeyRef[]>();
+
+  constructor(refs: readonly KeyRef[]) {
+    for (const ref of refs) {
+      this.frames.add(ref.frame);
+      const list = this.#byNode.get(ref.nodeId);
+      if (list === undefined) this.#byNode.set(ref.nodeId, [ref]);
+      else list.push(ref);
+    }
+  }
+
+  /** The frames of `row`'s selected diamonds. */
+  of(row: DopeRow): ReadonlySet<number> {
+    if (row.kind === 'summary') return this.frames;
+    const refs = this.#byNode.get(row.nodeId);
+    if (refs === undefined) return NONE;
+    const frames = new Set<number>();
+    for (const ref of refs)
+      if (row.channel === null || ref.channel === row.channel) frames.add(ref.frame);
+    return frames;
+  }
+}
+
 export class KeyMarks {
   readonly #editor: Editor;
-  #selected: FrameIndex = new Map();
+  #selected = new SelectionIndex([]);
   #selectionRefs: readonly KeyRef[] | null = null;
   #preview: { preview: KeyPreview; from: FrameIndex; to: FrameIndex } | null = null;
   /** Keys per frame over the whole scene (for the Summary row during a drag), built on demand. */
@@ -102,16 +133,11 @@ export class KeyMarks {
     const refs = editor.keySelection;
     if (refs !== this.#selectionRefs) {
       this.#selectionRefs = refs;
-      this.#selected = indexRefs(refs, (ref) => ref.frame);
+      this.#selected = new SelectionIndex(refs);
     }
     const preview = this.#preview;
-    if (preview === null) {
-      const selected = this.#selected.get(row.key);
-      return {
-        frames: rowFrames(editor, row),
-        selected: selected === undefined ? NONE : new Set(selected.keys()),
-      };
-    }
+    if (preview === null)
+      return { frames: rowFrames(editor, row), selected: this.#selected.of(row) };
     return this.#previewed(row, preview.preview.duplicate, preview.from, preview.to);
   }
 
@@ -120,8 +146,7 @@ export class KeyMarks {
     const leaving = from.get(row.key);
     const arriving = to.get(row.key);
     if (leaving === undefined && arriving === undefined) {
-      const selected = this.#selected.get(row.key);
-      return { frames, selected: selected === undefined ? NONE : new Set(selected.keys()) };
+      return { frames, selected: this.#selected.of(row) };
     }
     const kept: number[] = [];
     for (const frame of frames) {
