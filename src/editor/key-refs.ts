@@ -7,7 +7,7 @@
 // node selection): an ordered list plus a Map of string ids for O(1) tests,
 // so drawing 10 000 diamonds asks `has` 10 000 times without searching.
 
-import { type Channel, hasKey, nodeChannels, type SceneNode } from '../scene/index.ts';
+import { type Channel, hasKey, nodeChannels, type SceneNode, searchKeys } from '../scene/index.ts';
 import type { DocumentStore } from './document.ts';
 import type { SelectMode } from './selection.ts';
 
@@ -84,11 +84,16 @@ export function queryKeyRefs(store: DocumentStore, query: KeyQuery = {}): KeyRef
       : [...new Set(query.nodeIds)].flatMap((id) => store.node(id) ?? []);
   const out: KeyRef[] = [];
   for (const node of nodes) {
+    const keys = node.keys;
+    // Keys are sorted by frame: a range (a box select over a few frames) visits only its own keys.
+    const found = from > 0 ? searchKeys(keys, from) : 0;
+    const first = found < 0 ? ~found : found;
     for (const channel of nodeChannels(node)) {
       if (channels !== null && !channels.has(channel)) continue;
-      for (const key of node.keys) {
-        if (key.frame < from || key.frame > to || key[channel] === undefined) continue;
-        out.push({ nodeId: node.id, channel, frame: key.frame });
+      for (let i = first; i < keys.length; i++) {
+        const key = keys[i];
+        if (key.frame > to) break;
+        if (key[channel] !== undefined) out.push({ nodeId: node.id, channel, frame: key.frame });
       }
     }
   }

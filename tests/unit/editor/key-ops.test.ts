@@ -240,3 +240,32 @@ describe('deleteKeys and unkeyChannel', () => {
     expect(events.of('notice')).toHaveLength(3);
   });
 });
+
+describe('keyRefs frame ranges', () => {
+  it('lists exactly the keys inside an inclusive range, wherever it starts and ends', () => {
+    const { editor } = keyedEditor();
+    const frames = (query: Parameters<typeof editor.keyRefs>[0]) =>
+      editor.keyRefs(query).map((r) => `${r.nodeId}.${r.channel}@${r.frame}`);
+    // Arm: all channels at 0, 10, 20, 30; Box: translation at 0, 5, 15 (others at 0).
+    expect(frames({ fromFrame: 5, toFrame: 15, channels: ['translation'] })).toEqual([
+      'arm.translation@10',
+      'box.translation@5',
+      'box.translation@15',
+    ]);
+    // A start between keys, a fractional one, and a start past the last key.
+    expect(frames({ nodeIds: ['arm'], fromFrame: 11, channels: ['scale'] })).toEqual([
+      'arm.scale@20',
+      'arm.scale@30',
+    ]);
+    expect(
+      frames({ nodeIds: ['arm'], fromFrame: 9.5, toFrame: 10.5, channels: ['rotation'] }),
+    ).toEqual(['arm.rotation@10']);
+    expect(frames({ fromFrame: 31 })).toEqual([]);
+    expect(frames({ fromFrame: 20, toFrame: 10 })).toEqual([]);
+    // The same as filtering every key by hand.
+    const all = editor.keyRefs();
+    expect(editor.keyRefs({ fromFrame: 4, toFrame: 20 })).toEqual(
+      all.filter((r) => r.frame >= 4 && r.frame <= 20),
+    );
+  });
+});
