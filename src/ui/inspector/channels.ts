@@ -54,13 +54,21 @@ export function channelKeyState(
   return count > 1 ? 'animated' : 'static';
 }
 
-/** The key button of `channel` of node `id`: keys that channel at the current frame, or unkeys it there. */
+/**
+ * The node a part edits, asked at each use: the inspector shows another node
+ * of the same kind in the same elements (issue 9: no rebuild per selection
+ * change), so a part never keeps an id of its own.
+ */
+export type ShownNode = () => string;
+
+/** The key button of `channel` of the shown node: keys that channel at the current frame, or unkeys it there. */
 export function channelKeyButton(
   editor: Editor,
-  id: string,
+  shown: ShownNode,
   channel: AnimatedChannel,
 ): HTMLButtonElement {
   return keyDiamond(`Key ${CHANNEL_NAMES[channel]}`, () => {
+    const id = shown();
     const node = editor.node(id);
     if (node === undefined) return;
     const frame = editor.displayFrame;
@@ -69,11 +77,11 @@ export function channelKeyButton(
   });
 }
 
-/** A row of three fields editing one vector channel of node `id`. */
-export function vectorRow(editor: Editor, id: string, channel: VectorChannel): InspectorPart {
+/** A row of three fields editing one vector channel of the shown node. */
+export function vectorRow(editor: Editor, shown: ShownNode, channel: VectorChannel): InspectorPart {
   const ui = CHANNEL_UI[channel];
-  const diamond = channelKeyButton(editor, id, channel);
-  const name = (): string => editor.node(id)?.name ?? '';
+  const diamond = channelKeyButton(editor, shown, channel);
+  const name = (): string => editor.node(shown())?.name ?? '';
   // The vector the scrub started from; the other two axes stay at these values.
   let dragBase: Vec3 | null = null;
 
@@ -92,6 +100,7 @@ export function vectorRow(editor: Editor, id: string, channel: VectorChannel): I
       range: VALUE_LIMITS[channel],
       ...(ui.suffix !== undefined ? { suffix: ui.suffix } : {}),
       onCommit: (value) => {
+        const id = shown();
         const current = editor.poseOf(id)[channel];
         if (current[i] === value) return;
         const state: Partial<NodeState> = { [channel]: withAxis(current, i, value) };
@@ -99,6 +108,7 @@ export function vectorRow(editor: Editor, id: string, channel: VectorChannel): I
       },
       scrub: {
         begin: () => {
+          const id = shown();
           dragBase = [...editor.poseOf(id)[channel]] as Vec3;
           editor.beginDrag(id, `${ui.verb} ${name()}`);
         },
@@ -129,7 +139,7 @@ export function vectorRow(editor: Editor, id: string, channel: VectorChannel): I
   return {
     el,
     refresh(pose) {
-      const node = editor.node(id);
+      const node = editor.node(shown());
       if (node === undefined) return;
       const v = pose[channel];
       for (let i = 0; i < 3; i++) fields[i].setValue(v[i]);
@@ -142,22 +152,23 @@ export function vectorRow(editor: Editor, id: string, channel: VectorChannel): I
 }
 
 /** The light's animated intensity: a single field with the row label as its scrub handle. */
-export function intensityRow(editor: Editor, id: string): InspectorPart {
-  const diamond = channelKeyButton(editor, id, 'intensity');
-  const name = (): string => editor.node(id)?.name ?? '';
+export function intensityRow(editor: Editor, shown: ShownNode): InspectorPart {
+  const diamond = channelKeyButton(editor, shown, 'intensity');
+  const name = (): string => editor.node(shown())?.name ?? '';
   let dragging = false;
   const field = new NumberField({
     label: 'Intensity',
     step: 0.01,
     range: VALUE_LIMITS.intensity,
     onCommit: (value) => {
+      const id = shown();
       if (editor.poseOf(id).intensity === value) return;
       editor.editState(id, { intensity: value }, `Intensity ${name()}`);
     },
     scrub: {
       begin: () => {
         dragging = true;
-        editor.beginDrag(id, `Intensity ${name()}`);
+        editor.beginDrag(shown(), `Intensity ${name()}`);
       },
       preview: (value) => {
         if (dragging) editor.previewDrag({ intensity: value });
@@ -176,7 +187,7 @@ export function intensityRow(editor: Editor, id: string): InspectorPart {
   return {
     el,
     refresh(pose) {
-      const node = editor.node(id);
+      const node = editor.node(shown());
       if (node === undefined) return;
       field.setValue(pose.intensity ?? 0);
       setKeyState(diamond, channelKeyState(node, 'intensity', editor.displayFrame));

@@ -2,9 +2,12 @@
 // and type-specific properties, showing the DISPLAYED pose at the current
 // frame, so scrubbing to an in-between frame shows interpolated values.
 //
-// The sections are rebuilt only when the node, its type, primitive kind or
-// light kind changes; every other event just refreshes values, and fields
-// write the DOM only when their text changes (playback calls this per tick).
+// The sections are rebuilt only when the node's type, primitive kind or
+// light kind changes (or another node is selected while the user is typing
+// in a field); a selection change to a node of the same kind, and every other
+// event, just refreshes values in place, and fields write the DOM only when
+// their text changes (playback calls this per tick). The parts ask for the
+// shown node's id when they act (channels.ts ShownNode).
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
 import type { ReadonlySceneNode } from '../../scene/index.ts';
@@ -29,11 +32,18 @@ function typeCaption(node: ReadonlySceneNode): string {
   }
 }
 
-/** Which sections a node needs: a change here means rebuilding them. */
+/**
+ * Which sections a node needs: a change here means rebuilding them. Not the
+ * node's id: another node of the same kind is shown in the same elements.
+ */
 function structureKey(node: ReadonlySceneNode): string {
-  const sub =
-    node.type === 'mesh' ? node.primitive.kind : node.type === 'light' ? node.light.kind : '';
-  return `${node.id}|${node.type}|${sub}`;
+  if (node.type === 'group') return 'group';
+  if (node.type === 'light') return `light|${node.light.kind}`;
+  const primitive = node.primitive;
+  // A placeholder's note names its source type.
+  return primitive.kind === 'placeholder'
+    ? `mesh|placeholder|${primitive.sourceType}`
+    : `mesh|${primitive.kind}`;
 }
 
 export class Inspector {
@@ -43,6 +53,8 @@ export class Inspector {
   readonly #unsubscribes: Unsubscribe[] = [];
   /** structureKey of the node shown ('' = none); null until the first build. */
   #structure: string | null = null;
+  /** The node the parts show and edit ('' = none). */
+  #shownId = '';
   #parts: InspectorPart[] = [];
   // Header pieces (live while a node is shown).
   #nameInput: HTMLInputElement | null = null;
@@ -50,6 +62,8 @@ export class Inspector {
   #badge: HTMLElement | null = null;
   #multi: HTMLElement | null = null;
   #nameShown = '';
+  /** The node the header's name field renames. */
+  #headerTarget: { id: string } | null = null;
 
   constructor(editor: Editor) {
     this.#editor = editor;
@@ -73,11 +87,15 @@ export class Inspector {
     const id = selection.length > 0 ? selection[selection.length - 1] : undefined;
     const node = id === undefined ? undefined : editor.node(id);
     const key = node === undefined ? '' : structureKey(node);
-    if (key !== this.#structure) {
+    const nextId = node?.id ?? '';
+    if (key !== this.#structure || (nextId !== this.#shownId && this.#busy())) {
       this.#structure = key;
+      this.#shownId = nextId;
       this.#build(node);
     }
+    this.#shownId = nextId;
     if (node === undefined) return;
+    if (this.#headerTarget !== null) this.#headerTarget.id = nextId;
 
     if (this.#multi) {
       const more = selection.length - 1;
@@ -106,6 +124,19 @@ export class Inspector {
     this.dom.remove();
   }
 
+  /**
+   * Whether the user is in the middle of something in the shown sections
+   * (focus in a field, half-typed or refused text): another node then gets
+   * fresh sections, and a late blur still commits to the node it was typed for.
+   */
+  #busy(): boolean {
+    const body = this.#body;
+    return (
+      body.contains(document.activeElement) ||
+      body.querySelector('.nf-invalid, [aria-invalid="true"]') !== null
+    );
+  }
+
   #clear(): void {
     // Detach the whole body at once, then let the parts go: each part
     // removing its own elements from the live document costs a style
@@ -114,6 +145,7 @@ export class Inspector {
     for (const part of this.#parts) part.dispose();
     this.#parts = [];
     this.#nameInput = this.#caption = this.#badge = this.#multi = null;
+    this.#headerTarget = null;
     this.#nameShown = '';
   }
 
@@ -131,12 +163,12 @@ export class Inspector {
       return;
     }
     const editor = this.#editor;
-    const id = node.id;
+    const shown = (): string => this.#shownId;
     this.#body.append(this.#buildHeader(node));
     const transform = [
-      vectorRow(editor, id, 'translation'),
-      vectorRow(editor, id, 'rotation'),
-      vectorRow(editor, id, 'scale'),
+      vectorRow(editor, shown, 'translation'),
+      vectorRow(editor, shown, 'rotation'),
+      vectorRow(editor, shown, 'scale'),
     ];
     this.#parts.push(...transform);
     this.#body.append(
@@ -145,8 +177,8 @@ export class Inspector {
         transform.map((p) => p.el),
       ),
     );
-    if (node.type === 'mesh') this.#parts.push(meshSections(editor, id));
-    if (node.type === 'light') this.#parts.push(lightSection(editor, id));
+    if (node.type === 'mesh') this.#parts.push(meshSections(editor, shown));
+    if (node.type === 'light') this.#parts.push(lightSection(editor, shown));
     for (const part of this.#parts.slice(transform.length)) this.#body.append(part.el);
   }
 
@@ -158,11 +190,13 @@ export class Inspector {
       spellcheck: 'false',
       autocomplete: 'off',
     });
-    // The id is fixed per header: a late blur after the selection moved on
-    // must still rename the node the text was typed for.
-    const id = node.id;
+    // The header's own node (moved on only while nothing is typed, see
+    // update): a late blur after the selection moved on must still rename
+    // the node the text was typed for.
+    const target = { id: node.id };
+    this.#headerTarget = target;
     const commit = (): void => {
-      const current = this.#editor.node(id);
+      const current = this.#editor.node(target.id);
       if (current === undefined) return;
       if (name.value !== current.name) this.#editor.renameNode(current.id, name.value);
       // The core refuses an empty name with a notice: show the real name again.

@@ -19,7 +19,13 @@ import {
   type ValueRange,
 } from '../../scene/index.ts';
 import { h, hexToLinear, linearToHex, NumberField } from '../kit/index.ts';
-import { channelKeyButton, channelKeyState, type InspectorPart, intensityRow } from './channels.ts';
+import {
+  channelKeyButton,
+  channelKeyState,
+  type InspectorPart,
+  intensityRow,
+  type ShownNode,
+} from './channels.ts';
 import { row, section, setKeyState } from './property-rows.ts';
 
 /** Visible (and accessible) names of the primitive parameters. */
@@ -98,9 +104,9 @@ function paramRow(
   return { el: row(label, [field.dom], { labelEl }), field };
 }
 
-export function meshSections(editor: Editor, id: string): InspectorPart {
+export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
   const mesh = (): DeepReadonly<MeshNode> | undefined => {
-    const node = editor.node(id);
+    const node = editor.node(shown());
     return node?.type === 'mesh' ? node : undefined;
   };
   const initial = mesh()!;
@@ -108,7 +114,7 @@ export function meshSections(editor: Editor, id: string): InspectorPart {
   const fields: NumberField[] = [];
 
   const shape = select('Primitive', PRIMITIVE_KINDS, (value) => {
-    if (mesh()?.primitive.kind !== value) editor.setPrimitive(id, { kind: value });
+    if (mesh()?.primitive.kind !== value) editor.setPrimitive(shown(), { kind: value });
   });
   if (kind === 'placeholder') {
     shape.prepend(h('option', '', { value: 'placeholder', disabled: true }, ['Unsupported']));
@@ -133,7 +139,7 @@ export function meshSections(editor: Editor, id: string): InspectorPart {
       const r = paramRow(label, { step: 0.01, range }, (value) => {
         const p = mesh()?.primitive;
         if (p === undefined || (p as unknown as Record<string, number>)[key] === value) return;
-        editor.setPrimitive(id, { ...p, [key]: value } as Primitive);
+        editor.setPrimitive(shown(), { ...p, [key]: value } as Primitive);
       });
       params.push({ key, field: r.field });
       fields.push(r.field);
@@ -141,7 +147,7 @@ export function meshSections(editor: Editor, id: string): InspectorPart {
     }
   }
 
-  const setMaterial = (patch: Partial<Material>): void => editor.setMaterial(id, patch);
+  const setMaterial = (patch: Partial<Material>): void => editor.setMaterial(shown(), patch);
   const color = colorInput('Color', (c) => setMaterial({ color: c }));
   const specular = colorInput('Specular', (c) => setMaterial({ specular: c }));
   const ambient = colorInput('Ambient', (c) => setMaterial({ ambient: c }));
@@ -184,22 +190,24 @@ export function meshSections(editor: Editor, id: string): InspectorPart {
   };
 }
 
-export function lightSection(editor: Editor, id: string): InspectorPart {
+export function lightSection(editor: Editor, shown: ShownNode): InspectorPart {
   const light = (): DeepReadonly<LightNode> | undefined => {
-    const node = editor.node(id);
+    const node = editor.node(shown());
     return node?.type === 'light' ? node : undefined;
   };
   const kind = light()!.light.kind;
   const name = (): string => light()?.name ?? '';
-  const setParams = (patch: Partial<LightParams>): void => editor.setLightParams(id, patch);
+  const setParams = (patch: Partial<LightParams>): void => editor.setLightParams(shown(), patch);
   const fields: NumberField[] = [];
 
   const type = select('Light type', LIGHT_KINDS, (value) => {
     if (light()?.light.kind !== value) setParams({ kind: value });
   });
-  const colorDiamond = channelKeyButton(editor, id, 'color');
-  const color = colorInput('Color', (c) => editor.editState(id, { color: c }, `Color ${name()}`));
-  const intensity = intensityRow(editor, id);
+  const colorDiamond = channelKeyButton(editor, shown, 'color');
+  const color = colorInput('Color', (c) =>
+    editor.editState(shown(), { color: c }, `Color ${name()}`),
+  );
+  const intensity = intensityRow(editor, shown);
   const rows: HTMLElement[] = [
     row('Type', [type]),
     row('Color', [color.el], { diamond: colorDiamond }),
