@@ -1,12 +1,12 @@
 // Animation ▸ "Change frame rate…" and "Scale time…": small modal dialogs
-// (kit's buildDialog on a native <dialog>) that ask for a number and run ONE
+// (kit's promptDialog on a native <dialog>) that ask for a number and run ONE
 // editor command — setFps(fps, { keepTiming }) or scaleTime(factor). The
 // core checks the value and refuses bad ones with a notice; the dialog only
 // catches what is not a number at all, before closing.
 
 import './retime-dialogs.css';
 import type { Editor } from '../../editor/index.ts';
-import { buildDialog, formatTrimmed, h, parseNumberExpression } from '../kit/index.ts';
+import { formatTrimmed, h, parseNumberExpression, promptDialog } from '../kit/index.ts';
 
 let fieldIds = 0;
 
@@ -18,61 +18,24 @@ interface NumberDialog {
   confirmLabel: string;
   /** Extra controls under the number field. */
   extra?: HTMLElement;
-  /** Called with the number when confirmed. */
+  /** Called with the number when confirmed (after the dialog is gone, so a notice it causes shows). */
   apply(value: number): void;
 }
 
+const NOT_A_NUMBER = 'Enter a number.';
+
+/** Kit's prompt dialog for a number: anything that is not one is caught before it closes. */
 function openNumberDialog(options: NumberDialog): void {
-  const { dialog, body, actions } = buildDialog(options.title, options.message);
-  const id = `ke-retime-${++fieldIds}`;
-  const input = h('input', 'ke-dialog-input', {
-    id,
-    type: 'text',
-    inputmode: 'decimal',
-    spellcheck: 'false',
-    autocomplete: 'off',
+  const { value, apply, ...prompt } = options;
+  void promptDialog({
+    ...prompt,
+    value: formatTrimmed(value, 3),
+    inputMode: 'decimal',
+    emptyMessage: NOT_A_NUMBER,
+    validate: (text) => (Number.isFinite(parseNumberExpression(text)) ? null : NOT_A_NUMBER),
+  }).then((text) => {
+    if (text !== null) apply(parseNumberExpression(text));
   });
-  input.value = formatTrimmed(options.value, 3);
-  const error = h('p', 'ke-dialog-error', { 'aria-live': 'polite' });
-  const form = h('form', 'ke-dialog-form', { method: 'dialog' }, [
-    h('label', 'ke-dialog-label', { for: id }, [options.label]),
-    input,
-    ...(options.extra ? [options.extra] : []),
-    error,
-  ]);
-  body.append(form);
-  const cancel = h('button', '', { type: 'button' }, ['Cancel']);
-  const confirm = h('button', 'primary', { type: 'button' }, [options.confirmLabel]);
-  actions.append(cancel, confirm);
-  let value: number | null = null;
-  const submit = (): void => {
-    const parsed = parseNumberExpression(input.value);
-    if (!Number.isFinite(parsed)) {
-      error.textContent = 'Enter a number.';
-      input.setAttribute('aria-invalid', 'true');
-      input.focus();
-      return;
-    }
-    value = parsed;
-    dialog.close('confirm');
-  };
-  form.addEventListener('submit', (e) => {
-    e.preventDefault();
-    submit();
-  });
-  cancel.addEventListener('click', () => dialog.close('cancel'));
-  confirm.addEventListener('click', submit);
-  const previous = document.activeElement instanceof HTMLElement ? document.activeElement : null;
-  dialog.addEventListener('close', () => {
-    dialog.remove();
-    if (previous?.isConnected) previous.focus();
-    // After the dialog is gone, so that a notice it causes is not hidden behind it.
-    if (value !== null) options.apply(value);
-  });
-  document.body.append(dialog);
-  dialog.showModal();
-  input.focus();
-  input.select();
 }
 
 function radio(name: string, label: string, checked: boolean): HTMLLabelElement {

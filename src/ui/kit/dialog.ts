@@ -85,6 +85,12 @@ export interface PromptOptions {
   confirmLabel: string;
   /** Returns an error message for an invalid value, or null. */
   validate?: (value: string) => string | null;
+  /** What an empty field says (default "Enter a name."). */
+  emptyMessage?: string;
+  /** The field's `inputmode` (e.g. 'decimal' for a number). */
+  inputMode?: string;
+  /** More controls under the field (e.g. a radio group). */
+  extra?: HTMLElement;
 }
 
 /** Asks for a line of text; resolves the trimmed text, or null when cancelled. */
@@ -99,17 +105,21 @@ export function promptDialog(options: PromptOptions): Promise<string | null> {
       type: 'text',
       spellcheck: 'false',
       autocomplete: 'off',
+      inputmode: options.inputMode,
     });
     input.value = options.value;
     const error = h('p', 'ke-dialog-error', { 'aria-live': 'polite' });
-    form.append(label, input, error);
+    form.append(label, input, ...(options.extra ? [options.extra] : []), error);
     body.append(form);
     const cancel = h('button', '', { type: 'button' }, ['Cancel']);
     const confirm = h('button', 'primary', { type: 'button' }, [options.confirmLabel]);
     let answer: string | null = null;
     const submit = () => {
       const value = input.value.trim();
-      const problem = value === '' ? 'Enter a name.' : (options.validate?.(value) ?? null);
+      const problem =
+        value === ''
+          ? (options.emptyMessage ?? 'Enter a name.')
+          : (options.validate?.(value) ?? null);
       if (problem !== null) {
         error.textContent = problem;
         input.setAttribute('aria-invalid', 'true');
