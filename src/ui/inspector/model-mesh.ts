@@ -15,7 +15,8 @@ function value(label: string): HTMLOutputElement {
   return h('output', 'ins-value', { 'aria-label': label });
 }
 
-export function modelMeshSection(editor: Editor, id: string): InspectorPart {
+/** `shown` names the node the inspector shows now (the section is reused across model meshes). */
+export function modelMeshSection(editor: Editor, shown: () => string): InspectorPart {
   const file = value('Model file');
   const node = value('glTF node');
   const triangles = value('Triangles');
@@ -35,7 +36,7 @@ export function modelMeshSection(editor: Editor, id: string): InspectorPart {
   return {
     el,
     refresh() {
-      const mesh = editor.node(id);
+      const mesh = editor.node(shown());
       if (mesh?.type !== 'mesh' || mesh.primitive.kind !== 'model') return;
       const { asset: key, node: index } = mesh.primitive;
       const asset = editor.scene.assets?.[key];
