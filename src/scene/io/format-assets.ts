@@ -15,6 +15,7 @@ import { fail } from './format-errors.ts';
 import { base64ByteLength, SCENE_LIMITS } from './schema.ts';
 
 const MB = 1_000_000;
+const MIB = 1024 * 1024;
 
 function megabytes(bytes: number): string {
   return `${(bytes / MB).toFixed(1)} MB`;
@@ -64,7 +65,7 @@ export class AssetRules {
     if (total > SCENE_LIMITS.maxTotalAssetBytes) {
       fail(
         'assets',
-        `the embedded models are ${megabytes(total)} in all; the limit is ${megabytes(SCENE_LIMITS.maxTotalAssetBytes)}`,
+        `the embedded models are ${(total / MIB).toFixed(1)} MiB in all; the limit is ${SCENE_LIMITS.maxTotalAssetBytes / MIB} MiB`,
       );
     }
     if (dropped.length > 0) {

@@ -16,29 +16,13 @@
 // It is written for speed (plain string appends, no per-value path tracking):
 // the path of a bad number is found by a second walk only when one is met.
 
-import type {
-  DeepReadonly,
-  ReadonlyKey,
-  ReadonlyScene,
-  ReadonlySceneNode,
-} from '../model/readonly.ts';
-import type { ChannelCurve, ComponentHandles } from '../model/types.ts';
+import type { ReadonlyKey, ReadonlyScene, ReadonlySceneNode } from '../model/readonly.ts';
 import { formatPath, type PathSegment, SceneFormatError } from './format-errors.ts';
+import { keyCurves } from './format-write-curves.ts';
+import { BadNumber, CHANNEL_FIELDS, num, text, vector } from './format-write-json.ts';
 import { SCENE_FORMAT, SCENE_FORMAT_VERSION, SCENE_LIMITS } from './schema.ts';
 
 const WRITE_SUMMARY = 'Cannot save the scene';
-
-/** Thrown inside the writer; turned into a SceneFormatError with a path by serializeScene. */
-class BadNumber extends Error {}
-
-function num(n: number): string {
-  if (!Number.isFinite(n)) throw new BadNumber();
-  return Object.is(n, -0) ? '-0' : String(n);
-}
-
-function text(value: unknown): string {
-  return JSON.stringify(String(value));
-}
 
 /** Any JSON-shaped value (primitive, material, light params), objects multi-line. */
 function value(v: unknown, indent: string, fields?: readonly string[]): string {
@@ -61,53 +45,6 @@ function value(v: unknown, indent: string, fields?: readonly string[]): string {
   return `{\n${body.join(',\n')}\n${indent}}`;
 }
 
-const CHANNEL_FIELDS = ['translation', 'rotation', 'scale', 'color', 'intensity'] as const;
-
-/** A number array on one line; the hot path (every key channel). */
-function vector(v: readonly number[]): string {
-  let out = '[';
-  for (let i = 0; i < v.length; i++) {
-    if (i > 0) out += ', ';
-    out += num(v[i]);
-  }
-  return `${out}]`;
-}
-
-function handles(list: readonly DeepReadonly<ComponentHandles>[]): string {
-  let out = '[';
-  for (let i = 0; i < list.length; i++) {
-    if (i > 0) out += ', ';
-    out += `{"in": ${vector(list[i].in)}, "out": ${vector(list[i].out)}}`;
-  }
-  return `${out}]`;
-}
-
-/** One channel's curve on one line, absent fields omitted; '' when it has none. */
-function curve(c: DeepReadonly<ChannelCurve>): string {
-  const parts: string[] = [];
-  if (c.interpolation !== undefined) parts.push(`"interpolation": ${text(c.interpolation)}`);
-  if (c.easing !== undefined) {
-    parts.push(`"easing": ${typeof c.easing === 'string' ? text(c.easing) : vector(c.easing)}`);
-  }
-  if (c.handleType !== undefined) parts.push(`"handleType": ${text(c.handleType)}`);
-  if (c.handles !== undefined) parts.push(`"handles": ${handles(c.handles)}`);
-  return parts.length === 0 ? '' : `{${parts.join(', ')}}`;
-}
-
-function curves(k: ReadonlyKey, indent: string): string {
-  const all = k.curves;
-  if (all === undefined) return '';
-  const inner = `${indent}  `;
-  let body = '';
-  for (const channel of CHANNEL_FIELDS) {
-    const c = all[channel];
-    const written = c === undefined ? '' : curve(c);
-    if (written === '') continue;
-    body += `${body === '' ? '' : ','}\n${inner}"${channel}": ${written}`;
-  }
-  return body === '' ? '' : `,\n${indent}"curves": {${body}\n${indent}}`;
-}
-
 function key(k: ReadonlyKey, indent: string): string {
   const inner = `${indent}  `;
   let out = `{\n${inner}"frame": ${num(k.frame)}`;
@@ -116,7 +53,7 @@ function key(k: ReadonlyKey, indent: string): string {
     if (v === undefined) continue;
     out += `,\n${inner}"${channel}": ${typeof v === 'number' ? num(v) : vector(v)}`;
   }
-  out += curves(k, inner);
+  out += keyCurves(k, inner);
   return `${out}\n${indent}}`;
 }
 

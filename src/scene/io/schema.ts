@@ -306,12 +306,12 @@ export const AssetSchema = doc(
     data: doc(
       z
         .string()
-        .min(1, { error: 'empty (an embedded model has bytes)' })
-        .regex(BASE64, { error: BASE64_MESSAGE })
-        .refine((data) => data.length % 4 === 0, { error: BASE64_MESSAGE })
+        .min(1, { error: 'empty (an embedded model has bytes)', abort: true })
+        .regex(BASE64, { error: BASE64_MESSAGE, abort: true })
+        .refine((data) => data.length % 4 === 0, { error: BASE64_MESSAGE, abort: true })
         .refine((data) => base64ByteLength(data) <= SCENE_LIMITS.maxAssetBytes, {
           error: (issue) =>
-            `the model is ${(base64ByteLength(String(issue.input)) / MIB).toFixed(1)} MiB; the limit is ${SCENE_LIMITS.maxAssetBytes / MIB} MiB`,
+            `the model is ${base64ByteLength(String(issue.input)).toLocaleString('en-US')} bytes; the limit is ${SCENE_LIMITS.maxAssetBytes / MIB} MiB (${SCENE_LIMITS.maxAssetBytes.toLocaleString('en-US')} bytes)`,
         }),
       'The file’s bytes, base64 (standard alphabet, padded).',
     ),

@@ -83,6 +83,24 @@ const WORDS = [
   'catmull-rom',
   'keyframe-editor-scene',
   'root',
+  // format v2
+  'auto',
+  'constant',
+  'bezier',
+  'smooth',
+  'ease-in',
+  'ease-in-out',
+  'auto-clamped',
+  'aligned',
+  'free',
+  'vector',
+  'quaternion',
+  'euler',
+  'model',
+  'model/gltf-binary',
+  'Z2xURg==',
+  'AAAA',
+  'A===',
 ];
 
 /** Characters long strings are made of: ASCII, accents, NFKD-expanding ligatures, astral, lone surrogates. */
@@ -213,6 +231,44 @@ const shortText = fc.oneof(
   { weight: 1, arbitrary: edgeStrings },
 );
 
+// Format v2 curves: mostly valid (so that many scenes load), with every mode,
+// easing and handle type, handle lists of the right and wrong length, and edge
+// numbers; a rotation mode on some nodes; model meshes and assets.
+
+const frameOffset = fc.oneof(
+  { weight: 6, arbitrary: fc.double({ min: 0, max: 50, noNaN: true }) },
+  { weight: 1, arbitrary: edgeNumbers },
+);
+const handlePair = fc
+  .tuple(frameOffset, coordinate, frameOffset, coordinate)
+  .map(([dIn, vIn, dOut, vOut]) => ({ in: [-dIn, vIn], out: [dOut, vOut] }));
+const curveArb = fc.record(
+  {
+    interpolation: fc.constantFrom('auto', 'constant', 'linear', 'catmull-rom', 'bezier', 'smooth'),
+    easing: fc.oneof(
+      fc.constantFrom('ease-in', 'ease-out', 'ease-in-out'),
+      fc.tuple(unit, coordinate, unit, coordinate),
+    ),
+    handleType: fc.constantFrom('auto-clamped', 'aligned', 'free', 'vector'),
+    handles: fc.oneof(
+      { weight: 4, arbitrary: fc.array(handlePair, { minLength: 3, maxLength: 3 }) },
+      { weight: 2, arbitrary: fc.array(handlePair, { minLength: 1, maxLength: 1 }) },
+      { weight: 1, arbitrary: fc.array(handlePair, { maxLength: 4 }) },
+    ),
+  },
+  { requiredKeys: [] },
+);
+const curvesArb = fc.record(
+  {
+    translation: curveArb,
+    rotation: curveArb,
+    scale: curveArb,
+    color: curveArb,
+    intensity: curveArb,
+  },
+  { requiredKeys: [] },
+);
+
 const keyArb = fc.record(
   {
     frame,
@@ -221,9 +277,23 @@ const keyArb = fc.record(
     scale: vec3,
     color: fc.tuple(positive, positive, positive),
     intensity: positive,
+    curves: curvesArb,
   },
   { requiredKeys: ['frame'] },
 );
+
+/** Asset keys: two valid SHA-256 hex digests (one often missing from `assets`) and a bad one. */
+const ASSET_KEYS = ['0'.repeat(64), 'ab'.repeat(32), 'not-a-hash'];
+const assetArb = fc.record({
+  name: shortText,
+  mediaType: fc.constantFrom('model/gltf-binary', 'model/gltf-binary', 'model/gltf+json'),
+  data: fc.oneof(
+    { weight: 6, arbitrary: fc.constantFrom('Z2xURgIAAAAMAAAA', 'AAAA', 'Z2xURg==', 'Z2xUR/+=') },
+    { weight: 1, arbitrary: fc.constantFrom('', 'A', 'A===', 'Z2xU*g==', 'Z2xURg==\n') },
+    { weight: 1, arbitrary: edgeStrings },
+  ),
+});
+const assetsArb = fc.dictionary(fc.constantFrom(...ASSET_KEYS), assetArb, { maxKeys: 3 });
 
 const primitiveArb = fc.oneof(
   fc.record({ kind: fc.constant('box'), width: positive, height: positive, depth: positive }),
@@ -239,6 +309,11 @@ const primitiveArb = fc.oneof(
   fc.record({ kind: fc.constant('plane'), width: positive, height: positive }),
   fc.record({ kind: fc.constant('teapot'), size: positive }),
   fc.record({ kind: fc.constant('placeholder'), sourceType: shortText }),
+  fc.record({
+    kind: fc.constant('model'),
+    asset: fc.constantFrom(...ASSET_KEYS),
+    node: fc.oneof(fc.nat(30), edgeNumbers),
+  }),
 );
 
 const materialArb = fc.record({
@@ -264,6 +339,7 @@ const nodeBase = {
   id: shortText,
   name: shortText,
   keys: fc.array(keyArb, { maxLength: 4 }),
+  rotationMode: fc.constantFrom('quaternion', 'euler', undefined, undefined),
 };
 
 const { node: nodeArb } = fc.letrec<{ node: unknown }>((tie) => {
@@ -289,12 +365,13 @@ const { node: nodeArb } = fc.letrec<{ node: unknown }>((tie) => {
 
 const sceneArb = fc.record({
   format: fc.constant('keyframe-editor-scene'),
-  version: fc.constant(1),
+  version: fc.constantFrom(1, 2),
   name: shortText,
   fps: fc.oneof(fc.double({ min: 1, max: 240, noNaN: true }), fc.constantFrom(1, 29.97, 240)),
   endFrame: frame,
   interpolation: fc.constantFrom('linear', 'catmull-rom'),
   root: nodeArb,
+  assets: fc.option(assetsArb, { nil: undefined }),
 });
 
 /** Makes every node id unique (appending a counter), so that random scenes are often valid. */
@@ -362,6 +439,19 @@ export function writeJson(tree: Tree, indent: string): string {
 
 // ---------------------------------------------------------------- recipes
 
+/** Format v2's fields that renames, inserts and focused mutations pick from. */
+const V2_FIELDS = [
+  'curves',
+  'easing',
+  'handles',
+  'in',
+  'out',
+  'rotationMode',
+  'assets',
+  'asset',
+  'data',
+];
+
 const FIELD_NAMES = [
   'format',
   'version',
@@ -393,6 +483,10 @@ const FIELD_NAMES = [
   'opacity',
   'angleDeg',
   'penumbra',
+  ...V2_FIELDS,
+  'handleType',
+  'node',
+  'mediaType',
   '__proto__',
   'constructor',
   'toString',
@@ -420,6 +514,7 @@ const FOCUS = [
   'color',
   'intensity',
   'kind',
+  ...V2_FIELDS,
 ];
 
 export const JSON_HOOKS: FormatHooks = {

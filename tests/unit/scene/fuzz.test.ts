@@ -66,11 +66,14 @@ function textFiles(dir: string, extension: string): string[] {
     .map((file) => readFileSync(join(dir, file), 'utf8'));
 }
 
-const jsonSamples: Sample[] = readdirSync(SCENES_DIR)
-  .filter((file) => file.endsWith('.json') && file !== 'scene.schema.json')
-  .sort()
-  .map((file) => readFileSync(join(SCENES_DIR, file), 'utf8'))
-  .map((text) => ({ text, tree: fromJs(JSON.parse(text)) }));
+// The samples, and a file using every format-v2 field (curves, rotationMode, a model and its asset).
+const jsonSamples: Sample[] = [
+  ...readdirSync(SCENES_DIR)
+    .filter((file) => file.endsWith('.json') && file !== 'scene.schema.json')
+    .sort()
+    .map((file) => readFileSync(join(SCENES_DIR, file), 'utf8')),
+  ...textFiles(resolve(REPO, 'tests/fixtures/v2'), '.json'),
+].map((text) => ({ text, tree: fromJs(JSON.parse(text)) }));
 
 const legacySamples: Sample[] = [
   ...textFiles(resolve(REPO, 'tests/fixtures/legacy'), '.txt'),
@@ -158,11 +161,12 @@ function expectValidScene(scene: Scene): void {
   }
 }
 
+/** Runs one input through `load` and checks the outcome; returns the scene when accepted. */
 function check(
   stats: Stats,
   size: number | undefined,
   load: (onWarning: WarningHandler) => Scene,
-): void {
+): Scene | undefined {
   const warnings: unknown[] = [];
   let scene: Scene | undefined;
   let error: unknown;
@@ -182,23 +186,50 @@ function check(
     stats.accepted += 1;
     expectValidScene(scene);
   }
+  return scene;
+}
+
+/** Accepted scenes using each format-v2 field, so the fuzzer is seen to reach them. */
+class V2Coverage {
+  curves = 0;
+  rotationMode = 0;
+  models = 0;
+  assets = 0;
+
+  note(scene: Scene): void {
+    const nodes = walkNodes(scene);
+    if (nodes.some((n) => n.keys.some((k) => k.curves !== undefined))) this.curves += 1;
+    if (nodes.some((n) => n.rotationMode !== undefined)) this.rotationMode += 1;
+    if (nodes.some((n) => n.type === 'mesh' && n.primitive.kind === 'model')) this.models += 1;
+    if (scene.assets !== undefined) this.assets += 1;
+  }
 }
 
 describe('fuzzing the scene loaders', () => {
   it(
     `parseScene: ${RUNS} mutated and generated documents`,
     () => {
-      expect(jsonSamples.length).toBeGreaterThanOrEqual(3);
+      expect(jsonSamples.length).toBeGreaterThanOrEqual(4);
       const stats = new Stats();
+      const v2 = new V2Coverage();
       fc.assert(
         fc.property(jsonRecipeArb, (recipe) => {
           const input = buildJsonInput(recipe, jsonSamples);
           const size = typeof input === 'string' ? input.length : undefined;
-          check(stats, size, (onWarning) => parseScene(input, { onWarning }));
+          const scene = check(stats, size, (onWarning) => parseScene(input, { onWarning }));
+          if (scene !== undefined) v2.note(scene);
         }),
         { seed: SEED, numRuns: RUNS },
       );
       console.info(stats.report('parseScene', jsonSamples.length));
+      console.info(
+        `[fuzz] parseScene accepted with v2 fields: ${v2.curves} with curves, ` +
+          `${v2.rotationMode} with a rotationMode, ${v2.models} with a model mesh, ${v2.assets} with assets`,
+      );
+      // The v2 fields are reached in accepted documents, not only rejected ones.
+      for (const count of [v2.curves, v2.rotationMode, v2.models, v2.assets]) {
+        expect(count).toBeGreaterThan(RUNS / 200);
+      }
       // Both outcomes are exercised, so the round-trip checks are not vacuous.
       expect(stats.accepted).toBeGreaterThan(RUNS / 20);
       expect(stats.runs - stats.accepted).toBeGreaterThan(RUNS / 2);
