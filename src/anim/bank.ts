@@ -11,22 +11,38 @@
 // `seekRegion` and a refill — once per key during playback, O(1) per track
 // when scrubbing tracks of 64 keys or more. Same cursor, same look-up, same
 // kernels as sampleTrack on the same numbers, so both agree bit for bit.
+//
+// Per-interval modes (`track.modes`, modes.ts): a bank holding any such
+// track resolves each region's own mode when it loads the region (the
+// slot's MODE: a modes.ts code) and copies a Bezier interval's control
+// points (`track.bezier`) in as its prepared constants; a bank without any
+// runs the call's mode for every track, as before.
 
 import { cubicBezierEase } from './easing.ts';
-import { checkMode, interpolateSegment, preparedLength, prepareSegment } from './interpolant.ts';
+import {
+  checkMode,
+  interpolateSegment,
+  preparedLength,
+  prepareSegment,
+  spacingAfter,
+  spacingBefore,
+} from './interpolant.ts';
 import { seekRegion } from './interval.ts';
+import { type IntervalMode, MODE_CODES, MODE_OF_CODE } from './modes.ts';
 import type { Track } from './track.ts';
 import type { InterpolationMode, NumberBuffer } from './types.ts';
 
 // Slot layout per track: the region's bounds t0 ≤ time < t1, whether it holds
 // a key (1: before the first / at or after the last key), the interval's
-// easing (x1 y1 x2 y2, x1 = NaN for none), then p0 p1 p2 p3 (stride numbers
-// each), then the prepared constants.
+// easing (x1 y1 x2 y2, x1 = NaN for none), its mode (a modes.ts code, in
+// banks with per-interval modes), then p0 p1 p2 p3 (stride numbers each),
+// then the prepared constants.
 const T0 = 0;
 const T1 = 1;
 const HELD = 2;
 const EASE = 3;
-const P0 = 7;
+const MODE = 7;
+const P0 = 8;
 
 /** Tracks of one stride, sampled at one time into one strided buffer. */
 export class TrackBank {
@@ -41,6 +57,8 @@ export class TrackBank {
   readonly #region: Int32Array;
   /** The mode the cached constants were prepared for. */
   #mode: InterpolationMode | undefined;
+  /** Whether any track has per-interval modes (then each slot keeps its own). */
+  readonly #mixed: boolean;
 
   /** RangeError when a track's stride is not `stride`. Keeps references to the tracks (read-only). */
   constructor(tracks: readonly Track[], stride: number) {
@@ -51,7 +69,10 @@ export class TrackBank {
     }
     this.#tracks = tracks;
     this.#stride = stride;
-    this.#preparedMax = (stride & 3) === 0 ? preparedLength('smooth', stride) : 0;
+    this.#mixed = tracks.some((track) => track.modes);
+    const quaternions = (stride & 3) === 0 ? preparedLength('smooth', stride) : 0;
+    const bezier = tracks.some((track) => track.bezier) ? preparedLength('bezier', stride) : 0;
+    this.#preparedMax = Math.max(quaternions, bezier);
     this.#width = P0 + 4 * stride + this.#preparedMax;
     this.#cache = new Float64Array(tracks.length * this.#width);
     this.#region = new Int32Array(tracks.length);
@@ -96,7 +117,21 @@ export class TrackBank {
     copy(c, p1, values, o1, s);
     copy(c, p1 + s, values, o2, s);
     copy(c, p1 + 2 * s, values, r + 1 === last ? o2 : o2 + s, s);
-    prepareSegment(mode, c, base + P0, p1, p1 + s, p1 + 2 * s, s, c, p1 + 3 * s);
+    let own: IntervalMode = mode;
+    if (this.#mixed) {
+      const code = track.modes ? track.modes[r] : 0;
+      if (code !== 0) own = MODE_OF_CODE[code];
+      c[base + MODE] = MODE_CODES[own];
+    }
+    const at = p1 + 3 * s;
+    if (own === 'bezier') {
+      const length = preparedLength('bezier', s);
+      copy(c, at, track.bezier as Float64Array, r * length, length);
+      return;
+    }
+    const ratioIn = spacingBefore(times, r);
+    const ratioOut = spacingAfter(times, r);
+    prepareSegment(own, c, base + P0, p1, p1 + s, p1 + 2 * s, s, c, at, ratioIn, ratioOut);
   }
 
   /**
@@ -120,6 +155,7 @@ export class TrackBank {
     const c = this.#cache;
     const width = this.#width;
     const count = this.#tracks.length;
+    const mixed = this.#mixed;
     for (let j = 0, base = 0, o = offset; j < count; j++, base += width, o += outStride) {
       if (!(time >= c[base + T0] && time < c[base + T1])) this.#load(j, time, mode);
       const t0 = c[base + T0];
@@ -135,7 +171,8 @@ export class TrackBank {
       const x1 = c[base + EASE];
       if (!Number.isNaN(x1))
         t = cubicBezierEase(x1, c[base + EASE + 1], c[base + EASE + 2], c[base + EASE + 3], t);
-      interpolateSegment(mode, t, c, p0, p1, p2, p3, s, c, p3 + s, out, o);
+      const own = mixed ? MODE_OF_CODE[c[base + MODE]] : mode;
+      interpolateSegment(own, t, c, p0, p1, p2, p3, s, c, p3 + s, out, o);
     }
   }
 }

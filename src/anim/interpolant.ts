@@ -21,11 +21,16 @@
 //                (x, y, z, w) of the stride: shorter arc, unit result
 //   smooth:      SQUAD (squad.ts) on each group of 4: C¹ through the keys
 //   constant:    v1 (the key leaving the segment holds until the next key)
-// An interval's easing (easing.ts) remaps t before any of them.
-// A new mode (constant, Bezier, an eased progress, a smooth rotation spline)
-// is one more kernel and one more case in each switch below.
+//   bezier:      per component, a cubic Bezier in (frame, value) space
+//                (bezier.ts); its constants are the track's handle data for
+//                the interval, which the samplers place at prepared[at …]
+// An interval's easing (easing.ts) remaps t before any of them, and an
+// interval's own mode (modes.ts, `track.modes`) replaces the sampler's.
+// A new mode is one more kernel and one more case in each switch below.
 
+import { BEZIER_PER_COMPONENT, bezierSegment } from './bezier.ts';
 import { catmullRomSegment } from './catmull-rom.ts';
+import type { IntervalMode } from './modes.ts';
 import { SLERP_PREPARED_LENGTH, slerpApply, slerpPrepare } from './slerp.ts';
 import { SQUAD_PREPARED_LENGTH, squadApply, squadPrepare } from './squad.ts';
 import type { InterpolationMode, NumberBuffer } from './types.ts';
@@ -54,22 +59,38 @@ export function checkMode(mode: InterpolationMode, stride: number, who: string):
  * `mode`; throws as `checkMode` does for a bad mode or stride (cheaply enough
  * to run once per sample).
  */
-export function preparedLength(mode: InterpolationMode, stride: number): number {
+export function preparedLength(mode: IntervalMode, stride: number): number {
   if (mode === 'linear' || mode === 'catmull-rom' || mode === 'constant') return 0;
+  if (mode === 'bezier') return stride * BEZIER_PER_COMPONENT;
   if ((stride & 3) === 0 && stride !== 0) {
     if (mode === 'slerp') return (stride >> 2) * SLERP_PREPARED_LENGTH;
     if (mode === 'smooth') return (stride >> 2) * SQUAD_PREPARED_LENGTH;
   }
-  checkMode(mode, stride, 'sampleTrack');
+  checkMode(mode as InterpolationMode, stride, 'sampleTrack');
   return 0; // not reached: checkMode threw
 }
 
 /**
+ * SQUAD's spacing ratio before interval i of `times` (squad.ts):
+ * (f2 − f1)/(f1 − f0), 1 on the first interval (its end key is duplicated).
+ */
+export function spacingBefore(times: Float64Array, i: number): number {
+  return i === 0 ? 1 : (times[i + 1] - times[i]) / (times[i] - times[i - 1]);
+}
+
+/** The same after interval i: (f2 − f1)/(f3 − f2), 1 on the last interval. */
+export function spacingAfter(times: Float64Array, i: number): number {
+  return i + 2 === times.length ? 1 : (times[i + 1] - times[i]) / (times[i + 2] - times[i + 1]);
+}
+
+/**
  * intervalChanged_: writes the segment's t-independent constants to
- * prepared[at …] (nothing for the per-component modes).
+ * prepared[at …] (nothing for the per-component modes; 'bezier' constants
+ * are data the sampler copies there). `ratioIn` / `ratioOut`: the spacing
+ * ratios 'smooth' needs (spacingBefore / spacingAfter).
  */
 export function prepareSegment(
-  mode: InterpolationMode,
+  mode: IntervalMode,
   src: Float64Array,
   o0: number,
   o1: number,
@@ -78,6 +99,8 @@ export function prepareSegment(
   stride: number,
   prepared: Float64Array,
   at: number,
+  ratioIn: number,
+  ratioOut: number,
 ): void {
   switch (mode) {
     case 'slerp':
@@ -87,12 +110,13 @@ export function prepareSegment(
       return;
     case 'smooth':
       for (let k = 0, p = at; k < stride; k += 4, p += SQUAD_PREPARED_LENGTH) {
-        squadPrepare(prepared, p, src, o0 + k, o1 + k, o2 + k, o3 + k);
+        squadPrepare(prepared, p, src, o0 + k, o1 + k, o2 + k, o3 + k, ratioIn, ratioOut);
       }
       return;
     case 'linear':
     case 'catmull-rom':
     case 'constant':
+    case 'bezier':
       return;
   }
 }
@@ -102,7 +126,7 @@ export function prepareSegment(
  * out[o … o + stride − 1], with the constants `prepareSegment` wrote for it.
  */
 export function interpolateSegment(
-  mode: InterpolationMode,
+  mode: IntervalMode,
   t: number,
   src: Float64Array,
   o0: number,
@@ -132,6 +156,9 @@ export function interpolateSegment(
       return;
     case 'constant':
       for (let k = 0; k < stride; k++) out[o + k] = src[o1 + k];
+      return;
+    case 'bezier':
+      bezierSegment(out, o, src, o1, o2, stride, prepared, at, t);
       return;
   }
 }

@@ -18,6 +18,11 @@
 // f1 ≤ time < f2 adjacent keys, t = (time − f1) / (f2 − f1) and the mode's
 // kernel (interpolant.ts) on the key values, the end keys duplicated as
 // Catmull-Rom's missing neighbours.
+//
+// Per-interval modes (`track.modes`, modes.ts): a track that has them is
+// sampled by `sampleMixed`, which picks each interval's own mode (or the
+// one sampleTrack was called with) and runs the same kernels; tracks
+// without them keep the one-mode paths below untouched.
 
 import { catmullRomSegment } from './catmull-rom.ts';
 import { easeProgress } from './easing.ts';
@@ -27,8 +32,11 @@ import {
   lerpSegment,
   preparedLength,
   prepareSegment,
+  spacingAfter,
+  spacingBefore,
 } from './interpolant.ts';
 import { seekRegion } from './interval.ts';
+import { type IntervalMode, MODE_OF_CODE } from './modes.ts';
 import type { Track } from './track.ts';
 import type { InterpolationMode, NumberBuffer } from './types.ts';
 
@@ -73,6 +81,7 @@ export function sampleLinear<T extends NumberBuffer>(
   out: T,
   outOffset = 0,
 ): T {
+  if (track.modes) return sampleMixed(track, time, 'linear', out, outOffset);
   const i = intervalAt(track, time);
   if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
   const stride = track.stride;
@@ -88,6 +97,7 @@ export function sampleConstant<T extends NumberBuffer>(
   out: T,
   outOffset = 0,
 ): T {
+  if (track.modes) return sampleMixed(track, time, 'constant', out, outOffset);
   return holdKey(track, intervalAt(track, time), out, outOffset);
 }
 
@@ -98,6 +108,7 @@ export function sampleCatmullRom<T extends NumberBuffer>(
   out: T,
   outOffset = 0,
 ): T {
+  if (track.modes) return sampleMixed(track, time, 'catmull-rom', out, outOffset);
   const i = intervalAt(track, time);
   if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
   const stride = track.stride;
@@ -139,6 +150,7 @@ function samplePrepared<T extends NumberBuffer>(
   out: T,
   outOffset: number,
 ): T {
+  if (track.modes) return sampleMixed(track, time, mode, out, outOffset);
   const stride = track.stride;
   const length = preparedLength(mode, stride); // throws for a stride that is not 4k
   const i = intervalAt(track, time);
@@ -151,6 +163,57 @@ function samplePrepared<T extends NumberBuffer>(
   const t = progress(track, i, time);
   interpolateSegment(mode, t, track.values, o1, o1, o2, o2, stride, cache, at, out, outOffset);
   return out;
+}
+
+/**
+ * Any track with per-interval modes: interval i interpolates with its own
+ * mode (`track.modes[i]`), or `mode` where that is 0. The same kernels, the
+ * same interval cache and the same key rules as the one-mode paths.
+ */
+function sampleMixed<T extends NumberBuffer>(
+  track: Track,
+  time: number,
+  mode: InterpolationMode,
+  out: T,
+  outOffset: number,
+): T {
+  const i = intervalAt(track, time);
+  if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
+  const code = (track.modes as Uint8Array)[i];
+  const own: IntervalMode = code === 0 ? mode : MODE_OF_CODE[code];
+  const stride = track.stride;
+  const values = track.values;
+  const o1 = i * stride;
+  const o2 = o1 + stride;
+  switch (own) {
+    case 'constant':
+      return holdKey(track, i, out, outOffset);
+    case 'linear':
+      lerpSegment(out, outOffset, values, o1, o2, stride, progress(track, i, time));
+      return out;
+    case 'catmull-rom': {
+      const o0 = i === 0 ? o1 : o1 - stride;
+      const o3 = i + 2 === track.times.length ? o2 : o2 + stride;
+      catmullRomSegment(out, outOffset, values, o0, o1, o2, o3, stride, progress(track, i, time));
+      return out;
+    }
+    case 'bezier': {
+      // The interval's control points are the track's data: no cache needed.
+      const at = i * preparedLength('bezier', stride);
+      const t = progress(track, i, time);
+      const bezier = track.bezier as Float64Array;
+      interpolateSegment(own, t, values, o1, o1, o2, o2, stride, bezier, at, out, outOffset);
+      return out;
+    }
+    case 'slerp':
+    case 'smooth': {
+      const at = intervalEntry(track, own, MODE_TAG[own], i, preparedLength(own, stride));
+      const t = progress(track, i, time);
+      const cache = track.intervalCache as Float64Array;
+      interpolateSegment(own, t, values, o1, o1, o2, o2, stride, cache, at, out, outOffset);
+      return out;
+    }
+  }
 }
 
 /** The region of `time` (interval.ts), from the track's cursor, which it updates. */
@@ -250,7 +313,11 @@ function intervalEntry(
     // Duplicated end keys stand in for the missing outer neighbours.
     const o0 = i === 0 ? o1 : o1 - stride;
     const o3 = i + 2 === track.times.length ? o2 : o2 + stride;
-    prepareSegment(mode, track.values, o0, o1, o2, o3, stride, cache, slot + SLOT_HEADER);
+    const times = track.times;
+    const ratioIn = spacingBefore(times, i);
+    const ratioOut = spacingAfter(times, i);
+    const at = slot + SLOT_HEADER;
+    prepareSegment(mode, track.values, o0, o1, o2, o3, stride, cache, at, ratioIn, ratioOut);
   }
   return slot + SLOT_HEADER;
 }

@@ -6,7 +6,18 @@
 // (K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985;
 // E. B. Dam, M. Koch, M. Lillholm, "Quaternions, Interpolation and
 // Animation", 1998, §6.2.1: with these s_i the curve is C¹ at the keys for
-// evenly spaced keys). It passes exactly through the keys (t = 0, 1 give
+// evenly spaced keys).
+//
+// Unevenly spaced keys. The angular velocity (per unit t, in q_i's frame)
+// leaving key i is L_{i,i+1} + 2·log(q_i⁻¹ s_i), arriving at it
+// −L_{i,i−1} − 2·log(q_i⁻¹ s_i), with L_{a,b} = log(q_a⁻¹ q_b); per frame they
+// are divided by the intervals' lengths h_out = f_{i+1} − f_i and
+// h_in = f_i − f_{i−1}. Giving each segment its own control points
+//   s1 = q1 · exp(−(L12 + r_in·L10) / 4),   r_in  = (f2 − f1) / (f1 − f0),
+//   s2 = q2 · exp(−(L21 + r_out·L23) / 4),  r_out = (f2 − f1) / (f3 − f2),
+// makes both sides equal (L_{i,i+1}/h_out − L_{i,i−1}/h_in)/2 per frame, the
+// mean of the two secant angular velocities: C¹ in time for any spacing, and
+// exactly Shoemake's SQUAD (r = 1) for even spacing. It passes exactly through the keys (t = 0, 1 give
 // q1, q2 as slerp does), and every slerp takes the shorter arc of
 // hemisphere-aligned neighbours (the quadrangle's inner ones keep their
 // signs, as Shoemake's do), so it never flips. Missing neighbours at
@@ -66,11 +77,21 @@ function logRelative(a: number, b: number, to: number): void {
   logs[to + 2] = z * k;
 }
 
-/** prepared[at ..] = s for key q = keys[q ..]: q · exp(−(logs[0..2] + logs[4..6]) / 4). */
-function controlPoint(q: number, prepared: Float64Array, at: number): void {
-  const vx = -(logs[0] + logs[4]) / 4;
-  const vy = -(logs[1] + logs[5]) / 4;
-  const vz = -(logs[2] + logs[6]) / 4;
+/**
+ * prepared[at ..] = s for key q = keys[q ..]:
+ * q · exp(−(wNext·logs[0..2] + wPrev·logs[4..6]) / 4), the weights being the
+ * spacing ratios of the header (1 and 1 for evenly spaced keys: Shoemake's).
+ */
+function controlPoint(
+  q: number,
+  prepared: Float64Array,
+  at: number,
+  wNext: number,
+  wPrev: number,
+): void {
+  const vx = -(wNext * logs[0] + wPrev * logs[4]) / 4;
+  const vy = -(wNext * logs[1] + wPrev * logs[5]) / 4;
+  const vz = -(wNext * logs[2] + wPrev * logs[6]) / 4;
   const angle = Math.sqrt(vx * vx + vy * vy + vz * vz);
   const k = angle < 1e-300 ? 1 : Math.sin(angle) / angle;
   const ex = vx * k;
@@ -92,6 +113,8 @@ function controlPoint(q: number, prepared: Float64Array, at: number): void {
  * q1 = src[o1 ..] → q2 = src[o2 ..] with neighbours src[o0 ..], src[o3 ..]
  * (pass o0 = o1 / o3 = o2 at the ends), and the slerp constants of (q1, q2)
  * and (s1, s2), written to prepared[at .. at + SQUAD_PREPARED_LENGTH − 1].
+ * `ratioIn` = (f2 − f1)/(f1 − f0) and `ratioOut` = (f2 − f1)/(f3 − f2) are the
+ * spacing ratios of the keys' frames f0 … f3 (1 at a duplicated end key).
  */
 export function squadPrepare(
   prepared: Float64Array,
@@ -101,6 +124,8 @@ export function squadPrepare(
   o1: number,
   o2: number,
   o3: number,
+  ratioIn: number,
+  ratioOut: number,
 ): void {
   loadUnit(src, o1, 4, -1);
   loadUnit(src, o0, 0, 4);
@@ -108,10 +133,10 @@ export function squadPrepare(
   loadUnit(src, o3, 12, 8);
   logRelative(4, 8, 0);
   logRelative(4, 0, 4);
-  controlPoint(4, prepared, at);
+  controlPoint(4, prepared, at, 1, ratioIn);
   logRelative(8, 12, 0);
   logRelative(8, 4, 4);
-  controlPoint(8, prepared, at + 4);
+  controlPoint(8, prepared, at + 4, ratioOut, 1);
   slerpPrepare(prepared, at + 8, src, o1, src, o2);
   // The quadrangle's sides as given (no shorter-arc flip): flipping one of
   // them mid-sequence is what would make the curve jump.

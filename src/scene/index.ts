@@ -9,6 +9,7 @@ export {
   CHANNEL_COMPONENTS,
   channelHasHandles,
   HANDLE_LIMITS,
+  isValidEasing,
   type KeyHandles,
   keyHandles,
   segmentInterpolation,

@@ -12,8 +12,13 @@
 // recompile after any change to keys or to the tree. Values are those of
 // evaluateScene bit for bit (same tracks, same src/anim kernels); only the
 // Euler angles, which evaluateScene adds, are absent.
+//
+// Nodes in Euler rotation mode: their angles are one more bank (stride 3,
+// sampled with the scene's interpolation into a buffer kept here), converted
+// by eulerToQuat into the pose buffer after the quaternion bank ran (which
+// holds a constant placeholder for them).
 
-import { type Track, TrackBank } from '../../anim/index.ts';
+import { createTrack, eulerToQuat, type Track, TrackBank } from '../../anim/index.ts';
 import type { ReadonlyScene } from '../model/readonly.ts';
 import { walkNodes } from '../model/tree.ts';
 import type { Interpolation } from '../model/types.ts';
@@ -57,6 +62,13 @@ function checkBuffer(out: Float64Array, length: number, what: string): void {
   }
 }
 
+/** What the quaternion bank samples for an Euler-mode node (overwritten after): one held key, no work. */
+const EULER_PLACEHOLDER = createTrack([0], [0, 0, 0, 1], 4);
+
+// Scratch for one Euler-mode node's angles and quaternion (no allocation per sample).
+const eulerScratch = new Float64Array(3);
+const quatScratch = new Float64Array(4);
+
 class CompiledSceneImpl implements CompiledScene {
   readonly nodeIds: string[] = [];
   readonly parentIndices: Int32Array;
@@ -67,6 +79,10 @@ class CompiledSceneImpl implements CompiledScene {
   readonly #scale: TrackBank;
   readonly #color: TrackBank;
   readonly #intensity: TrackBank;
+  /** Euler-mode nodes: their angle tracks' bank, their indices in nodeIds, and the sampled angles. */
+  readonly #euler: TrackBank;
+  readonly #eulerNodeIndices: Int32Array;
+  readonly #eulerAngles: Float64Array;
   #poseBuffer: Float64Array | undefined;
   #lightBuffer: Float64Array | undefined;
 
@@ -80,12 +96,18 @@ class CompiledSceneImpl implements CompiledScene {
     const scale: Track[] = [];
     const color: Track[] = [];
     const intensity: Track[] = [];
+    const euler: Track[] = [];
+    const eulerIndices: number[] = [];
     nodes.forEach((node, i) => {
       indexById.set(node.id, i);
       this.nodeIds.push(node.id);
       const tracks = buildNodeTracks(node);
       translation.push(tracks.translation);
-      rotation.push(tracks.rotation);
+      if (tracks.eulerRotation !== undefined) {
+        rotation.push(EULER_PLACEHOLDER);
+        euler.push(tracks.eulerRotation);
+        eulerIndices.push(i);
+      } else rotation.push(tracks.rotation);
       scale.push(tracks.scale);
       if (tracks.color !== undefined && tracks.intensity !== undefined) {
         this.lightIds.push(node.id);
@@ -99,6 +121,9 @@ class CompiledSceneImpl implements CompiledScene {
     this.#scale = new TrackBank(scale, 3);
     this.#color = new TrackBank(color, 3);
     this.#intensity = new TrackBank(intensity, 1);
+    this.#euler = new TrackBank(euler, 3);
+    this.#eulerNodeIndices = Int32Array.from(eulerIndices);
+    this.#eulerAngles = new Float64Array(euler.length * 3);
     // Pre-order: a parent is indexed before its children are visited here.
     for (const node of nodes) {
       const parent = indexById.get(node.id)!;
@@ -117,7 +142,23 @@ class CompiledSceneImpl implements CompiledScene {
     this.#translation.sampleAll(frame, interpolation, buf, 0, POSE_STRIDE);
     this.#rotation.sampleAll(frame, 'slerp', buf, 3, POSE_STRIDE);
     this.#scale.sampleAll(frame, interpolation, buf, 7, POSE_STRIDE);
+    if (this.#eulerNodeIndices.length > 0) this.#sampleEuler(frame, interpolation, buf);
     return buf;
+  }
+
+  /** Euler-mode nodes: their angles at `frame`, converted to quaternions into the pose buffer. */
+  #sampleEuler(frame: number, interpolation: Interpolation, buf: Float64Array): void {
+    const angles = this.#eulerAngles;
+    const indices = this.#eulerNodeIndices;
+    this.#euler.sampleAll(frame, interpolation, angles, 0, 3);
+    for (let j = 0; j < indices.length; j++) {
+      eulerScratch[0] = angles[3 * j];
+      eulerScratch[1] = angles[3 * j + 1];
+      eulerScratch[2] = angles[3 * j + 2];
+      eulerToQuat(eulerScratch, quatScratch);
+      const o = indices[j] * POSE_STRIDE + 3;
+      for (let k = 0; k < 4; k++) buf[o + k] = quatScratch[k];
+    }
   }
 
   sampleLights(frame: number, interpolation: Interpolation, out?: Float64Array): Float64Array {

@@ -31,6 +31,7 @@ import type {
   ComponentHandles,
   Handle,
   HandleType,
+  KeyEasing,
   KeyInterpolation,
   RotationMode,
 } from '../model/types.ts';
@@ -84,6 +85,16 @@ export function segmentInterpolation(
   return allowedInterpolations(channel, node.rotationMode).includes(interpolation)
     ? interpolation
     : 'auto';
+}
+
+const EASING_PRESET_NAMES: readonly string[] = ['ease-in', 'ease-out', 'ease-in-out'];
+
+/** Whether `easing` is a preset name or [x1, y1, x2, y2] finite with x1, x2 in [0, 1] (else evaluation ignores it). */
+export function isValidEasing(easing: unknown): easing is KeyEasing {
+  if (typeof easing === 'string') return EASING_PRESET_NAMES.includes(easing);
+  if (!Array.isArray(easing) || easing.length !== 4) return false;
+  if (!easing.every((v) => typeof v === 'number' && Number.isFinite(v))) return false;
+  return easing[0] >= 0 && easing[0] <= 1 && easing[2] >= 0 && easing[2] <= 1;
 }
 
 /** A channel's keys (those carrying it) with their frames and values (`stride` numbers per key, key-major). */

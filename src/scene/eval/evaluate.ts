@@ -3,19 +3,29 @@
 // Each channel interpolates over the keys that carry it (frames as times):
 // translation, scale, colour and intensity linearly or by Catmull-Rom (end
 // keys duplicated for missing neighbours), rotation by quaternion slerp in
-// both modes (the original modeler's rule). Before a channel's first key it
-// holds the first value, after its last key the last one.
+// both modes (the original modeler's rule) — unless a key's curve (format v2,
+// curves.ts) sets the segment leaving it otherwise. A node in Euler rotation
+// mode interpolates its three keyed angles per component like translation
+// and converts them to q = qz·qy·qx at every frame. Before a channel's first
+// key it holds the first value, after its last key the last one.
 //
 // This path builds the node's tracks on every call unless the caller passes
 // the ones it keeps (buildNodeTracks; the editor caches them per node until
 // the document changes): fine for the inspector, a key snapshot or a test;
 // playback uses compileScene, which builds them once.
 
-import { type InterpolationMode, quatToEuler, sampleTrack, type Track } from '../../anim/index.ts';
+import {
+  eulerToQuat,
+  type InterpolationMode,
+  quatToEuler,
+  sampleTrack,
+  type Track,
+} from '../../anim/index.ts';
 import { searchKeys } from '../model/frames.ts';
 import type { ReadonlyScene, ReadonlySceneNode } from '../model/readonly.ts';
 import { walkNodes } from '../model/tree.ts';
 import type { Interpolation, NodePose, NodeState, Quat, Vec3 } from '../model/types.ts';
+import { segmentInterpolation } from './curves.ts';
 import { buildNodeTracks, type NodeTracks } from './tracks.ts';
 
 // One sample of any channel lands here before being copied into plain arrays.
@@ -45,10 +55,15 @@ function keyedEuler(node: ReadonlySceneNode, frame: number): Vec3 | undefined {
   const last = keys[lastIndex];
   if (frame <= first.frame) return [...first.rotation!];
   if (frame >= last.frame) return [...last.rotation!];
-  if (!Number.isInteger(frame)) return undefined;
-  const i = searchKeys(node.keys, frame);
-  const rotation = i >= 0 ? node.keys[i].rotation : undefined;
-  return rotation === undefined ? undefined : [...rotation];
+  const found = searchKeys(node.keys, Math.floor(frame));
+  if (found >= 0 && frame === keys[found].frame && keys[found].rotation !== undefined) {
+    return [...keys[found].rotation!];
+  }
+  // Between keys: a Constant segment holds the rotation key before it, as the user typed it.
+  let before = found >= 0 ? found : ~found - 1;
+  while (keys[before].rotation === undefined) before--;
+  const held = segmentInterpolation(node, keys[before], 'rotation') === 'constant';
+  return held ? [...keys[before].rotation!] : undefined;
 }
 
 function assertFiniteFrame(frame: number): void {
@@ -67,9 +82,16 @@ export function evaluateNode(
   tracks: NodeTracks = buildNodeTracks(node),
 ): NodePose {
   assertFiniteFrame(frame);
-  const quaternion = sampleToArray(tracks.rotation, frame, 'slerp') as Quat;
-  const rotation =
-    keyedEuler(node, frame) ?? (Array.from(quatToEuler(quaternion)).slice(0, 3) as Vec3);
+  let quaternion: Quat;
+  let rotation: Vec3;
+  if (tracks.eulerRotation !== undefined) {
+    // Euler mode: the interpolated angles are the rotation, exactly as compileScene converts them.
+    rotation = sampleToArray(tracks.eulerRotation, frame, interpolation) as Vec3;
+    quaternion = Array.from(eulerToQuat(rotation, scratch)).slice(0, 4) as Quat;
+  } else {
+    quaternion = sampleToArray(tracks.rotation, frame, 'slerp') as Quat;
+    rotation = keyedEuler(node, frame) ?? (Array.from(quatToEuler(quaternion)).slice(0, 3) as Vec3);
+  }
   const pose: NodePose = {
     translation: sampleToArray(tracks.translation, frame, interpolation) as Vec3,
     rotation,

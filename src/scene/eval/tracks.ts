@@ -6,79 +6,147 @@
 // quaternions [x, y, z, w] made hemisphere-continuous (each one negated if
 // needed so that its dot product with the previous one is >= 0). Slerp between
 // neighbours then always takes the short way, whatever the Euler winding.
+// A node in Euler rotation mode also gets `eulerRotation`: the keyed angles
+// themselves (degrees), interpolated per component like translation.
+//
+// Per-key curves (format v2, curves.ts): each key's `curves[channel]` sets
+// the interval leaving it — its mode (src/anim setIntervalMode, or
+// setIntervalBezier with both keys' effective handles) and its easing
+// (setIntervalEasing). 'auto' sets nothing, so a v1 document builds exactly
+// the tracks it always did.
 
-import { alignQuatHemispheres, createTrack, eulerToQuat, type Track } from '../../anim/index.ts';
-import { defaultState } from '../model/model.ts';
-import type { ReadonlyKey, ReadonlySceneNode } from '../model/readonly.ts';
+import {
+  alignQuatHemispheres,
+  createTrack,
+  eulerToQuat,
+  setIntervalBezier,
+  setIntervalEasing,
+  setIntervalMode,
+  type Track,
+} from '../../anim/index.ts';
+import type { ReadonlySceneNode } from '../model/readonly.ts';
 import type { Channel } from '../model/types.ts';
+import {
+  type ChannelSeries,
+  channelSeries,
+  isValidEasing,
+  segmentInterpolation,
+  seriesHandles,
+} from './curves.ts';
 
 export interface NodeTracks {
   translation: Track;
+  /** Quaternions (stride 4) of the rotation keys: what evaluation samples in quaternion mode. */
   rotation: Track;
   scale: Track;
   /** Lights only. */
   color?: Track;
   /** Lights only. */
   intensity?: Track;
+  /** Euler rotation mode only: the keyed Euler angles (degrees, stride 3), sampled per component. */
+  eulerRotation?: Track;
 }
 
 // Scratch for one Euler → quaternion conversion; copied out at once.
 const quatScratch = new Float64Array(4);
+// Scratch for a Bezier interval: both keys' handles, then the interval's (4 per component each).
+const leaving = new Float64Array(12);
+const arriving = new Float64Array(12);
+const bezierHandles = new Float64Array(12);
 
-function keysWith(node: ReadonlySceneNode, channel: Channel): readonly ReadonlyKey[] {
-  const carrying = node.keys.filter((key) => key[channel] !== undefined);
-  // A document without a key for the channel is invalid, but evaluation
-  // should not crash on it: hold the node's default value.
-  return carrying.length > 0 ? carrying : [{ frame: 0, ...defaultState(node) }];
+/**
+ * Sets the interval modes and easings the keys' curves ask for on `track`
+ * (built from `series`). `quaternion`: the track holds quaternions, whose
+ * 'linear' is the sampler's slerp (nothing to set).
+ */
+function applyCurves(
+  node: ReadonlySceneNode,
+  series: ChannelSeries,
+  track: Track,
+  quaternion: boolean,
+): void {
+  const keys = series.keys;
+  for (let k = 0; k + 1 < keys.length; k++) {
+    const curve = keys[k].curves?.[series.channel];
+    if (curve === undefined) continue;
+    switch (segmentInterpolation(node, keys[k], series.channel)) {
+      case 'auto':
+        break;
+      case 'constant':
+        setIntervalMode(track, k, 'constant');
+        break;
+      case 'linear':
+        if (!quaternion) setIntervalMode(track, k, 'linear');
+        break;
+      case 'catmull-rom':
+        setIntervalMode(track, k, 'catmull-rom');
+        break;
+      case 'smooth':
+        setIntervalMode(track, k, 'smooth');
+        break;
+      case 'bezier':
+        setBezier(series, track, k);
+        break;
+    }
+    if (curve.easing !== undefined && isValidEasing(curve.easing)) {
+      setIntervalEasing(track, k, curve.easing);
+    }
+  }
 }
 
-function vectorTrack(node: ReadonlySceneNode, channel: 'translation' | 'scale' | 'color'): Track {
-  const keys = keysWith(node, channel);
-  const times = new Float64Array(keys.length);
-  const values = new Float64Array(keys.length * 3);
-  keys.forEach((key, k) => {
-    times[k] = key.frame;
-    values.set(key[channel]!, k * 3);
-  });
-  return createTrack(times, values, 3);
+/** Interval k as a Bezier segment: key k's out handles and key k + 1's in handles, per component. */
+function setBezier(series: ChannelSeries, track: Track, k: number): void {
+  const stride = series.stride;
+  seriesHandles(series, k, leaving, false);
+  seriesHandles(series, k + 1, arriving, false);
+  const handles = bezierHandles.subarray(0, 4 * stride);
+  for (let c = 0; c < stride; c++) {
+    const o = 4 * c;
+    handles[o] = leaving[o + 2];
+    handles[o + 1] = leaving[o + 3];
+    handles[o + 2] = arriving[o];
+    handles[o + 3] = arriving[o + 1];
+  }
+  setIntervalBezier(track, k, handles);
 }
 
-function intensityTrack(node: ReadonlySceneNode): Track {
-  const keys = keysWith(node, 'intensity');
-  const times = new Float64Array(keys.length);
-  const values = new Float64Array(keys.length);
-  keys.forEach((key, k) => {
-    times[k] = key.frame;
-    values[k] = key.intensity!;
-  });
-  return createTrack(times, values, 1);
+/** A per-component track (translation, scale, colour, intensity, Euler rotation) with its curves. */
+function componentTrack(node: ReadonlySceneNode, channel: Channel): Track {
+  const series = channelSeries(node, channel);
+  const track = createTrack(series.times, series.values, series.stride);
+  applyCurves(node, series, track, false);
+  return track;
 }
 
 function rotationTrack(node: ReadonlySceneNode): Track {
-  const keys = keysWith(node, 'rotation');
-  const times = new Float64Array(keys.length);
-  const values = new Float64Array(keys.length * 4);
-  keys.forEach((key, k) => {
-    times[k] = key.frame;
-    values.set(eulerToQuat(key.rotation!, quatScratch), k * 4);
-  });
-  return createTrack(times, alignQuatHemispheres(values), 4);
+  const series = channelSeries(node, 'rotation');
+  const count = series.times.length;
+  const values = new Float64Array(count * 4);
+  for (let k = 0; k < count; k++) {
+    values.set(eulerToQuat(series.values.subarray(k * 3, k * 3 + 3), quatScratch), k * 4);
+  }
+  const track = createTrack(series.times, alignQuatHemispheres(values), 4);
+  if (node.rotationMode !== 'euler') applyCurves(node, series, track, true);
+  return track;
 }
 
 /**
  * One src/anim Track per channel of `node` (colour and intensity on lights
  * only), over the keys that carry the channel; rotations as hemisphere-aligned
- * unit quaternions. A snapshot of the keys: rebuild after editing them.
+ * unit quaternions, plus the Euler angles in Euler rotation mode. Per-key
+ * curves set their intervals' modes and easings. A snapshot of the keys:
+ * rebuild after editing them.
  */
 export function buildNodeTracks(node: ReadonlySceneNode): NodeTracks {
   const tracks: NodeTracks = {
-    translation: vectorTrack(node, 'translation'),
+    translation: componentTrack(node, 'translation'),
     rotation: rotationTrack(node),
-    scale: vectorTrack(node, 'scale'),
+    scale: componentTrack(node, 'scale'),
   };
   if (node.type === 'light') {
-    tracks.color = vectorTrack(node, 'color');
-    tracks.intensity = intensityTrack(node);
+    tracks.color = componentTrack(node, 'color');
+    tracks.intensity = componentTrack(node, 'intensity');
   }
+  if (node.rotationMode === 'euler') tracks.eulerRotation = componentTrack(node, 'rotation');
   return tracks;
 }
