@@ -8,6 +8,7 @@ export {
   allowedInterpolations,
   CHANNEL_COMPONENTS,
   channelHasHandles,
+  fitCurve,
   HANDLE_LIMITS,
   isValidEasing,
   type KeyHandles,
@@ -35,6 +36,7 @@ export {
   sceneJsonSchema,
   sceneJsonSchemaText,
 } from './io/schema.ts';
+export { mirrorEasing, retimeCurves } from './model/curves.ts';
 export { searchKeys } from './model/frames.ts';
 export { newId, newIds, slugify } from './model/ids.ts';
 export {

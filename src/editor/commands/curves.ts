@@ -24,10 +24,12 @@ import {
   type ChannelCurve,
   type ComponentHandles,
   channelHasHandles,
+  fitCurve,
   HANDLE_LIMITS,
   HANDLE_TYPES,
   type Handle,
   type HandleType,
+  isValidEasing,
   KEY_INTERPOLATIONS,
   type Key,
   type KeyEasing,
@@ -87,23 +89,10 @@ const COMPONENT_NAMES: Readonly<Record<Channel, readonly string[]>> = {
 };
 
 function checkEasing(easing: unknown): void {
-  if (easing === null || (typeof easing === 'string' && Object.hasOwn(EASING_NAMES, easing))) {
-    return;
-  }
-  const points = easing as unknown[];
-  const ok =
-    Array.isArray(easing) &&
-    easing.length === 4 &&
-    points.every((v) => typeof v === 'number' && Number.isFinite(v)) &&
-    (points[0] as number) >= 0 &&
-    (points[0] as number) <= 1 &&
-    (points[2] as number) >= 0 &&
-    (points[2] as number) <= 1;
-  if (!ok) {
-    refuse(
-      `Easing must be 'ease-in', 'ease-out', 'ease-in-out', [x1, y1, x2, y2] with x1 and x2 in 0..1, or null; got ${JSON.stringify(easing)}`,
-    );
-  }
+  if (easing === null || isValidEasing(easing)) return;
+  refuse(
+    `Easing must be 'ease-in', 'ease-out', 'ease-in-out', [x1, y1, x2, y2] with x1 and x2 in 0..1, or null; got ${JSON.stringify(easing)}`,
+  );
 }
 
 function checkPatch(patch: KeyCurvePatch): void {
@@ -279,22 +268,18 @@ export function setRotationMode(tx: Transaction, nodeId: string, mode: RotationM
   }
   const label = `Set ${node.name} rotation to ${MODE_NAMES[mode]}`;
   if ((node.rotationMode ?? 'quaternion') === mode) return { label };
-  const allowed = allowedInterpolations('rotation', mode);
+  // The node as it will be: fitCurve drops what its rotation mode does not allow.
+  const after = { ...node, rotationMode: mode };
   const reset = new Map<KeyInterpolation, number>();
   const keys = node.keys.map((key) => {
     const curve = key.curves?.rotation;
     if (curve === undefined) return key;
-    const next: ChannelCurve = { ...curve };
+    const next = fitCurve(after, 'rotation', curve);
     const interpolation = curve.interpolation;
-    if (interpolation !== undefined && !allowed.includes(interpolation)) {
-      delete next.interpolation;
+    if (interpolation !== undefined && next?.interpolation !== interpolation) {
       reset.set(interpolation, (reset.get(interpolation) ?? 0) + 1);
     }
-    if (mode === 'quaternion') {
-      delete next.handleType;
-      delete next.handles;
-    }
-    return withCurve(key, 'rotation', next);
+    return withCurve(key, 'rotation', next ?? {});
   });
   tx.setNodeFields(node, { rotationMode: mode === 'quaternion' ? undefined : mode });
   tx.replaceKeys(node, keys);

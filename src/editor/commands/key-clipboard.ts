@@ -1,9 +1,15 @@
-// The key clipboard: copy single keys (values copied, frames relative to the
-// earliest) and paste them at a frame, onto the same nodes and channels or
+// The key clipboard: copy single keys (values and curves copied, frames
+// relative to the earliest) and paste them at a frame, onto the same nodes and channels or
 // onto other nodes' matching channels. Pasting replaces keys where it lands,
 // frame 0 included (frame 0 stays fully keyed: only its values change).
 
-import { type Channel, SCENE_LIMITS, type SceneNode } from '../../scene/index.ts';
+import {
+  type Channel,
+  type ChannelCurve,
+  fitCurve,
+  SCENE_LIMITS,
+  type SceneNode,
+} from '../../scene/index.ts';
 import type { KeyRef } from '../key-refs.ts';
 import type { Transaction } from './edits.ts';
 import { checkRefs, copyValue, joinWarnings, pastEnd, plural } from './key-checks.ts';
@@ -19,6 +25,8 @@ export interface KeyClip {
     readonly channel: Channel;
     readonly offset: number;
     readonly value: ChannelValue;
+    /** The key's curve on that channel (format v2), a copy; undefined: none. */
+    readonly curve: ChannelCurve | undefined;
   }[];
   /** Source node ids in document order. */
   readonly nodeIds: readonly string[];
@@ -42,11 +50,17 @@ export function copyKeyClip(tx: Transaction, refs: readonly KeyRef[]): KeyClip {
         channel: ref.channel,
         offset: ref.frame - first,
         value: copyValue(key[ref.channel]!),
+        curve: copyCurve(key.curves?.[ref.channel]),
       });
     }
   }
   const nodeIds = [...groups.keys()].sort((a, b) => order.get(a)! - order.get(b)!);
   return { entries, nodeIds };
+}
+
+/** A copy of a curve, never shared between the clipboard and the document. */
+function copyCurve(curve: ChannelCurve | undefined): ChannelCurve | undefined {
+  return curve === undefined ? undefined : structuredClone(curve);
 }
 
 /** Which node each source node's keys go to: themselves, every target (one source), or pairwise. */
@@ -99,6 +113,7 @@ export function pasteKeys(
   const tables = new Map<SceneNode, NodeKeyTable>();
   const pasted: KeyRef[] = [];
   let skipped = 0;
+  let unfit = 0;
   for (const entry of clip.entries) {
     for (const node of targets.get(entry.nodeId) ?? []) {
       let table = tables.get(node);
@@ -110,7 +125,10 @@ export function pasteKeys(
         skipped++;
         continue;
       }
-      table.set(entry.channel, frame + entry.offset, copyValue(entry.value));
+      // A curve the target's channel cannot have (Bezier onto a quaternion rotation) loses what does not fit.
+      const curve = fitCurve(node, entry.channel, copyCurve(entry.curve));
+      if (JSON.stringify(curve) !== JSON.stringify(entry.curve)) unfit++;
+      table.set(entry.channel, frame + entry.offset, copyValue(entry.value), curve ?? null);
       pasted.push({ nodeId: node.id, channel: entry.channel, frame: frame + entry.offset });
     }
   }
@@ -121,6 +139,9 @@ export function pasteKeys(
     keys: pasted,
     warning: joinWarnings(
       skipped > 0 ? `${plural(skipped, 'key')} skipped: the target has no such channel` : undefined,
+      unfit > 0
+        ? `${plural(unfit, 'pasted key')} lost an interpolation or handles the target's rotation mode does not allow`
+        : undefined,
       pastEnd(
         tx,
         pasted.map((r) => r.frame),

@@ -2,8 +2,14 @@
 // about a pivot (scale, reverse) and scene-wide (Scale time…, a frame rate
 // that keeps timing). One core, retime(): clear the sources, then land the
 // keys in the order of their old frames, so on a collision the later wins.
+//
+// Curves (format v2) travel with their keys (src/scene retimeCurves): stored
+// handles stretch in time with the keys (Blender scales handles with the
+// keys it transforms), and a mirror in time (reverse, a negative scale)
+// mirrors each key's handles and hands each segment's interpolation and
+// easing to the key that now leads it.
 
-import { SCENE_LIMITS } from '../../scene/index.ts';
+import { type ChannelCurve, retimeCurves, SCENE_LIMITS } from '../../scene/index.ts';
 import { type KeyRef, keyRefId, queryKeyRefs } from '../key-refs.ts';
 import type { Transaction } from './edits.ts';
 import {
@@ -34,24 +40,33 @@ interface RetimeResult {
  * Moves every ref to `target(ref.frame)` (a whole frame >= 0, checked by the
  * caller). The sources are cleared first (unless `keepOriginals`: duplicate),
  * then the keys land in order of their old frame, so the later one wins.
+ * `factor`: how time is scaled (1 for a move; negative mirrors), for the
+ * curves.
  */
 function retime(
   tx: Transaction,
   groups: ReadonlyMap<string, NodeRefs>,
   target: (frame: number) => number,
+  factor: number,
   keepOriginals = false,
 ): RetimeResult {
   const result: RetimeResult = { moves: new Map(), landed: [], merged: 0 };
   for (const { node, refs } of groups.values()) {
     if (refs.length === 0) continue;
     const table = new NodeKeyTable(node);
-    const moving = refs
-      .map((ref) => ({ ref, value: table.get(ref.channel, ref.frame)!, to: target(ref.frame) }))
+    const sorted = refs
+      .map((ref) => ({
+        ref,
+        value: table.get(ref.channel, ref.frame)!,
+        curve: table.curve(ref.channel, ref.frame),
+        to: target(ref.frame),
+      }))
       .sort((a, b) => a.ref.frame - b.ref.frame);
+    const moving = retimedCurves(sorted, factor);
     if (!keepOriginals) for (const { ref } of moving) table.delete(ref.channel, ref.frame);
     // Per channel, the frames landed on so far (numbers: no id strings in this loop).
     const landedHere = new Map<string, Set<number>>();
-    for (const { ref, value, to } of moving) {
+    for (const { ref, value, curve, to } of moving) {
       let frames = landedHere.get(ref.channel);
       if (frames === undefined) {
         frames = new Set();
@@ -61,12 +76,37 @@ function retime(
       if (frames.has(to)) result.merged++;
       else result.landed.push(landed);
       frames.add(to);
-      table.set(ref.channel, to, value);
+      table.set(ref.channel, to, value, curve ?? null);
       if (!keepOriginals) result.moves.set(keyRefId(node.id, ref.channel, ref.frame), landed);
     }
     tx.replaceKeys(node, table.toKeys());
   }
   return result;
+}
+
+/** The moving keys (sorted by old frame) with their curves retimed by `factor`, channel by channel. */
+function retimedCurves<T extends { ref: KeyRef; curve: ChannelCurve | undefined }>(
+  sorted: readonly T[],
+  factor: number,
+): T[] {
+  if (factor === 1) return [...sorted];
+  const byChannel = new Map<string, T[]>();
+  for (const entry of sorted) {
+    const list = byChannel.get(entry.ref.channel) ?? [];
+    list.push(entry);
+    byChannel.set(entry.ref.channel, list);
+  }
+  const out = new Map<T, ChannelCurve | undefined>();
+  for (const list of byChannel.values()) {
+    const curves = retimeCurves(
+      list.map((e) => e.curve),
+      factor,
+    );
+    list.forEach((e, i) => {
+      out.set(e, curves[i]);
+    });
+  }
+  return sorted.map((e) => ({ ...e, curve: out.get(e) }));
 }
 
 function checkTargets(groups: ReadonlyMap<string, NodeRefs>, target: (f: number) => number): void {
@@ -109,7 +149,7 @@ export function moveKeys(
   const label = `${verb} ${plural(countRefs(groups), 'key')}`;
   if (deltaFrames === 0) return { label };
   checkTargets(groups, target);
-  const result = retime(tx, groups, target, duplicate);
+  const result = retime(tx, groups, target, 1, duplicate);
   return {
     label,
     keyMoves: result.moves,
@@ -148,7 +188,7 @@ export function scaleKeys(
   const target = (frame: number) => scaledFrame(frame, factor, pivotFrame);
   const frameZero = keepFrameZero(groups, target(0) !== 0, 'moved');
   checkTargets(groups, target);
-  const result = retime(tx, groups, target);
+  const result = retime(tx, groups, target, factor);
   return {
     label: label ?? `Scale ${plural(countRefs(groups), 'key')}`,
     keyMoves: result.moves,
@@ -176,7 +216,7 @@ export function reverseKeys(tx: Transaction, refs: readonly KeyRef[]): CommandIn
     }
   }
   // A mirror within [first, last]: one-to-one, so nothing merges or leaves the span.
-  const result = retime(tx, groups, (frame) => first + last - frame);
+  const result = retime(tx, groups, (frame) => first + last - frame, -1);
   return {
     label: `Reverse ${plural(countRefs(groups), 'key')}`,
     keyMoves: result.moves,
@@ -199,7 +239,7 @@ export function scaleTime(tx: Transaction, factor: number, label?: string): Comm
   const endFrame = Math.min(Math.max(1, target(tx.scene.endFrame)), SCENE_LIMITS.maxFrame);
   const groups = allKeys(tx);
   checkTargets(groups, target);
-  const result = retime(tx, groups, target);
+  const result = retime(tx, groups, target, factor);
   if (endFrame !== tx.scene.endFrame) tx.setSceneFields({ endFrame });
   return {
     label: label ?? `Scale time ×${factor}`,

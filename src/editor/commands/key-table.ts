@@ -8,9 +8,15 @@
 // edit of a few keys replaces few objects and costs little more than copying
 // the list, and undo (which keeps the old list) restores exactly. Values are
 // shared, never mutated.
+//
+// A channel key's curve (format v2 `key.curves[channel]`: the segment leaving
+// it) travels with its value: `set` takes the curve to store with it (by
+// default the one already at that frame, so keying over a key keeps its
+// interpolation, as in Blender), and a deleted channel key drops its curve.
 
 import {
   type Channel,
+  type ChannelCurve,
   type Key,
   nodeChannels,
   type SceneNode,
@@ -18,6 +24,16 @@ import {
 } from '../../scene/index.ts';
 
 export type ChannelValue = NonNullable<Key[Channel]>;
+
+/** One edited channel key: its value and curve (undefined: none). */
+interface Entry {
+  value: ChannelValue;
+  curve: ChannelCurve | undefined;
+}
+
+function sameCurve(a: ChannelCurve | undefined, b: ChannelCurve | undefined): boolean {
+  return a === b || JSON.stringify(a) === JSON.stringify(b);
+}
 
 function sameValue(a: ChannelValue | undefined, b: ChannelValue | undefined): boolean {
   if (a === b) return true;
@@ -34,8 +50,8 @@ export class NodeKeyTable {
   readonly node: SceneNode;
   /** The node's channels, in key order. */
   readonly channels: readonly Channel[];
-  /** The edits so far, per channel: frame -> the new value, or null where the key was deleted. */
-  readonly #edits = new Map<Channel, Map<number, ChannelValue | null>>();
+  /** The edits so far, per channel: frame -> the new value and curve, or null where the key was deleted. */
+  readonly #edits = new Map<Channel, Map<number, Entry | null>>();
 
   constructor(node: SceneNode) {
     this.node = node;
@@ -48,14 +64,29 @@ export class NodeKeyTable {
 
   get(channel: Channel, frame: number): ChannelValue | undefined {
     const edits = this.#edits.get(channel);
-    if (edits?.has(frame)) return edits.get(frame) ?? undefined;
+    if (edits?.has(frame)) return edits.get(frame)?.value;
     const i = searchKeys(this.node.keys, frame);
     return i >= 0 ? this.node.keys[i][channel] : undefined;
   }
 
-  /** Sets (or replaces) one channel key. */
-  set(channel: Channel, frame: number, value: ChannelValue): void {
-    this.#editsOf(channel).set(frame + 0, value);
+  /** The curve of the channel key at `frame` (undefined: none, or no such key). */
+  curve(channel: Channel, frame: number): ChannelCurve | undefined {
+    const edits = this.#edits.get(channel);
+    if (edits?.has(frame)) return edits.get(frame)?.curve;
+    const i = searchKeys(this.node.keys, frame);
+    return i >= 0 && this.node.keys[i][channel] !== undefined
+      ? this.node.keys[i].curves?.[channel]
+      : undefined;
+  }
+
+  /**
+   * Sets (or replaces) one channel key. `curve`: the curve to store with it;
+   * undefined keeps the one of the key already there (none if there is
+   * none), null stores none.
+   */
+  set(channel: Channel, frame: number, value: ChannelValue, curve?: ChannelCurve | null): void {
+    const kept = curve === undefined ? this.curve(channel, frame) : (curve ?? undefined);
+    this.#editsOf(channel).set(frame + 0, { value, curve: kept });
   }
 
   delete(channel: Channel, frame: number): void {
@@ -89,24 +120,36 @@ export class NodeKeyTable {
   /** Pushes the key at an edited frame: `old` itself when its values did not change, none when it carries nothing. */
   #rebuild(keys: Key[], frame: number, old: Key | undefined): void {
     const key: Key = { frame };
+    const curves: Partial<Record<Channel, ChannelCurve>> = {};
     let carries = false;
+    let curved = false;
     let same = old !== undefined;
     for (const channel of this.channels) {
       const edits = this.#edits.get(channel);
-      const value = edits?.has(frame) === true ? (edits.get(frame) ?? undefined) : old?.[channel];
+      const edited = edits?.has(frame) === true;
+      const entry = edited ? edits!.get(frame) : undefined;
+      const value = edited ? entry?.value : old?.[channel];
       if (value === undefined) {
         if (old?.[channel] !== undefined) same = false;
         continue;
       }
       carries = true;
-      if (same && !sameValue(value, old?.[channel])) same = false;
+      const curve = edited ? entry?.curve : old?.curves?.[channel];
+      if (same && !(sameValue(value, old?.[channel]) && sameCurve(curve, old?.curves?.[channel]))) {
+        same = false;
+      }
       (key as Record<Channel, ChannelValue>)[channel] = value;
+      if (curve !== undefined) {
+        curves[channel] = curve;
+        curved = true;
+      }
     }
     if (!carries) return;
+    if (curved) key.curves = curves;
     keys.push(same ? (old as Key) : key);
   }
 
-  #editsOf(channel: Channel): Map<number, ChannelValue | null> {
+  #editsOf(channel: Channel): Map<number, Entry | null> {
     let edits = this.#edits.get(channel);
     if (edits === undefined) {
       edits = new Map();

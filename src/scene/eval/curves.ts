@@ -28,6 +28,7 @@ import { defaultState } from '../model/model.ts';
 import type { ReadonlyKey, ReadonlySceneNode } from '../model/readonly.ts';
 import type {
   Channel,
+  ChannelCurve,
   ComponentHandles,
   Handle,
   HandleType,
@@ -67,6 +68,34 @@ export function allowedInterpolations(
   rotationMode: RotationMode | undefined,
 ): readonly KeyInterpolation[] {
   return channel === 'rotation' && rotationMode !== 'euler' ? QUATERNION_ROTATION : PER_COMPONENT;
+}
+
+/**
+ * `curve` as it may stand on `channel` of `node`: an interpolation the
+ * channel does not allow removed (it would evaluate as 'auto'), and on a
+ * quaternion rotation the handle type and handles too. `curve` itself when
+ * it fits; undefined when nothing is left.
+ */
+export function fitCurve(
+  node: ReadonlySceneNode,
+  channel: Channel,
+  curve: ChannelCurve | undefined,
+): ChannelCurve | undefined {
+  if (curve === undefined) return undefined;
+  const allowed = allowedInterpolations(channel, node.rotationMode);
+  const badInterpolation =
+    curve.interpolation !== undefined && !allowed.includes(curve.interpolation);
+  const noHandles =
+    !channelHasHandles(node, channel) &&
+    (curve.handleType !== undefined || curve.handles !== undefined);
+  if (!badInterpolation && !noHandles) return curve;
+  const fitted: ChannelCurve = { ...curve };
+  if (badInterpolation) delete fitted.interpolation;
+  if (noHandles) {
+    delete fitted.handleType;
+    delete fitted.handles;
+  }
+  return Object.keys(fitted).length === 0 ? undefined : fitted;
 }
 
 /** Whether `channel` of `node` has Bezier handles at all (every channel but a quaternion rotation). */

@@ -55,6 +55,9 @@ export function keyAll(scene: Scene, frame: number, states?: ReadonlyMap<string,
     const given = states?.get(node.id);
     const evaluated = stateAt(node, frame, scene.interpolation);
     const key: Key = { frame };
+    // Keying over a key keeps its curves (format v2), as Blender keeps a re-keyed key's interpolation.
+    const old = node.keys[searchKeys(node.keys, frame)];
+    if (old?.curves !== undefined) key.curves = structuredClone(old.curves);
     for (const channel of nodeChannels(node)) {
       const value = given?.[channel];
       if (value !== undefined) checkValue(channel, value);
@@ -151,6 +154,11 @@ export function unkeyNode(node: SceneNode, frame: number, channel?: Channel): bo
   }
   if (key[channel] === undefined) return false;
   delete key[channel];
+  // Its curve (format v2) goes with it.
+  if (key.curves?.[channel] !== undefined) {
+    delete key.curves[channel];
+    if (Object.keys(key.curves).length === 0) delete key.curves;
+  }
   if (!nodeChannels(node).some((c) => key[c] !== undefined)) node.keys.splice(i, 1);
   return true;
 }

@@ -234,3 +234,128 @@ describe('setKeyHandles', () => {
     expect(curveOf(h, 'rotation', 30)?.handles?.[1].in).toEqual([-2, -20]);
   });
 });
+
+describe('curves travel with their keys', () => {
+  /** Arm's translation keys at 0, 30, 60 get distinct curves: 30 Bezier + free handles, 0 Constant eased. */
+  function curved() {
+    const h = keyed();
+    h.editor.setKeyInterpolation([ref('arm', 'translation', 0)], {
+      interpolation: 'constant',
+      easing: [0.1, 0.2, 0.3, 0.4],
+    });
+    h.editor.setKeyInterpolation([ref('arm', 'translation', 30)], {
+      interpolation: 'bezier',
+      handleType: 'free',
+    });
+    h.editor.setKeyHandles(ref('arm', 'translation', 30), 0, { in: [-4, 1], out: [6, 2] });
+    h.events.clear();
+    return h;
+  }
+
+  it('move and duplicate carry the curve; the source frame has none left', () => {
+    const h = curved();
+    const curve = curveOf(h, 'translation', 30);
+    h.editor.moveKeys([ref('arm', 'translation', 30)], 5);
+    expect(curveOf(h, 'translation', 35)).toEqual(curve);
+    expect(curveOf(h, 'translation', 30)).toBeUndefined();
+    h.editor.beginKeyDrag([ref('arm', 'translation', 35)], { mode: 'duplicate' });
+    h.editor.previewKeyDrag(10);
+    h.editor.commitKeyDrag();
+    expect(curveOf(h, 'translation', 45)).toEqual(curve);
+    expect(curveOf(h, 'translation', 35)).toEqual(curve);
+  });
+
+  it('a key landing on another replaces its curve too (the moved one wins)', () => {
+    const h = curved();
+    h.editor.moveKeys([ref('arm', 'translation', 30)], 30);
+    // Frame 60's key is replaced by the old 30, curve included.
+    expect(curveOf(h, 'translation', 60)).toMatchObject({
+      interpolation: 'bezier',
+      handleType: 'free',
+    });
+    expect(curveOf(h, 'translation', 30)).toBeUndefined();
+    h.editor.undo();
+    expect(curveOf(h, 'translation', 60)).toBeUndefined();
+    expect(curveOf(h, 'translation', 30)).toMatchObject({ interpolation: 'bezier' });
+  });
+
+  it('copy / paste carries curves (copies, not shared objects)', () => {
+    const h = curved();
+    h.editor.copyKeys([ref('arm', 'translation', 30)]);
+    h.editor.pasteKeys(45);
+    expect(curveOf(h, 'translation', 45)).toEqual(curveOf(h, 'translation', 30));
+    expect(curveOf(h, 'translation', 45)).not.toBe(curveOf(h, 'translation', 30));
+  });
+
+  it('pasting a rotation curve onto a quaternion rotation drops what it cannot have, with a warning', () => {
+    const h = keyed();
+    h.editor.setRotationMode('arm', 'euler');
+    h.editor.setKeyInterpolation([ref('arm', 'rotation', 30)], {
+      interpolation: 'bezier',
+      easing: 'ease-in',
+    });
+    h.editor.copyKeys([ref('arm', 'rotation', 30)]);
+    h.editor.pasteKeys(30, ['box']);
+    const boxKey = h.editor.node('box')!.keys.find((k) => k.frame === 30)!;
+    expect(boxKey.curves?.rotation).toEqual({ easing: 'ease-in' });
+    expect(h.events.notices().at(-1)).toContain('1 pasted key lost an interpolation');
+  });
+
+  it('scaling stretches stored handles in time; values and segment settings stay', () => {
+    const h = curved();
+    h.editor.scaleKeys([ref('arm', 'translation', 30), ref('arm', 'translation', 60)], 2, 0);
+    const curve = curveOf(h, 'translation', 60)!;
+    expect(curve.interpolation).toBe('bezier');
+    expect(curve.handles![0]).toEqual({ in: [-8, 1], out: [12, 2] });
+  });
+
+  it('reverse mirrors handles and hands each segment to the key that now leads it', () => {
+    const h = curved();
+    h.editor.setKeyInterpolation([ref('arm', 'translation', 60)], { interpolation: 'linear' });
+    h.editor.reverseKeys([
+      ref('arm', 'translation', 0),
+      ref('arm', 'translation', 30),
+      ref('arm', 'translation', 60),
+    ]);
+    // Frame 0 keeps its place (frame-0 rule): only 30 and 60 swap.
+    expect(h.events.notices()).toEqual([expect.stringContaining('stayed at frame 0')]);
+    // Old 30 (Bezier, free handles in [-4, 1] out [6, 2]) is now at 60: its handles mirrored; it leads
+    // the segment after the span, which was old 60's (Linear).
+    expect(curveOf(h, 'translation', 60)).toEqual({
+      interpolation: 'linear',
+      handleType: 'free',
+      handles: [{ in: [-6, 2], out: [4, 1] }, ...curveOf(h, 'translation', 60)!.handles!.slice(1)],
+    });
+    // Old 60 is now at 30 and leads the old 30 → 60 segment (Bezier), mirrored.
+    expect(curveOf(h, 'translation', 30)).toEqual({ interpolation: 'bezier' });
+  });
+
+  it('reversing eased keys mirrors the easing (ease-in becomes ease-out)', () => {
+    const h = keyed();
+    h.editor.setKeyInterpolation([ref('arm', 'scale', 30)], { easing: 'ease-in' });
+    h.editor.setKeyInterpolation([ref('arm', 'translation', 30)], { easing: [0.1, 0.2, 0.3, 0.4] });
+    h.editor.goToFrame(45);
+    h.editor.keyNodes(['arm']);
+    h.editor.reverseKeys([
+      ref('arm', 'scale', 30),
+      ref('arm', 'scale', 45),
+      ref('arm', 'translation', 30),
+      ref('arm', 'translation', 45),
+    ]);
+    // The segment 30 → 45 now plays backwards: it leaves frame 30 (old 45's value), eased the mirror way.
+    expect(curveOf(h, 'scale', 30)).toEqual({ easing: 'ease-out' });
+    expect(curveOf(h, 'translation', 30)?.easing).toEqual([0.7, 0.6, 0.9, 0.8]);
+    expect(curveOf(h, 'scale', 45)).toBeUndefined();
+  });
+
+  it('keying over a key keeps its curve; deleting or unkeying a channel drops it', () => {
+    const h = curved();
+    h.editor.goToFrame(30);
+    h.editor.editState('arm', { translation: [9, 9, 9] });
+    expect(curveOf(h, 'translation', 30)).toMatchObject({ interpolation: 'bezier' });
+    h.editor.keyNodes(['arm']);
+    expect(curveOf(h, 'translation', 30)).toMatchObject({ interpolation: 'bezier' });
+    h.editor.deleteKeys([ref('arm', 'translation', 30)]);
+    expect(h.editor.node('arm')!.keys.find((k) => k.frame === 30)?.curves).toBeUndefined();
+  });
+});
