@@ -15,6 +15,7 @@ import {
   slerp,
   TrackBank,
 } from '../../../src/anim/index.ts';
+import { angularVelocity } from './reference.ts';
 
 const sample = (track: ReturnType<typeof createTrack>, time: number, mode: InterpolationMode) =>
   Array.from(sampleTrack(track, time, mode, new Float64Array(track.stride)));
@@ -166,26 +167,15 @@ describe("'smooth' rotation (SQUAD)", () => {
     return createTrack([0, 10, 20, 30, 40], values, 4);
   }
 
-  /** Angular velocity (rad per frame, 3-vector) at `frame` from a central difference of ±h. */
-  function angularVelocity(
+  const angularVelocityOf = (
     track: ReturnType<typeof createTrack>,
     frame: number,
     h: number,
     mode: InterpolationMode = 'smooth',
-  ) {
-    const a = sample(track, frame - h, mode);
-    const b = sample(track, frame + h, mode);
-    // ω ≈ 2·vec(conj(a)·b) / (2h) for small steps.
-    const [ax, ay, az, aw] = [-a[0], -a[1], -a[2], a[3]];
-    const [bx, by, bz, bw] = b;
-    const x = aw * bx + ax * bw + ay * bz - az * by;
-    const y = aw * by - ax * bz + ay * bw + az * bx;
-    const z = aw * bz + ax * by - ay * bx + az * bw;
-    return [x / h, y / h, z / h];
-  }
+  ) => angularVelocity((f) => sample(track, f, mode), frame, h);
 
   const slerpVelocity = (track: ReturnType<typeof createTrack>, frame: number, h: number) =>
-    angularVelocity(track, frame, h, 'slerp');
+    angularVelocityOf(track, frame, h, 'slerp');
 
   it('passes exactly through every key and stays unit length between them', () => {
     const track = spin();
@@ -204,8 +194,8 @@ describe("'smooth' rotation (SQUAD)", () => {
     const h = 1e-6;
     for (const key of [10, 20, 30]) {
       // One-sided differences at the key: from the segment before and after it.
-      const before = angularVelocity(track, key - h / 2, h / 2);
-      const after = angularVelocity(track, key + h / 2, h / 2);
+      const before = angularVelocityOf(track, key - h / 2, h / 2);
+      const after = angularVelocityOf(track, key + h / 2, h / 2);
       const speed = Math.hypot(...before);
       expect(speed).toBeGreaterThan(0.01);
       const jump = Math.hypot(...before.map((v, c) => v - after[c]));

@@ -92,3 +92,23 @@ export function wrap180(deg: number): number {
   if (r <= -180) r += 360;
   return r;
 }
+
+/**
+ * Angular velocity (rad per frame, a 3-vector in the rotating frame) of the
+ * quaternion curve `at` at `frame`, from the difference of its samples at
+ * frame ± h: ω ≈ 2·vec(conj(a)·b) / (2h) for small steps.
+ */
+export function angularVelocity(
+  at: (frame: number) => ArrayLike<number>,
+  frame: number,
+  h: number,
+): number[] {
+  const a = at(frame - h);
+  const b = at(frame + h);
+  const [ax, ay, az, aw] = [-a[0], -a[1], -a[2], a[3]];
+  const [bx, by, bz, bw] = [b[0], b[1], b[2], b[3]];
+  const x = aw * bx + ax * bw + ay * bz - az * by;
+  const y = aw * by - ax * bz + ay * bw + az * bx;
+  const z = aw * bz + ax * by - ay * bx + az * bw;
+  return [x / h, y / h, z / h];
+}
