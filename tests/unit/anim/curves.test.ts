@@ -19,7 +19,7 @@ import {
   type Track,
   TrackBank,
 } from '../../../src/anim/index.ts';
-import { angularVelocity } from './reference.ts';
+import { angularVelocity, SPIN_EULERS } from './reference.ts';
 
 const sample = (track: Track, time: number, mode: InterpolationMode) =>
   Array.from(sampleTrack(track, time, mode, new Float64Array(track.stride)));
@@ -338,16 +338,9 @@ describe('TrackBank with per-interval modes', () => {
 });
 
 describe("'smooth' on unevenly spaced keys", () => {
-  const eulers = [
-    [0, 0, 0],
-    [80, 20, -10],
-    [170, 60, 40],
-    [200, -30, 120],
-    [330, 10, 200],
-  ];
   const frames = [0, 4, 20, 23, 40];
   function spin(): Track {
-    const values = eulers.flatMap((e) => [...eulerToQuat(e)]);
+    const values = SPIN_EULERS.flatMap((e) => [...eulerToQuat(e)]);
     for (let j = 4; j < values.length; j += 4) {
       if (quatDot(values.slice(j - 4, j), values.slice(j, j + 4)) < 0) {
         for (let k = 0; k < 4; k++) values[j + k] = -values[j + k];

@@ -15,7 +15,7 @@ import {
   slerp,
   TrackBank,
 } from '../../../src/anim/index.ts';
-import { angularVelocity } from './reference.ts';
+import { angularVelocity, SPIN_EULERS } from './reference.ts';
 
 const sample = (track: ReturnType<typeof createTrack>, time: number, mode: InterpolationMode) =>
   Array.from(sampleTrack(track, time, mode, new Float64Array(track.stride)));
@@ -154,15 +154,8 @@ describe('per-interval easing', () => {
 describe("'smooth' rotation (SQUAD)", () => {
   /** Evenly spaced rotation keys, 10 frames apart, hemisphere-aligned as the scene's tracks are. */
   function spin() {
-    const eulers = [
-      [0, 0, 0],
-      [80, 20, -10],
-      [170, 60, 40],
-      [200, -30, 120],
-      [330, 10, 200],
-    ];
     const values: number[] = [];
-    for (const e of eulers) values.push(...eulerToQuat(e));
+    for (const e of SPIN_EULERS) values.push(...eulerToQuat(e));
     alignQuatHemispheres(values);
     return createTrack([0, 10, 20, 30, 40], values, 4);
   }

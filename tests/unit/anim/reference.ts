@@ -112,3 +112,12 @@ export function angularVelocity(
   const z = aw * bz + ax * by - ay * bx + az * bw;
   return [x / h, y / h, z / h];
 }
+
+/** Euler keys (degrees) of a tumbling spin, for the smooth-rotation tests. */
+export const SPIN_EULERS: readonly (readonly [number, number, number])[] = [
+  [0, 0, 0],
+  [80, 20, -10],
+  [170, 60, 40],
+  [200, -30, 120],
+  [330, 10, 200],
+];
