@@ -6,6 +6,8 @@ export { type CompiledScene, compileScene, LIGHT_STRIDE, POSE_STRIDE } from './e
 export {
   alignedHandle,
   channelHasHandles,
+  fitCurve,
+  isValidEasing,
   type KeyHandles,
   keyHandles,
   segmentInterpolation,
@@ -42,7 +44,12 @@ export {
   sha256Hex,
   usedAssetKeys,
 } from './model/assets.ts';
-export { allowedInterpolations, CHANNEL_COMPONENTS } from './model/curves.ts';
+export {
+  allowedInterpolations,
+  CHANNEL_COMPONENTS,
+  mirrorEasing,
+  retimeCurves,
+} from './model/curves.ts';
 export { searchKeys } from './model/frames.ts';
 export { newId, newIds, slugify } from './model/ids.ts';
 export {
