@@ -4,7 +4,7 @@
 // quaternion the evaluation interpolates follows from it; intensity has one
 // component (0). Other components and channels of the key stay as they were.
 
-import type { Channel, NodeState, SceneNode } from '../../scene/index.ts';
+import { CHANNEL_COMPONENTS, type NodeState, type SceneNode } from '../../scene/index.ts';
 import { CHANNEL_NAMES, isKeyRef, type KeyRef } from '../key-refs.ts';
 import type { Transaction } from './edits.ts';
 import { plural } from './key-checks.ts';
@@ -19,14 +19,6 @@ export interface KeyValueEdit extends KeyRef {
   readonly component: number;
   readonly value: number;
 }
-
-export const CHANNEL_COMPONENTS: Readonly<Record<Channel, number>> = {
-  translation: 3,
-  rotation: 3,
-  scale: 3,
-  color: 3,
-  intensity: 1,
-};
 
 function isEdit(value: unknown): value is KeyValueEdit {
   if (!isKeyRef(value)) return false;

@@ -55,14 +55,16 @@ export const MENU_ORDER: readonly MenuName[] = ['File', 'Edit', 'Add', 'View', '
  *  - 'text-too': also in a text field, which first loses focus and so commits (Save, Open);
  *  - 'not-in-arrow-widget': not in a control that uses arrows / Home itself (tree, slider, list…);
  *  - 'not-in-space-widget': not in a control that Space activates (checkbox, menu…);
- *  - 'delete': only in the outliner's tree, the viewport, or with nothing focused.
+ *  - 'delete': only in the outliner's tree, the viewport, or with nothing focused;
+ *  - 'graph': only in the graph editor, where it wins over an app key bound to the same chord.
  */
 export type KeyScope =
   | 'app'
   | 'text-too'
   | 'not-in-arrow-widget'
   | 'not-in-space-widget'
-  | 'delete';
+  | 'delete'
+  | 'graph';
 
 interface ActionBase {
   /** Stable and unique, 'menu.name' style. */
@@ -401,6 +403,67 @@ export const APP_ACTIONS: readonly AppAction[] = [
     label: 'Reverse selected keys',
     enabled: (app) => app.editor.keySelection.length > 0,
     run: (app) => app.editor.reverseKeys(app.editor.keySelection),
+  },
+
+  // ---- the timeline area: dope sheet or graph editor (ui/animation/graph)
+  {
+    id: 'animation.graph-editor',
+    menu: 'Animation',
+    group: 'views',
+    label: 'Graph editor',
+    visible: (app) => app.animation !== undefined,
+    checked: (app) => app.animation?.timelineMode === 'graph',
+    // Blender's Dope Sheet <-> Graph Editor toggle.
+    keys: ['Mod+Tab'],
+    run: (app) => app.toggleGraphEditor(),
+  },
+  {
+    id: 'graph.interpolation',
+    menu: 'Animation',
+    group: 'curves',
+    label: 'Interpolation…',
+    visible: (app) => app.animation !== undefined,
+    enabled: (app) => app.editor.keySelection.length > 0,
+    keys: ['T'],
+    scope: 'graph',
+    run: (app) => app.graph()?.interpolationMenu(),
+  },
+  {
+    id: 'graph.easing',
+    menu: 'Animation',
+    group: 'curves',
+    label: 'Easing…',
+    visible: (app) => app.animation !== undefined,
+    enabled: (app) => app.editor.keySelection.length > 0,
+    keys: ['E'],
+    scope: 'graph',
+    run: (app) => app.graph()?.easingMenu(),
+  },
+  {
+    id: 'graph.handle-type',
+    menu: 'Animation',
+    group: 'curves',
+    label: 'Handle type…',
+    visible: (app) => app.animation !== undefined,
+    enabled: (app) => app.editor.keySelection.length > 0,
+    keys: ['V'],
+    scope: 'graph',
+    run: (app) => app.graph()?.handleTypeMenu(),
+  },
+  {
+    id: 'graph.frame-all',
+    label: 'Frame all curves',
+    keys: ['Home'],
+    scope: 'graph',
+    repeat: true,
+    run: (app) => app.graph()?.frameAll(),
+  },
+  {
+    id: 'graph.delete-keys',
+    label: 'Delete selected keys',
+    keys: ['Delete', 'Backspace', 'X'],
+    scope: 'graph',
+    run: (app) => app.graph()?.deleteSelectedKeys(),
   },
 
   // ---- shortcuts without a menu item

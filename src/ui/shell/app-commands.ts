@@ -4,7 +4,7 @@
 // offers (main.ts passes them in — ui never imports view).
 
 import type { Editor, NewNodeKind } from '../../editor/index.ts';
-import { adjacentKeyframe } from '../animation/index.ts';
+import { type AnimationPanel, adjacentKeyframe } from '../animation/index.ts';
 import type { ExportKind } from '../export/index.ts';
 import type { Outliner } from '../outliner/index.ts';
 import { APP_ACTIONS } from './actions.ts';
@@ -43,6 +43,8 @@ export class AppCommands {
   readonly gltf: GltfFiles | undefined;
   /** The session's message log (View ▸ Messages; alerts.ts); the item appears only when given. */
   readonly messages: { showLog(): void } | undefined;
+  /** The animation panel (the dope sheet / graph editor switch, Animation ▸ Graph editor); items appear only when given. */
+  readonly animation: AnimationPanel | undefined;
 
   constructor(
     editor: Editor,
@@ -52,6 +54,7 @@ export class AppCommands {
     exportFile?: (kind: ExportKind) => void,
     gltf?: GltfFiles,
     messages?: { showLog(): void },
+    animation?: AnimationPanel,
   ) {
     this.editor = editor;
     this.files = files;
@@ -60,6 +63,22 @@ export class AppCommands {
     this.exportFile = exportFile;
     this.gltf = gltf;
     this.messages = messages;
+    this.animation = animation;
+  }
+
+  /** Ctrl+Tab: the dope sheet <-> the graph editor; the shown one gets the focus. */
+  toggleGraphEditor(): void {
+    const panel = this.animation;
+    if (panel === undefined) return;
+    panel.setTimelineMode(panel.timelineMode === 'graph' ? 'dope-sheet' : 'graph');
+    if (panel.timelineMode === 'graph') panel.graphEditor.plot.focus({ preventScroll: true });
+    else panel.timeline.dom.focus({ preventScroll: true });
+  }
+
+  /** The graph editor when it is shown. */
+  graph(): AnimationPanel['graphEditor'] | undefined {
+    const panel = this.animation;
+    return panel?.timelineMode === 'graph' ? panel.graphEditor : undefined;
   }
 
   /** Help ▸ Keyboard shortcuts: the list generated from the action table. */
