@@ -235,7 +235,7 @@ test('screenshot: a Bezier curve in the graph editor', async ({ page }) => {
   await page.mouse.move(bar.x + bar.width / 2, bar.y + bar.height / 2 - 170, { steps: 5 });
   await page.mouse.up();
   await page.getByRole('radio', { name: 'Graph' }).check();
-  for (const name of ['Scale X', 'Scale Y', 'Scale Z', 'Translation Y', 'Translation Z']) {
+  for (const name of ['Rotation X', 'Rotation Y', 'Rotation Z', 'Scale X', 'Scale Y', 'Scale Z']) {
     await graph(page)
       .getByRole('checkbox', { name: `Show ${name}` })
       .uncheck();

@@ -96,6 +96,7 @@ export class ChannelList {
     }
     for (const { input, group } of this.#groupBoxes) {
       const shown = group.curves.filter((c) => !this.#host.isHidden(c)).length;
+      // Ticked while any of its curves is shown; a click then hides them all.
       input.checked = shown > 0;
       input.indeterminate = shown > 0 && shown < group.curves.length;
     }
