@@ -24,7 +24,7 @@ import {
   type GraphWindow,
   valueToY,
 } from '../../src/ui/animation/graph/view.ts';
-import { expect, openApp, openScene, test, treeItem } from './app.ts';
+import { expect, menu, openApp, openScene, test, treeItem } from './app.ts';
 
 /** Box: translation X 0 → 4 (frame 20) → 2 (frame 40), linear; Y and Z stay 0. */
 function graphScene(): Scene {
@@ -80,6 +80,36 @@ async function pointOf(page: Page, frame: number, value: number, lo = 0, hi = 4)
   const rect = plotRect(Math.floor(box.width), Math.floor(box.height));
   const w: GraphWindow = frameAllWindow(0, 40, lo, hi);
   return { x: box.x + frameToX(w, rect, frame), y: box.y + valueToY(w, rect, value) };
+}
+
+/** The share of pixels (0…1) that differ noticeably between two PNG screenshots of the same size. */
+async function differingShare(page: Page, a: Buffer, b: Buffer): Promise<number> {
+  return page.evaluate(
+    async ([a64, b64]) => {
+      const read = async (b64: string) => {
+        const img = new Image();
+        img.src = `data:image/png;base64,${b64}`;
+        await img.decode();
+        const c = document.createElement('canvas');
+        c.width = img.width;
+        c.height = img.height;
+        const ctx = c.getContext('2d')!;
+        ctx.drawImage(img, 0, 0);
+        return ctx.getImageData(0, 0, c.width, c.height).data;
+      };
+      const [pa, pb] = [await read(a64), await read(b64)];
+      let differing = 0;
+      for (let i = 0; i < pa.length; i += 4) {
+        const d =
+          Math.abs(pa[i] - pb[i]) +
+          Math.abs(pa[i + 1] - pb[i + 1]) +
+          Math.abs(pa[i + 2] - pb[i + 2]);
+        if (d > 24) differing++;
+      }
+      return differing / (pa.length / 4);
+    },
+    [a.toString('base64'), b.toString('base64')],
+  );
 }
 
 function translationX(page: Page, frame: number): Promise<number> {
@@ -138,26 +168,34 @@ test('selects a key on its curve, sets it to Constant from the T menu, the viewp
     { nodeId: id, channel: 'translation', frame: 20 },
   ]);
   await page.keyboard.press('t');
-  const menu = page.getByRole('menu', { name: 'Interpolation of 1 key' });
-  await expect(menu).toBeVisible();
-  await expect(menu.getByRole('menuitem', { name: 'Smooth' })).toHaveAttribute(
+  const modes = page.getByRole('menu', { name: 'Interpolation of 1 key' });
+  await expect(modes).toBeVisible();
+  await expect(modes.getByRole('menuitem', { name: 'Smooth' })).toHaveAttribute(
     'aria-disabled',
     'true',
   );
-  await menu.getByRole('menuitem', { name: 'Constant' }).click();
+  await modes.getByRole('menuitem', { name: 'Constant' }).click();
   expect(await page.evaluate(() => window.keyframeEditor.undoLabel)).toMatch(/Constant/);
-  // Held at 4 from frame 20 until the key at 40: the viewport shows the same picture at 25 and 35.
+  // Held at 4 from frame 20 until the key at 40: the viewport shows the same picture at 25 and 35
+  // (the playhead's frame readout aside), where Linear had moved the box by a whole unit.
   expect(await translationX(page, 30)).toBe(4);
   const viewport = page.getByRole('img', { name: 'Viewport' });
-  await translationX(page, 25);
-  const at25 = await viewport.screenshot();
-  await translationX(page, 35);
-  expect(Buffer.compare(await viewport.screenshot(), at25)).toBe(0);
+  await translationX(page, 30);
+  await menu(page, 'View', 'Frame selection');
+  const shot = async (frame: number) => {
+    await translationX(page, frame);
+    await page.evaluate(
+      () => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))),
+    );
+    return viewport.screenshot();
+  };
+  const at25 = await shot(25);
+  expect(await differingShare(page, await shot(35), at25)).toBeLessThan(0.002);
   await plot(page).focus();
   await page.keyboard.press('Control+z');
   expect(await translationX(page, 30)).toBe(3);
-  await translationX(page, 35);
-  expect(Buffer.compare(await viewport.screenshot(), at25)).not.toBe(0);
+  const linear25 = await shot(25);
+  expect(await differingShare(page, await shot(35), linear25)).toBeGreaterThan(0.01);
 });
 
 test('drags a key in value (one undo step) and Shift locks it to time', async ({ page }) => {

@@ -8,6 +8,7 @@ import {
   evaluateScene,
   type Scene,
 } from '../../../src/scene/index.ts';
+import { plotRect, polylinePoints } from '../../../src/ui/animation/graph/draw.ts';
 import {
   compatibleEuler,
   curveName,
@@ -15,6 +16,7 @@ import {
   sampleFrames,
   sampleNodeCurves,
 } from '../../../src/ui/animation/graph/samples.ts';
+import { frameAllWindow, xToFrame, yToValue } from '../../../src/ui/animation/graph/view.ts';
 
 // The graph editor draws sampleNodeCurves' numbers: they must be the scene's evaluation.
 
@@ -73,6 +75,49 @@ describe('graph editor samples', () => {
       }
     });
   }
+
+  it('follow per-key curves (Constant, Bezier, easing) and Euler mode, and so does the drawn polyline', () => {
+    const scene = spinScene('catmull-rom');
+    const box = scene.root.children[0];
+    box.keys[0].curves = {
+      translation: { interpolation: 'bezier' },
+      scale: { interpolation: 'constant' },
+    };
+    box.keys[1].curves = {
+      translation: { interpolation: 'linear', easing: 'ease-in-out' },
+      rotation: { interpolation: 'bezier' },
+    };
+    box.rotationMode = 'euler';
+    const frames = sampleFrames(
+      0,
+      40,
+      300,
+      box.keys.map((k) => k.frame),
+    );
+    const { values } = sampleNodeCurves(box, 'catmull-rom', frames);
+    // What the panel draws: x, y through the view transform; mapping back gives the same numbers.
+    const rect = plotRect(900, 300);
+    const window = frameAllWindow(0, 40, -600, 600);
+    const points = polylinePoints(window, rect, frames, values.rotation![2]);
+    for (let i = 0; i < frames.length; i++) {
+      const pose = evaluateScene(scene, frames[i]).get('box')!;
+      for (const c of [0, 1, 2]) {
+        expect(Math.abs(values.translation![c][i] - pose.translation[c])).toBeLessThanOrEqual(1e-9);
+        expect(Math.abs(values.scale![c][i] - pose.scale[c])).toBeLessThanOrEqual(1e-9);
+        // Euler mode: the curves are the interpolated angles themselves (500° stays 500°).
+        expect(Math.abs(values.rotation![c][i] - pose.rotation[c])).toBeLessThanOrEqual(1e-9);
+      }
+      expect(Math.abs(xToFrame(window, rect, points[2 * i]) - frames[i])).toBeLessThanOrEqual(1e-9);
+      expect(
+        Math.abs(yToValue(window, rect, points[2 * i + 1]) - pose.rotation[2]),
+      ).toBeLessThanOrEqual(1e-9);
+    }
+    // Constant holds the key's value until the next key, Euler 500° is kept.
+    const between = frames.findIndex((f) => f > 9 && f < 10);
+    expect(values.scale![1][between]).toBe(1);
+    expect(values.scale![1][frames.indexOf(10)]).toBe(2);
+    expect(values.rotation![2][frames.indexOf(35)]).toBe(500);
+  });
 
   it('unwraps a spin past 180° into one continuous curve that meets the keys', () => {
     const scene = spinScene('linear');
