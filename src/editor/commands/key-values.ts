@@ -4,12 +4,7 @@
 // quaternion the evaluation interpolates follows from it; intensity has one
 // component (0). Other components and channels of the key stay as they were.
 
-import {
-  CHANNEL_COMPONENTS,
-  type Channel,
-  type NodeState,
-  type SceneNode,
-} from '../../scene/index.ts';
+import { CHANNEL_COMPONENTS, type NodeState, type SceneNode } from '../../scene/index.ts';
 import { CHANNEL_NAMES, isKeyRef, type KeyRef } from '../key-refs.ts';
 import type { Transaction } from './edits.ts';
 import { plural } from './key-checks.ts';

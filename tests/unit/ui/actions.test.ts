@@ -164,7 +164,11 @@ describe('the action table', () => {
 
   it('binds every key once, and refuses a key bound twice', () => {
     const bound = bindings(APP_ACTIONS);
-    expect(bound.size).toBe(
+    // The graph editor's own keys (scope 'graph') are a second map that wins while it has focus.
+    const graph = bindings(APP_ACTIONS, true);
+    expect(graph.get('+e')?.id).toBe('graph.easing');
+    expect(bound.get('+e')?.id).toBe('gizmo.rotate');
+    expect(bound.size + graph.size).toBe(
       APP_ACTIONS.reduce((n, a) => n + ('keys' in a ? (a.keys?.length ?? 0) : 0), 0),
     );
     expect(new Set(APP_ACTIONS.map((a) => a.id)).size).toBe(APP_ACTIONS.length);
