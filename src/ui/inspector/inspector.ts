@@ -2,12 +2,14 @@
 // and type-specific properties, showing the DISPLAYED pose at the current
 // frame, so scrubbing to an in-between frame shows interpolated values.
 //
-// The sections are rebuilt only when the node's type, primitive kind or
-// light kind changes (or another node is selected while the user is typing
-// in a field); a selection change to a node of the same kind, and every other
-// event, just refreshes values in place, and fields write the DOM only when
-// their text changes (playback calls this per tick). The parts ask for the
-// shown node's id when they act (channels.ts ShownNode).
+// Nothing is rebuilt when the selection moves to another node: the header
+// and the transform serve every node, the type sections (mesh, light) are
+// rebuilt only when the type, primitive kind or light kind changes, and
+// everything is rebuilt only when a node appears or goes, or when the
+// selection moves while the user is typing in a field. Every other event
+// just refreshes values in place, and fields write the DOM only when their
+// text changes (playback calls this per tick). The parts ask for the shown
+// node's id when they act (channels.ts ShownNode).
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
 import type { ReadonlySceneNode } from '../../scene/index.ts';
@@ -33,10 +35,11 @@ function typeCaption(node: ReadonlySceneNode): string {
 }
 
 /**
- * Which sections a node needs: a change here means rebuilding them. Not the
- * node's id: another node of the same kind is shown in the same elements.
+ * Which type-specific sections a node needs: a change here means rebuilding
+ * them (the header and the transform serve every node). Not the node's id:
+ * another node of the same kind is shown in the same elements.
  */
-function structureKey(node: ReadonlySceneNode): string {
+function kindKey(node: ReadonlySceneNode): string {
   if (node.type === 'group') return 'group';
   if (node.type === 'light') return `light|${node.light.kind}`;
   const primitive = node.primitive;
@@ -51,11 +54,16 @@ export class Inspector {
   readonly #editor: Editor;
   readonly #body: HTMLElement;
   readonly #unsubscribes: Unsubscribe[] = [];
-  /** structureKey of the node shown ('' = none); null until the first build. */
-  #structure: string | null = null;
+  /** Whether the header and transform are built (a node is shown); null until the first build. */
+  #built: boolean | null = null;
+  /** kindKey of the node whose type sections are shown (null: none built). */
+  #kind: string | null = null;
   /** The node the parts show and edit ('' = none). */
   #shownId = '';
+  /** The header's and transform's parts, then the type sections' part (if any). */
   #parts: InspectorPart[] = [];
+  #kindPart: InspectorPart | null = null;
+  #iconBox: HTMLElement | null = null;
   // Header pieces (live while a node is shown).
   #nameInput: HTMLInputElement | null = null;
   #caption: HTMLElement | null = null;
@@ -86,16 +94,21 @@ export class Inspector {
     const selection = editor.selection;
     const id = selection.length > 0 ? selection[selection.length - 1] : undefined;
     const node = id === undefined ? undefined : editor.node(id);
-    const key = node === undefined ? '' : structureKey(node);
     const nextId = node?.id ?? '';
-    if (key !== this.#structure || (nextId !== this.#shownId && this.#busy())) {
-      this.#structure = key;
+    const built = node !== undefined;
+    if (built !== this.#built || (nextId !== this.#shownId && this.#busy())) {
+      this.#built = built;
       this.#shownId = nextId;
       this.#build(node);
     }
     this.#shownId = nextId;
     if (node === undefined) return;
     if (this.#headerTarget !== null) this.#headerTarget.id = nextId;
+    const kind = kindKey(node);
+    if (kind !== this.#kind) {
+      this.#kind = kind;
+      this.#buildKind(node);
+    }
 
     if (this.#multi) {
       const more = selection.length - 1;
@@ -115,6 +128,7 @@ export class Inspector {
     if (this.#badge) this.#badge.hidden = !editor.pendingIds.includes(node.id);
     const pose = editor.poseOf(node.id);
     for (const part of this.#parts) part.refresh(pose);
+    this.#kindPart?.refresh(pose);
   }
 
   dispose(): void {
@@ -143,12 +157,17 @@ export class Inspector {
     // invalidation apiece (measured on ArrowDown in a 1000-node outliner).
     this.#body.replaceChildren();
     for (const part of this.#parts) part.dispose();
+    this.#kindPart?.dispose();
     this.#parts = [];
+    this.#kindPart = null;
+    this.#kind = null;
+    this.#iconBox = null;
     this.#nameInput = this.#caption = this.#badge = this.#multi = null;
     this.#headerTarget = null;
     this.#nameShown = '';
   }
 
+  /** The header and transform (or the empty message); the type sections follow in #buildKind. */
   #build(node: ReadonlySceneNode | undefined): void {
     this.#clear();
     if (node === undefined) {
@@ -177,13 +196,30 @@ export class Inspector {
         transform.map((p) => p.el),
       ),
     );
-    if (node.type === 'mesh') this.#parts.push(meshSections(editor, shown));
-    if (node.type === 'light') this.#parts.push(lightSection(editor, shown));
-    for (const part of this.#parts.slice(transform.length)) this.#body.append(part.el);
+  }
+
+  /** The sections of the shown node's type (and its icon), after a change of kind. */
+  #buildKind(node: ReadonlySceneNode): void {
+    const old = this.#kindPart;
+    if (old !== null) {
+      old.el.remove();
+      old.dispose();
+    }
+    const shown = (): string => this.#shownId;
+    this.#kindPart =
+      node.type === 'mesh'
+        ? meshSections(this.#editor, shown)
+        : node.type === 'light'
+          ? lightSection(this.#editor, shown)
+          : null;
+    if (this.#kindPart !== null) this.#body.append(this.#kindPart.el);
+    this.#iconBox?.replaceChildren(icon(nodeIcon(node)));
   }
 
   #buildHeader(node: ReadonlySceneNode): HTMLElement {
-    const iconBox = h('span', 'ins-node-icon', {}, [icon(nodeIcon(node))]);
+    // Its icon is drawn by #buildKind.
+    const iconBox = h('span', 'ins-node-icon');
+    this.#iconBox = iconBox;
     const name = h('input', 'ins-name', {
       type: 'text',
       'aria-label': 'Name',
