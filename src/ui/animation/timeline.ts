@@ -20,7 +20,10 @@
 // transform. A change of the integer frame alone only moves the current
 // key's rim: the rest of the track (ruler, rows, every diamond) is kept in an
 // offscreen layer and copied, since redrawing 1000 diamonds per frame is most
-// of a scrub step's main-thread time on a software-rendered machine.
+// of a scrub step's main-thread time on a software-rendered machine. A full
+// repaint paints the track straight onto the visible canvas, and the layer is
+// painted only at the first frame change after it: a canvas-to-canvas copy
+// waits for the GPU process, which on an edit is busy drawing the viewport.
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
 import {
@@ -99,9 +102,11 @@ export class Timeline {
   #paintHandle = 0;
   /** The track without the current frame's rims, in device pixels (see the header). */
   readonly #layer = document.createElement('canvas');
-  /** Whether the layer must be painted again (see #requestPaint). */
+  /** Whether the track must be painted again: rows, zoom, size… changed (see #requestPaint). */
   #layerStale = true;
-  /** The rows the layer was drawn with: the rims go on the same rows. */
+  /** Whether the layer holds the last full repaint (it is drawn when first copied). */
+  #layerDrawn = false;
+  /** The rows of the last full repaint: the rims go on the same rows. */
   #layerRows: TrackRows = NO_HOST.trackRows(0);
   #painted = { frame: -1, endFrame: -1 };
   /** The scrub being followed. */
@@ -291,27 +296,42 @@ export class Timeline {
       headerWidth: HEADER_WIDTH,
     };
     const scale = this.#scale();
-    const layer = this.#layer;
     if (this.#layerStale) {
-      const startedAt = performance.now();
-      if (layer.width !== this.#canvas.width) layer.width = this.#canvas.width;
-      if (layer.height !== this.#canvas.height) layer.height = this.#canvas.height;
-      const layerCtx = layer.getContext('2d');
-      if (layerCtx === null) return;
-      layerCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      // Everything changed: paint the track here. The layer is painted only
+      // when a frame change needs it (below): copying a canvas into another
+      // waits for the GPU process, which here is busy drawing the viewport.
       this.#layerRows = this.#host.trackRows(this.#height);
-      drawTrack(layerCtx, layout, scale, this.#layerRows, this.#colors);
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      this.#drawTrack(ctx, layout, scale);
       this.#layerStale = false;
-      performance.measure(TRACK_PAINT_MEASURE, { start: startedAt });
+      this.#layerDrawn = false;
+    } else {
+      const layer = this.#layer;
+      if (!this.#layerDrawn) {
+        if (layer.width !== this.#canvas.width) layer.width = this.#canvas.width;
+        if (layer.height !== this.#canvas.height) layer.height = this.#canvas.height;
+        const layerCtx = layer.getContext('2d');
+        if (layerCtx === null) return;
+        layerCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
+        this.#drawTrack(layerCtx, layout, scale);
+        this.#layerDrawn = true;
+      }
+      // A 1:1 copy in device pixels: the same pixels as painting the track here.
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.clearRect(0, 0, this.#canvas.width, this.#canvas.height);
+      ctx.drawImage(layer, 0, 0);
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     }
-    // A 1:1 copy in device pixels: the same pixels as painting the track here.
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, this.#canvas.width, this.#canvas.height);
-    ctx.drawImage(layer, 0, 0);
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const current = this.#host.playheadFrame() ?? this.#editor.displayFrame;
     drawCurrentKeys(ctx, layout, scale, this.#layerRows, current, this.#colors);
     this.#painted = { frame: this.#editor.displayFrame, endFrame: this.#editor.scene.endFrame };
+  }
+
+  /** The whole track but the rims, with the rows of the last full repaint (User Timing TRACK_PAINT_MEASURE). */
+  #drawTrack(ctx: CanvasRenderingContext2D, layout: TrackLayout, scale: FrameScale): void {
+    const startedAt = performance.now();
+    drawTrack(ctx, layout, scale, this.#layerRows, this.#colors!);
+    performance.measure(TRACK_PAINT_MEASURE, { start: startedAt });
   }
 
   readonly #onPointerDown = (e: PointerEvent): void => {
