@@ -18,6 +18,7 @@ import {
   pokeOutliner,
 } from './phases.ts';
 import { installProbe, type MutationCount } from './probe.ts';
+import { profiled } from './profile.ts';
 import { fmt, formatTable, section, statCells, stats, stepRows, Targets } from './report.ts';
 import {
   benchSceneText,
@@ -410,7 +411,9 @@ test('the editor on a 1000-node, 1000-keyframe scene', async ({ page, browser })
     );
     progress('outliner keyboard');
     await page.getByRole('treeitem', { name: 'Group 0', exact: true }).click();
-    const arrows = await keySteps(page, `${TREE} [role="treeitem"]`, ['ArrowDown'], ARROW_STEPS);
+    const arrows = await profiled(page, 'outliner-arrow-down', () =>
+      keySteps(page, `${TREE} [role="treeitem"]`, ['ArrowDown'], ARROW_STEPS),
+    );
     console.log(
       formatTable(
         ['keyboard', 'steps', 'median ms', 'p95 ms', 'max ms', 'target', 'met?'],
