@@ -5,18 +5,22 @@
 // input event (a capture listener on document, so before any handler) to the
 // end of the track's next full repaint (the User Timing measure
 // 'track-paint', src/ui/animation/timeline.ts): handler + command + redraw,
-// main-thread wall time. Nothing here draws WebGL: the viewport does not
-// change when keys are selected or the rows scroll, and moving keys away
-// from the current frame leaves its pose alone.
+// main-thread wall time. Selecting keys and scrolling the rows draw no
+// WebGL: the viewport does not change.
+//
+// Note: the viewport does redraw after a move or undo (it recompiles the
+// document's tracks on every document change, src/view/Viewport.ts), and
+// that recompile of 1000 × 100 keys runs in the same frame as the repaint.
 //
 // Targets (issue 10): a full repaint of the visible rows ≤ 8 ms; box
 // selecting 10 000 keys ≤ 50 ms; moving 10 000 selected keys as one undo
-// step ≤ 100 ms (apply + redraw) and its undo ≤ 100 ms; scrolling the rows
-// < 16 ms a step. Fails only when the app breaks, never on a missed target.
+// step ≤ 100 ms (apply + redraw) and its undo ≤ 100 ms (medians of
+// EDIT_ROUNDS rounds); scrolling the rows < 16 ms a step. Fails only when
+// the app breaks, never on a missed target.
 
 import { expect, type Page, test } from '@playwright/test';
 import { profiled } from './profile.ts';
-import { fmt, formatTable, section, statCells, stats, Targets } from './report.ts';
+import { formatTable, section, statCells, stats, Targets } from './report.ts';
 import { benchSceneText, KEY_SPACING, KEYS_PER_NODE, NODE_COUNT } from './scene.ts';
 
 const REPAINTS = 20;
@@ -24,6 +28,10 @@ const SCROLL_STEPS = 40;
 /** Box-select this many frames of the Summary row: 100 nodes × 3 channels keyed on each frame. */
 const BOX_FRAMES = 34;
 const BOX_FIRST_FRAME = 100;
+/** Box select + move + undo rounds: their medians are the targets. */
+const EDIT_ROUNDS = 5;
+/** Quiet time before a timed edit, ms: longer than the autosave's debounce (src/persist AUTOSAVE_MAX_WAIT_MS). */
+const SETTLE_MS = 1200;
 
 declare global {
   interface Window {
@@ -55,6 +63,41 @@ function installStepTimer(): void {
       }
     }
   }).observe({ entryTypes: ['measure'] });
+}
+
+/** Selects no keys (not timed), and waits for the repaint that shows it. */
+async function clearKeySelection(page: Page): Promise<void> {
+  const before = await page.evaluate(() => {
+    const n = window.__dope.paints.length;
+    if (window.keyframeEditor.keySelection.length === 0) return -1;
+    window.keyframeEditor.selectKeys([], 'replace');
+    return n;
+  });
+  if (before >= 0) await page.waitForFunction((n) => window.__dope.paints.length > n, before);
+}
+
+/**
+ * Waits until the page has been idle for SETTLE_MS (idle callbacks with a
+ * nearly full 50 ms budget), at most 10 s: the autosave of the previous
+ * edit (written AUTOSAVE_DELAY_MS after it, in chunks) then does not land
+ * in the next timed step.
+ */
+async function settle(page: Page): Promise<void> {
+  await page.evaluate(
+    (quietMs) =>
+      new Promise<void>((resolve) => {
+        const started = performance.now();
+        let quietSince = started;
+        const tick = (deadline: IdleDeadline) => {
+          const now = performance.now();
+          if (deadline.timeRemaining() < 40) quietSince = now;
+          if (now - quietSince >= quietMs || now - started > 10_000) resolve();
+          else requestIdleCallback(tick);
+        };
+        requestIdleCallback(tick);
+      }),
+    SETTLE_MS,
+  );
 }
 
 /** Runs `act` and returns the time from its input event to the end of the repaint it caused. */
@@ -112,32 +155,51 @@ test('the dope sheet on 1000 nodes × 100 keys, Only selected off', async ({ pag
   };
   const summary = (await dope.getByRole('rowheader', { name: 'Summary' }).boundingBox())!;
   const y = summary.y + summary.height / 2;
-  // Every frame has a Summary diamond here: Shift lets the box start on one (and adds to nothing).
-  const boxMs = await profiled(page, 'dope-box-select', () =>
-    step(page, async () => {
-      await page.keyboard.down('Shift');
-      await page.mouse.move(frameX(BOX_FIRST_FRAME - 0.4), y - 8);
-      await page.mouse.down();
-      await page.mouse.move(frameX(BOX_FIRST_FRAME + BOX_FRAMES - 0.6), y + 8, { steps: 5 });
-      await page.mouse.up();
-      await page.keyboard.up('Shift');
-    }),
-  );
-  const selected = await page.evaluate(() => window.keyframeEditor.keySelection.length);
-  expect(selected).toBeGreaterThan(9000);
+  // 2–3, EDIT_ROUNDS times (one-off steps are at the mercy of a shared machine): box select,
+  // move them one frame (Right arrow on the track: one undo step), undo; each round starts
+  // with no keys selected and after the autosave of the last round has been written.
+  const boxSteps: number[] = [];
+  const moveSteps: number[] = [];
+  const undoSteps: number[] = [];
+  let selected = 0;
+  for (let round = 1; round <= EDIT_ROUNDS; round++) {
+    await clearKeySelection(page);
+    await settle(page);
+    const only = <T>(name: string, act: () => Promise<T>) =>
+      round === 1 ? profiled(page, name, act) : act();
+    // Every frame has a Summary diamond here: Shift lets the box start on one (and adds to nothing).
+    boxSteps.push(
+      await only('dope-box-select', () =>
+        step(page, async () => {
+          await page.keyboard.down('Shift');
+          await page.mouse.move(frameX(BOX_FIRST_FRAME - 0.4), y - 8);
+          await page.mouse.down();
+          await page.mouse.move(frameX(BOX_FIRST_FRAME + BOX_FRAMES - 0.6), y + 8, { steps: 5 });
+          await page.mouse.up();
+          await page.keyboard.up('Shift');
+        }),
+      ),
+    );
+    selected = await page.evaluate(() => window.keyframeEditor.keySelection.length);
+    expect(selected).toBeGreaterThan(9000);
+    await settle(page);
+    moveSteps.push(
+      await only('dope-move', () => step(page, () => page.keyboard.press('ArrowRight'))),
+    );
+    const label = await page.evaluate(() => window.keyframeEditor.undoLabel);
+    expect(label).toBe(`Move ${selected} keys`);
+    await settle(page);
+    undoSteps.push(
+      await only('dope-undo', () => step(page, () => page.keyboard.press('Control+z'))),
+    );
+    expect(await page.evaluate(() => window.keyframeEditor.undoLabel)).not.toBe(label);
+  }
+  const box = stats(boxSteps);
+  const move = stats(moveSteps);
+  const undo = stats(undoSteps);
+  await settle(page);
 
-  // 3. Move them one frame (Right arrow on the track: one undo step), then undo.
-  const moveMs = await profiled(page, 'dope-move', () =>
-    step(page, () => page.keyboard.press('ArrowRight')),
-  );
-  const label = await page.evaluate(() => window.keyframeEditor.undoLabel);
-  expect(label).toBe(`Move ${selected} keys`);
-  const undoMs = await profiled(page, 'dope-undo', () =>
-    step(page, () => page.keyboard.press('Control+z')),
-  );
-  expect(await page.evaluate(() => window.keyframeEditor.undoLabel)).not.toBe(label);
-
-  // 4. Scrolling the rows with the wheel.
+  // 4. Scrolling the rows with the wheel (after the last undo's autosave, see settle).
   const rows = { x: track.x + track.width / 2, y: track.y + track.height - 20 };
   await page.mouse.move(rows.x, rows.y);
   const scrolls: number[] = [];
@@ -161,27 +223,21 @@ test('the dope sheet on 1000 nodes × 100 keys, Only selected off', async ({ pag
         ],
         [
           `box select ${selected} keys (pointerup → repainted)`,
-          '1',
-          fmt(boxMs),
-          '—',
-          '—',
-          ...targets.check('dope sheet: box select 10 000 keys', boxMs, 50),
+          String(box.n),
+          ...statCells(box),
+          ...targets.check('dope sheet: box select 10 000 keys, median', box.median, 50),
         ],
         [
           `move ${selected} keys, one undo step (keydown → repainted)`,
-          '1',
-          fmt(moveMs),
-          '—',
-          '—',
-          ...targets.check('dope sheet: move 10 000 keys', moveMs, 100),
+          String(move.n),
+          ...statCells(move),
+          ...targets.check('dope sheet: move 10 000 keys, median', move.median, 100),
         ],
         [
           'undo that move (keydown → repainted)',
-          '1',
-          fmt(undoMs),
-          '—',
-          '—',
-          ...targets.check('dope sheet: undo the move', undoMs, 100),
+          String(undo.n),
+          ...statCells(undo),
+          ...targets.check('dope sheet: undo the move, median', undo.median, 100),
         ],
         [
           `scroll the rows, 3 rows a wheel step (wheel → repainted)`,
