@@ -24,6 +24,7 @@ export {
   sceneJsonSchema,
   sceneJsonSchemaText,
 } from './io/schema.ts';
+export { CHANNEL_COMPONENTS, interpolationProblem } from './model/curve-rules.ts';
 export { searchKeys } from './model/frames.ts';
 export { newId, newIds, slugify } from './model/ids.ts';
 export {

@@ -3,43 +3,21 @@
 // node (scenes/README.md, "What the loader repairs"):
 // - a curve on a channel the key does not carry is dropped (it describes a
 //   segment that does not exist);
-// - an interpolation the channel does not allow is dropped (the segment
-//   interpolates as 'auto'): 'smooth' on anything but a quaternion rotation,
-//   'catmull-rom' / 'bezier' on a quaternion rotation (a quaternion has no
-//   per-component values; the node's rotationMode 'euler' allows them);
+// - an interpolation the channel does not allow (model/curve-rules.ts) is
+//   dropped, so that segment interpolates as 'auto';
 // - fields an object input holds as `undefined`, and entries left empty, are
 //   removed, so the document round-trips through the writer.
 
+import { interpolationProblem } from '../model/curve-rules.ts';
 import {
-  type Channel,
   type ChannelCurve,
   type Key,
-  type KeyInterpolation,
   LIGHT_CHANNELS,
   type RotationMode,
   type WarningHandler,
 } from '../model/types.ts';
 
 const CURVE_FIELDS = ['interpolation', 'easing', 'handleType', 'handles'] as const;
-
-/** Why `interpolation` is not allowed on `channel` under `mode`, or null when it is. */
-function disallowed(
-  channel: Channel,
-  interpolation: KeyInterpolation,
-  mode: RotationMode,
-): string | null {
-  if (channel !== 'rotation') {
-    return interpolation === 'smooth' ? "'smooth' is for rotations only" : null;
-  }
-  if (mode === 'euler') {
-    return interpolation === 'smooth'
-      ? "'smooth' is a quaternion spline; this node's rotationMode is 'euler'"
-      : null;
-  }
-  return interpolation === 'catmull-rom' || interpolation === 'bezier'
-    ? `'${interpolation}' on a rotation needs the node's rotationMode 'euler' (quaternion rotations allow auto, constant, linear, smooth)`
-    : null;
-}
 
 /** Repairs of one kind on one node: counted, with the first few places as examples. */
 class Repairs {
@@ -89,7 +67,9 @@ export class CurveRules {
       }
       const interpolation = curve.interpolation;
       const reason =
-        interpolation === undefined ? null : disallowed(channel, interpolation, this.rotationMode);
+        interpolation === undefined
+          ? null
+          : interpolationProblem(channel, interpolation, this.rotationMode);
       if (reason !== null) {
         delete curve.interpolation;
         if (this.modes.count === 0) this.firstModeReason = reason;

@@ -113,14 +113,16 @@ function curveDoc(c: DeepReadonly<ChannelCurve>): Doc | null {
   return fields.length === 0 ? null : { kind: 'object', fields };
 }
 
-/** The key's `curves` member with its leading comma, at `indent`; '' when no channel has a setting. */
+/** The key's `curves` member with its leading comma, at `indent`; '' when no carried channel has a setting. */
 export function keyCurves(k: ReadonlyKey, indent: string): string {
   const all = k.curves;
   if (all === undefined) return '';
   const entries: [string, Doc][] = [];
   for (const channel of CHANNEL_FIELDS) {
     const c = all[channel];
-    const doc = c === undefined ? null : curveDoc(c);
+    // A curve of a channel the key does not carry describes no segment (the
+    // loader would drop it with a warning): e.g. left by unkeying that channel.
+    const doc = c === undefined || k[channel] === undefined ? null : curveDoc(c);
     if (doc !== null) entries.push([channel, doc]);
   }
   if (entries.length === 0) return '';

@@ -5,18 +5,10 @@
 // allows in its node's rotationMode) is repaired in format-curves.ts.
 
 import { z } from 'zod';
+import { CHANNEL_COMPONENTS } from '../model/curve-rules.ts';
 import { formatLimit, VALUE_LIMITS } from '../model/limits.ts';
 import { type Channel, HANDLE_TYPES, KEY_INTERPOLATIONS } from '../model/types.ts';
 import { doc, ranged, rangeWords } from './schema-doc.ts';
-
-/** Components of each channel: one handle pair per component. */
-export const CHANNEL_COMPONENTS: Readonly<Record<Channel, number>> = {
-  translation: 3,
-  rotation: 3,
-  scale: 3,
-  color: 3,
-  intensity: 1,
-};
 
 const EASING_PRESETS = ['ease-in', 'ease-out', 'ease-in-out'] as const;
 

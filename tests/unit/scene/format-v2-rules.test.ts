@@ -4,7 +4,12 @@
 // it refuses, naming the path.
 
 import { describe, expect, it } from 'vitest';
-import { type MeshNode, parseScene, serializeScene } from '../../../src/scene/index.ts';
+import {
+  interpolationProblem,
+  type MeshNode,
+  parseScene,
+  serializeScene,
+} from '../../../src/scene/index.ts';
 import { expectFormatError, type LooseFile, validFile } from './io-helpers.ts';
 import { TINY_GLB_BASE64, TINY_GLB_HASH } from './v2-helpers.ts';
 
@@ -68,9 +73,9 @@ describe('curves: repairs', () => {
   });
 
   it.each([
-    ['quaternion', undefined, 'bezier', "needs the node's rotationMode 'euler'"],
-    ['quaternion', 'quaternion', 'catmull-rom', "needs the node's rotationMode 'euler'"],
-    ['euler', 'euler', 'smooth', "this node's rotationMode is 'euler'"],
+    ['quaternion', undefined, 'bezier', "needs the node's rotation mode Euler"],
+    ['quaternion', 'quaternion', 'catmull-rom', "needs the node's rotation mode Euler"],
+    ['euler', 'euler', 'smooth', "this node's rotation mode is Euler"],
   ])(
     'drops what a %s rotation (rotationMode %s) does not allow: %s',
     (_, mode, interpolation, why) => {
@@ -86,6 +91,14 @@ describe('curves: repairs', () => {
       expect(warnings[0]).toContain("interpolate as 'auto'");
     },
   );
+
+  it('words the rule as interpolationProblem does, which the editor shares', () => {
+    expect(interpolationProblem('scale', 'smooth')).toBe("'smooth' is for rotations only");
+    expect(interpolationProblem('rotation', 'bezier')).toContain('rotation mode Euler');
+    expect(interpolationProblem('rotation', 'bezier', 'euler')).toBeNull();
+    expect(interpolationProblem('rotation', 'smooth')).toBeNull();
+    expect(interpolationProblem('intensity', 'catmull-rom')).toBeNull();
+  });
 
   it('keeps what each rotation mode allows', () => {
     for (const [mode, allowed] of [

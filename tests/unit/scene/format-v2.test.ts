@@ -186,6 +186,15 @@ describe('format version 2: writing and reading back', () => {
     expect(plain).not.toContain('curves');
   });
 
+  it('does not write the curve of a channel the key does not carry (e.g. left by unkeying it)', () => {
+    const scene = everyFieldScene();
+    const spinner = scene.root.children[0];
+    delete spinner.keys[1].rotation; // the key at frame 12 keeps no channel but its curve
+    spinner.keys[1].translation = [0, 1, 0];
+    const back = parseQuietly(serializeScene(scene));
+    expect(back.root.children[0].keys[1]).toEqual({ frame: 12, translation: [0, 1, 0] });
+  });
+
   it('writes only the assets a model mesh uses, after the node tree', () => {
     const scene = everyFieldScene();
     scene.assets![OTHER_HASH] = {
