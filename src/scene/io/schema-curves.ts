@@ -5,12 +5,14 @@
 // allows in its node's rotationMode) is repaired in format-curves.ts.
 
 import { z } from 'zod';
+import { EASING_PRESETS, type EasingPreset } from '../../anim/index.ts';
 import { CHANNEL_COMPONENTS } from '../model/curve-rules.ts';
 import { formatLimit, VALUE_LIMITS } from '../model/limits.ts';
 import { type Channel, HANDLE_TYPES, KEY_INTERPOLATIONS } from '../model/types.ts';
 import { doc, ranged, rangeWords } from './schema-doc.ts';
 
-const EASING_PRESETS = ['ease-in', 'ease-out', 'ease-in-out'] as const;
+/** The CSS presets src/anim knows, by name. */
+const PRESET_NAMES = Object.keys(EASING_PRESETS) as [EasingPreset, ...EasingPreset[]];
 
 const unitX = ranged({ min: 0, max: 1 }, 'x1 and x2 must be numbers in [0, 1]');
 const easingY = ranged(
@@ -19,8 +21,8 @@ const easingY = ranged(
 );
 
 export const KeyEasingSchema = doc(
-  z.union([z.enum(EASING_PRESETS), z.tuple([unitX, easingY, unitX, easingY])], {
-    error: `expected "ease-in", "ease-out", "ease-in-out" or [x1, y1, x2, y2] with x1 and x2 in [0, 1] and y1, y2 ${rangeWords(VALUE_LIMITS.easingY)}`,
+  z.union([z.enum(PRESET_NAMES), z.tuple([unitX, easingY, unitX, easingY])], {
+    error: `expected ${PRESET_NAMES.map((name) => `"${name}"`).join(', ')} or [x1, y1, x2, y2] with x1 and x2 in [0, 1] and y1, y2 ${rangeWords(VALUE_LIMITS.easingY)}`,
   }),
   'Remaps the leaving segment’s progress before it is interpolated: a CSS preset or the control points of CSS cubic-bezier(x1, y1, x2, y2).',
 );
