@@ -63,6 +63,26 @@ export function allowedInterpolations(
   return channel === 'rotation' && rotationMode !== 'euler' ? QUATERNION_ROTATION : PER_COMPONENT;
 }
 
+/**
+ * Why `interpolation` is not allowed on `channel` of a node whose rotation
+ * mode is `rotationMode` (absent = 'quaternion'), or null when it is — the
+ * loader's warning and the editor's notice: 'smooth' is a quaternion spline
+ * (quaternion rotations only); 'catmull-rom' and 'bezier' interpolate per
+ * component, which a quaternion has not (Euler rotations and the other
+ * channels only).
+ */
+export function interpolationProblem(
+  channel: Channel,
+  interpolation: KeyInterpolation,
+  rotationMode: RotationMode = 'quaternion',
+): string | null {
+  if (allowedInterpolations(channel, rotationMode).includes(interpolation)) return null;
+  if (channel !== 'rotation') return "'smooth' is for rotations only";
+  return rotationMode === 'euler'
+    ? "'smooth' is a quaternion spline; this node's rotation mode is Euler"
+    : `'${interpolation}' on a rotation needs the node's rotation mode Euler (quaternion rotations allow auto, constant, linear, smooth)`;
+}
+
 /** The CSS presets' mirrors in time. */
 const MIRRORED_PRESETS = {
   'ease-in': 'ease-out',
