@@ -30,7 +30,7 @@ export const BEZIER_PER_COMPONENT = 4;
 
 /** A handle's frame offset clamped into [min, max] (the interval it reaches into). */
 export function clampHandleFrame(dFrame: number, min: number, max: number): number {
-  return dFrame < min ? min : dFrame > max ? max : dFrame;
+  return Math.min(Math.max(dFrame, min), max);
 }
 
 /**

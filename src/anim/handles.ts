@@ -77,7 +77,7 @@ function clampedSlope(sIn: number, sOut: number, extremum: boolean): number {
   if (extremum) return 0;
   const mean = (sIn + sOut) / 2;
   const limit = 3 * Math.min(Math.abs(sIn), Math.abs(sOut));
-  return mean > limit ? limit : mean < -limit ? -limit : mean;
+  return Math.min(Math.max(mean, -limit), limit);
 }
 
 /**

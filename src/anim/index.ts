@@ -2,7 +2,7 @@
 // and numbers in, numbers out; no three.js, no DOM, no other src/ folder.
 // Angles are DEGREES in the Euler API and quaternions are [x, y, z, w].
 export { TrackBank } from './bank.ts';
-export { bezierSegment, clampHandleFrame, setIntervalBezier } from './bezier.ts';
+export { clampHandleFrame, setIntervalBezier } from './bezier.ts';
 export { bracket, type KeyIndex } from './bracket.ts';
 export { catmullRom } from './catmull-rom.ts';
 export {
