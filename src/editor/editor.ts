@@ -17,6 +17,7 @@ import {
   evaluateNode,
   exportLegacyScene,
   type Interpolation,
+  type Key,
   type Lighting,
   type LightParams,
   type Material,
@@ -26,6 +27,7 @@ import {
   type ReadonlySceneNode,
   type RotationMode,
   type Scene,
+  type SceneNode,
   serializeScene,
   type Vec3,
 } from '../scene/index.ts';
@@ -53,7 +55,7 @@ import {
 import { History } from './history.ts';
 import type { KeyDrag, KeyDragMode } from './key-drag.ts';
 import { KeyEditing } from './key-editing.ts';
-import type { KeyQuery, KeyRef } from './key-refs.ts';
+import { isKeyRef, type KeyQuery, type KeyRef } from './key-refs.ts';
 import { KeyTranslationEditing } from './key-translation.ts';
 import { Playback } from './playback.ts';
 import { DisplaySampler, overlayPose, PoseOverlay } from './pose.ts';
@@ -403,9 +405,23 @@ export class Editor {
     this.#run((tx) => curves.setRotationMode(tx, nodeId, mode));
   }
 
-  /** One component's Bezier handles of one key; a stream of calls on the same handle merges into one step. */
-  setKeyHandles(ref: KeyRef, component: number, handles: curves.HandlePatch): void {
-    this.#run((tx) => curves.setKeyHandles(tx, ref, component, handles));
+  /**
+   * One component's Bezier handles of one key. `preview`: shown at once without an undo step (a handle drag);
+   * the next call without it makes ONE step from the state before the first preview (as setKeyTranslation).
+   */
+  setKeyHandles(
+    ref: KeyRef,
+    component: number,
+    handles: curves.HandlePatch,
+    options?: { preview?: boolean },
+  ): void {
+    if (!isKeyRef(ref)) {
+      this.#notice('warning', `Not a key: ${JSON.stringify(ref)} (needs nodeId, channel, frame)`);
+      return;
+    }
+    const build = (node: SceneNode, keys: readonly Key[]) =>
+      curves.keyHandlesEdit(node, keys, ref, component, handles);
+    this.#keyTranslation.edit(ref.nodeId, ref.frame, build, options?.preview === true);
   }
 
   // ------------------------------------------------------------ node commands

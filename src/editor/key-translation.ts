@@ -1,10 +1,12 @@
-// Editing the translation of one node's key at any frame (not only the
-// current one): the motion path's key handles. A handle drag previews live —
+// Editing one node's key at any frame (not only the current one), with a
+// live preview: the motion path's key handles (its translation) and the
+// graph editor's Bezier handles (commands/curves.ts). A drag previews live —
 // the document itself shows the dragged value, so everything derived from it
 // (the compiled scene, the path, the inspector) follows — and the final call
-// makes ONE undo step from the value the key had before the first preview
-// (tldraw's mark / bail-to-mark). Anything else that touches the document
-// (a command, undo, redo, a frame change, playback) first reverts a preview.
+// makes ONE undo step from the key list before the first preview (tldraw's
+// mark / bail-to-mark). Anything else that touches the document (a command,
+// undo, redo, a frame change, playback) first reverts a preview. `edit` is
+// the one temporary-edit path; `set` is the translation's use of it.
 
 import type { Key, SceneNode, Vec3 } from '../scene/index.ts';
 import type { Transaction } from './commands/edits.ts';
@@ -26,8 +28,19 @@ export interface KeyTranslationHost {
 interface Preview {
   readonly nodeId: string;
   readonly frame: number;
+  /** What is previewed (the commit's label): another edit of the same key reverts this one first. */
+  readonly label: string;
   /** The node's key list before the first preview (stored lists are never mutated). */
   readonly before: Key[];
+}
+
+/** What a key edit makes of a node's key list (from the list before any preview). */
+export interface KeyListEdit {
+  keys: Key[];
+  /** The undo label, e.g. 'Move Box key 12'. */
+  label: string;
+  /** Calls without preview with the same key in quick succession merge into one step. */
+  mergeKey?: string;
 }
 
 /** `keys` with the translation of the key at `frame` replaced (a new list; the others shared). */
@@ -56,37 +69,63 @@ export class KeyTranslationEditing {
   }
 
   set(nodeId: string, frame: number, translation: Vec3, preview: boolean): void {
+    this.edit(
+      nodeId,
+      frame,
+      (node, keys) => {
+        this.#check(node, frame, translation);
+        return { keys: withTranslation(keys, frame, translation), label: label(node, frame) };
+      },
+      preview,
+    );
+  }
+
+  /**
+   * The key list `build` makes of `nodeId`'s keys (as they were before any
+   * preview of the same edit), shown as a preview or committed as one step
+   * (none when it equals the list before). `build` refuses bad input (a
+   * Refusal, reported as a notice; nothing changes).
+   */
+  edit(
+    nodeId: string,
+    frame: number,
+    build: (node: SceneNode, keys: readonly Key[]) => KeyListEdit,
+    preview: boolean,
+  ): void {
     if (this.#host.refusedWhileHeld()) return;
     this.#host.stopPlayback();
     const current = this.#preview;
     const sameKey = current !== null && current.nodeId === nodeId && current.frame === frame;
     if (current !== null && !sameKey) this.cancel();
-    let node: SceneNode;
+    const node = this.#host.store.node(nodeId);
+    let result: KeyListEdit;
     try {
-      node = this.#checked(nodeId, frame, translation);
+      if (node === undefined) refuse(`There is no node '${nodeId}'`);
+      result = build(node, sameKey ? current.before : node.keys);
     } catch (error) {
       this.#host.report(error);
       return;
     }
+    // Another kind of edit of the same key: the first preview goes (the result was built without it).
+    if (sameKey && current.label !== result.label) this.cancel();
     if (preview) {
       const before = this.#preview?.before ?? node.keys;
-      node.keys = withTranslation(before, frame, translation);
+      node.keys = result.keys;
       this.#host.store.changed(false);
-      this.#preview = { nodeId, frame, before };
-      this.#host.changed(`Preview ${label(node, frame)}`);
+      this.#preview = { nodeId, frame, label: result.label, before };
+      this.#host.changed(`Preview ${result.label}`);
       return;
     }
     // Back to the state before the preview (the command below announces the change), then one step.
+    const before = this.#preview?.before ?? node.keys;
     if (this.#preview !== null) {
-      node.keys = this.#preview.before;
+      node.keys = before;
       this.#preview = null;
       this.#host.store.changed(false);
     }
     this.#host.run((tx) => {
-      tx.editKeys(node, (scratch) => {
-        scratch.keys = withTranslation(scratch.keys, frame, translation);
-      });
-      return { label: label(node, frame) };
+      if (JSON.stringify(result.keys) !== JSON.stringify(before)) tx.replaceKeys(node, result.keys);
+      return { label: result.label, mergeKey: result.mergeKey };
     });
   }
 
@@ -99,12 +138,10 @@ export class KeyTranslationEditing {
     if (node === undefined) return;
     node.keys = preview.before;
     this.#host.store.changed(false);
-    this.#host.changed(`Cancel ${label(node, preview.frame)}`);
+    this.#host.changed(`Cancel ${preview.label}`);
   }
 
-  #checked(nodeId: string, frame: number, translation: Vec3): SceneNode {
-    const node = this.#host.store.node(nodeId);
-    if (node === undefined) refuse(`There is no node '${nodeId}'`);
+  #check(node: SceneNode, frame: number, translation: Vec3): void {
     if (
       !Array.isArray(translation) ||
       translation.length !== 3 ||
@@ -116,6 +153,5 @@ export class KeyTranslationEditing {
     if (key?.translation === undefined) {
       refuse(`${node.name} has no translation key at frame ${frame}`);
     }
-    return node;
   }
 }

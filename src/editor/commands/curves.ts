@@ -38,7 +38,8 @@ import {
   type RotationMode,
   type SceneNode,
 } from '../../scene/index.ts';
-import { CHANNEL_NAMES, isKeyRef, type KeyRef } from '../key-refs.ts';
+import { CHANNEL_NAMES, type KeyRef } from '../key-refs.ts';
+import type { KeyListEdit } from '../key-translation.ts';
 import type { Transaction } from './edits.ts';
 import { checkRefs, countRefs, plural } from './key-checks.ts';
 import { requireNode } from './nodes.ts';
@@ -316,16 +317,24 @@ function checkHandle(handle: unknown, side: 'in' | 'out'): asserts handle is Han
   }
 }
 
-/** setKeyHandles: one component's handles of one key (an auto-clamped or vector key becomes aligned). */
-export function setKeyHandles(
-  tx: Transaction,
+/**
+ * setKeyHandles as a key-list edit (key-translation.ts previews or commits
+ * it): one component's handles of `ref`'s key, computed from `keys` (the
+ * node's list before any preview). An auto-clamped or vector key becomes
+ * aligned.
+ */
+export function keyHandlesEdit(
+  node: SceneNode,
+  keys: readonly Key[],
   ref: KeyRef,
   component: number,
   patch: HandlePatch,
-): CommandInfo {
-  if (!isKeyRef(ref)) refuse(`Not a key: ${JSON.stringify(ref)} (needs nodeId, channel, frame)`);
-  const [{ node }] = checkRefs(tx, [ref]).values();
+): KeyListEdit {
   const channel = ref.channel;
+  const i = keys.findIndex((key) => key.frame === ref.frame);
+  if (i < 0 || keys[i][channel] === undefined) {
+    refuse(`${node.name} has no ${CHANNEL_NAMES[channel]} key at frame ${ref.frame}`);
+  }
   if (!channelHasHandles(node, channel)) {
     refuse(
       `${node.name}'s rotation is in quaternion mode: its keys have no Bezier handles (switch it to Euler rotation)`,
@@ -348,7 +357,7 @@ export function setKeyHandles(
   }
   if (patch.in !== undefined) checkHandle(patch.in, 'in');
   if (patch.out !== undefined) checkHandle(patch.out, 'out');
-  const shown = keyHandles(node, channel, ref.frame, { clamped: false })!;
+  const shown = keyHandles({ ...node, keys }, channel, ref.frame, { clamped: false })!;
   const type: HandleType =
     shown.handleType === 'auto-clamped' || shown.handleType === 'vector'
       ? 'aligned'
@@ -362,19 +371,14 @@ export function setKeyHandles(
     if (patch.out !== undefined) h.in = alignedHandle(h.out, h.in);
     else h.out = alignedHandle(h.in, h.out);
   }
-  const i = node.keys.findIndex((key) => key.frame === ref.frame);
-  const key = node.keys[i];
+  const key = keys[i];
   const next = withCurve(key, channel, { ...key.curves?.[channel], handleType: type, handles });
-  if (next !== key)
-    tx.replaceKeys(
-      node,
-      node.keys.map((k, j) => (j === i ? next : k)),
-    );
   const part = COMPONENT_NAMES[channel][component];
   const what = `${CHANNEL_NAMES[channel]}${part === '' ? '' : ` ${part}`}`;
   return {
+    keys: keys.map((k, j) => (j === i ? next : k)),
     label: `Edit ${node.name} ${what} handles at frame ${ref.frame}`,
-    // A handle drag sends a stream of these: they merge into one undo step.
+    // Calls without preview on the same handle in quick succession merge into one undo step.
     mergeKey: `handles\u0000${node.id}\u0000${channel}\u0000${ref.frame}\u0000${component}`,
   };
 }

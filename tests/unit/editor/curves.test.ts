@@ -210,6 +210,38 @@ describe('setKeyHandles', () => {
     expect(snapshot(h.editor)).toBe(before);
   });
 
+  it('previews a handle drag live, then commits ONE step from before the first preview', () => {
+    const h = keyed();
+    const before = snapshot(h.editor);
+    const r = ref('arm', 'translation', 30);
+    for (let i = 1; i <= 4; i++) {
+      h.editor.setKeyHandles(r, 0, { out: [i, i] }, { preview: true });
+      h.clock.advance(2000); // slow drag: a preview never makes a step, however long it takes
+      expect(curveOf(h, 'translation', 30)?.handles?.[0].out).toEqual([i, i]);
+    }
+    expect(h.editor.undoDepth).toBe(1);
+    expect(h.events.of('document').at(-1)?.reason).toBe(
+      'Preview Edit Arm Translation X handles at frame 30',
+    );
+    h.editor.setKeyHandles(r, 0, { out: [5, 5] });
+    expect(h.editor.undoDepth).toBe(2);
+    expect(curveOf(h, 'translation', 30)?.handles?.[0].out).toEqual([5, 5]);
+    h.editor.undo();
+    expect(snapshot(h.editor)).toBe(before);
+  });
+
+  it('a preview is reverted by any other command (and by cancelDrag)', () => {
+    const h = keyed();
+    const before = snapshot(h.editor);
+    h.editor.setKeyHandles(ref('arm', 'translation', 30), 1, { in: [-2, 3] }, { preview: true });
+    h.editor.cancelDrag();
+    expect(snapshot(h.editor)).toBe(before);
+    h.editor.setKeyHandles(ref('arm', 'translation', 30), 1, { in: [-2, 3] }, { preview: true });
+    h.editor.setKeyInterpolation([ref('arm', 'scale', 30)], { interpolation: 'constant' });
+    expect(curveOf(h, 'translation', 30)).toBeUndefined();
+    expect(h.editor.undoDepth).toBe(2);
+  });
+
   it('refuses bad input with a notice', () => {
     const h = keyed();
     const before = snapshot(h.editor);
@@ -222,7 +254,9 @@ describe('setKeyHandles', () => {
     h.editor.setKeyHandles(r, 0, { out: [1, 2e6] });
     h.editor.setKeyHandles(ref('arm', 'rotation', 30), 0, { out: [1, 1] });
     h.editor.setKeyHandles(ref('arm', 'translation', 31), 0, { out: [1, 1] });
-    expect(h.events.notices()).toHaveLength(8);
+    h.editor.setKeyHandles(null as never, 0, { out: [1, 1] });
+    h.editor.setKeyHandles(ref('nobody', 'translation', 30), 0, { out: [1, 1] });
+    expect(h.events.notices()).toHaveLength(10);
     expect(h.events.notices()[6]).toContain('quaternion mode');
     expect(snapshot(h.editor)).toBe(before);
   });
