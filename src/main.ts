@@ -108,7 +108,8 @@ const nodeLines = {
   lines: () => outliner.visibleRows(),
   onChange: (listener: () => void) => outliner.onRowsChange(listener),
 };
-layout.fill(layout.animation, new AnimationPanel(editor, { nodeLines }).dom);
+const animationPanel = new AnimationPanel(editor, { nodeLines });
+layout.fill(layout.animation, animationPanel.dom);
 
 // The viewport frames the scene by itself after New / Open.
 // File ▸ Export glTF (.glb)… / Import glTF… and dropped .glb / .gltf (src/gltf).
@@ -117,8 +118,8 @@ const gltf = new GltfFiles(editor, alerts, {
   download: downloadBlob,
   importModel: async (bytes, name, s) => {
     const model = await readGltfModel(bytes, name, { fps: s.fps, interpolation: s.interpolation });
-    const { group } = modelToSceneNodes(model);
-    return { group, lastFrame: model.lastFrame, warnings: model.warnings };
+    const { group, assets } = modelToSceneNodes(model);
+    return { group, assets, lastFrame: model.lastFrame, warnings: model.warnings };
   },
 });
 layout.overlays.append(gltf.dom);
@@ -167,7 +168,16 @@ const openExport = (kind: ExportKind) =>
     },
     kind,
   );
-const app = new AppCommands(editor, files, outliner, view, openExport, gltf, alerts);
+const app = new AppCommands(
+  editor,
+  files,
+  outliner,
+  view,
+  openExport,
+  gltf,
+  alerts,
+  animationPanel,
+);
 layout.menubar.append(new MenuBar(appMenus(app)).dom);
 layout.title.append(new SceneTitle(editor).dom);
 bindDocumentTitle(editor);

@@ -25,7 +25,6 @@ import {
   type ComponentHandles,
   channelHasHandles,
   fitCurve,
-  HANDLE_LIMITS,
   HANDLE_TYPES,
   type Handle,
   type HandleType,
@@ -37,6 +36,7 @@ import {
   keyHandles,
   type RotationMode,
   type SceneNode,
+  VALUE_LIMITS,
 } from '../../scene/index.ts';
 import { CHANNEL_NAMES, type KeyRef } from '../key-refs.ts';
 import type { KeyListEdit } from '../key-translation.ts';
@@ -310,9 +310,15 @@ function checkHandle(handle: unknown, side: 'in' | 'out'): asserts handle is Han
       `The ${side} handle must point ${side === 'in' ? 'back (frames ≤ 0)' : 'forward (frames ≥ 0)'}, got ${frames}`,
     );
   }
-  if (Math.abs(frames) > HANDLE_LIMITS.frames || Math.abs(value) > HANDLE_LIMITS.value) {
+  const { handleFrames, handleValue } = VALUE_LIMITS;
+  if (
+    frames < handleFrames.min ||
+    frames > handleFrames.max ||
+    value < handleValue.min ||
+    value > handleValue.max
+  ) {
     refuse(
-      `A handle reaches at most ${HANDLE_LIMITS.frames} frames and ±${HANDLE_LIMITS.value} in value, got [${frames}, ${value}]`,
+      `A handle reaches at most ${handleFrames.max} frames and ±${handleValue.max} in value, got [${frames}, ${value}]`,
     );
   }
 }

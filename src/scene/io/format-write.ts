@@ -8,27 +8,22 @@
 // - fields come out in a fixed order and only the format's fields are
 //   written, whatever else an in-memory node carries;
 // - a non-finite number or a cyclic tree is an error naming the path, not a
-//   silent `null` or a stack overflow.
+//   silent `null` or a stack overflow;
+// - format v2's additions cost nothing where unused: a key without curves is
+//   written exactly as in version 1, a curve holds only the fields it has,
+//   one line per channel, and only the assets some model mesh uses are
+//   written, last, so the scene stays readable at the top of the file.
 // It is written for speed (plain string appends, no per-value path tracking):
 // the path of a bad number is found by a second walk only when one is met.
 
+import { usedAssetKeys } from '../model/assets.ts';
 import type { ReadonlyKey, ReadonlyScene, ReadonlySceneNode } from '../model/readonly.ts';
 import { formatPath, type PathSegment, SceneFormatError } from './format-errors.ts';
+import { keyCurves } from './format-write-curves.ts';
+import { BadNumber, CHANNEL_FIELDS, num, text, vector } from './format-write-json.ts';
 import { SCENE_FORMAT, SCENE_FORMAT_VERSION, SCENE_LIMITS } from './schema.ts';
 
 const WRITE_SUMMARY = 'Cannot save the scene';
-
-/** Thrown inside the writer; turned into a SceneFormatError with a path by serializeScene. */
-class BadNumber extends Error {}
-
-function num(n: number): string {
-  if (!Number.isFinite(n)) throw new BadNumber();
-  return Object.is(n, -0) ? '-0' : String(n);
-}
-
-function text(value: unknown): string {
-  return JSON.stringify(String(value));
-}
 
 /** Any JSON-shaped value (primitive, material, light params), objects multi-line. */
 function value(v: unknown, indent: string, fields?: readonly string[]): string {
@@ -51,18 +46,6 @@ function value(v: unknown, indent: string, fields?: readonly string[]): string {
   return `{\n${body.join(',\n')}\n${indent}}`;
 }
 
-const CHANNEL_FIELDS = ['translation', 'rotation', 'scale', 'color', 'intensity'] as const;
-
-/** A number array on one line; the hot path (every key channel). */
-function vector(v: readonly number[]): string {
-  let out = '[';
-  for (let i = 0; i < v.length; i++) {
-    if (i > 0) out += ', ';
-    out += num(v[i]);
-  }
-  return `${out}]`;
-}
-
 function key(k: ReadonlyKey, indent: string): string {
   const inner = `${indent}  `;
   let out = `{\n${inner}"frame": ${num(k.frame)}`;
@@ -71,6 +54,7 @@ function key(k: ReadonlyKey, indent: string): string {
     if (v === undefined) continue;
     out += `,\n${inner}"${channel}": ${typeof v === 'number' ? num(v) : vector(v)}`;
   }
+  out += keyCurves(k, inner);
   return `${out}\n${indent}}`;
 }
 
@@ -89,6 +73,7 @@ function node(n: ReadonlySceneNode, indent: string, depth: number): string {
   } else if (n.type === 'light') {
     out += `,\n${inner}"light": ${value(n.light, inner, LIGHT_FIELDS)}`;
   }
+  if (n.rotationMode !== undefined) out += `,\n${inner}"rotationMode": ${text(n.rotationMode)}`;
   out += `,\n${inner}"keys": `;
   if (n.keys.length === 0) out += '[]';
   else {
@@ -114,6 +99,22 @@ function node(n: ReadonlySceneNode, indent: string, depth: number): string {
 
 class TooDeep extends Error {}
 
+/** The `assets` member (with its leading comma), or '' when no node uses one the scene has. */
+function assets(scene: ReadonlyScene): string {
+  const all = scene.assets;
+  if (all === undefined) return '';
+  const used = usedAssetKeys(scene);
+  let body = '';
+  for (const hash of Object.keys(all)) {
+    if (!used.has(hash)) continue;
+    const a = all[hash];
+    body +=
+      `${body === '' ? '' : ','}\n    ${text(hash)}: {\n      "name": ${text(a.name)},` +
+      `\n      "mediaType": ${text(a.mediaType)},\n      "data": ${text(a.data)}\n    }`;
+  }
+  return body === '' ? '' : `,\n  "assets": {${body}\n  }`;
+}
+
 /** Path of the first non-finite number in `v` (only called after the writer met one). */
 function findBadNumber(v: unknown, path: PathSegment[], depth = 0): string | undefined {
   if (typeof v === 'number') return Number.isFinite(v) ? undefined : formatPath(path);
@@ -138,7 +139,7 @@ export function serializeScene(scene: ReadonlyScene): string {
       `\n  "name": ${text(scene.name)},\n  "fps": ${num(scene.fps)},` +
       `\n  "endFrame": ${num(scene.endFrame)},\n  "interpolation": ${text(scene.interpolation)},` +
       (scene.lighting === undefined ? '' : `\n  "lighting": ${text(scene.lighting)},`) +
-      `\n  "root": ${node(scene.root, '  ', 1)}\n}\n`
+      `\n  "root": ${node(scene.root, '  ', 1)}${assets(scene)}\n}\n`
     );
   } catch (error) {
     if (error instanceof BadNumber) {

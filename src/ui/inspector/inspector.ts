@@ -2,15 +2,21 @@
 // and type-specific properties, showing the DISPLAYED pose at the current
 // frame, so scrubbing to an in-between frame shows interpolated values.
 //
-// The sections are rebuilt only when the node, its type, primitive kind or
-// light kind changes; every other event just refreshes values, and fields
-// write the DOM only when their text changes (playback calls this per tick).
+// Nothing is rebuilt when the selection moves to another node: the header
+// and the transform serve every node, the type sections (mesh, light) are
+// rebuilt only when the type, primitive kind or light kind changes, and
+// everything is rebuilt only when a node appears or goes, or when the
+// selection moves while the user is typing in a field. Every other event
+// just refreshes values in place, and fields write the DOM only when their
+// text changes (playback calls this per tick). The parts ask for the shown
+// node's id when they act (channels.ts ShownNode).
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
 import type { ReadonlySceneNode } from '../../scene/index.ts';
 import { h, icon, nodeIcon } from '../kit/index.ts';
 import './inspector.css';
 import { type InspectorPart, vectorRow } from './channels.ts';
+import { modelMeshSection } from './model-mesh.ts';
 import { lightSection, meshSections } from './object.ts';
 import { section } from './property-rows.ts';
 
@@ -19,6 +25,7 @@ function typeCaption(node: ReadonlySceneNode): string {
     case 'group':
       return 'Group';
     case 'mesh':
+      if (node.primitive.kind === 'model') return 'Model mesh';
       return node.primitive.kind === 'placeholder'
         ? `Mesh · ${node.primitive.sourceType}`
         : `Mesh · ${node.primitive.kind[0].toUpperCase()}${node.primitive.kind.slice(1)}`;
@@ -29,11 +36,19 @@ function typeCaption(node: ReadonlySceneNode): string {
   }
 }
 
-/** Which sections a node needs: a change here means rebuilding them. */
-function structureKey(node: ReadonlySceneNode): string {
-  const sub =
-    node.type === 'mesh' ? node.primitive.kind : node.type === 'light' ? node.light.kind : '';
-  return `${node.id}|${node.type}|${sub}`;
+/**
+ * Which type-specific sections a node needs: a change here means rebuilding
+ * them (the header and the transform serve every node). Not the node's id:
+ * another node of the same kind is shown in the same elements.
+ */
+function kindKey(node: ReadonlySceneNode): string {
+  if (node.type === 'group') return 'group';
+  if (node.type === 'light') return `light|${node.light.kind}`;
+  const primitive = node.primitive;
+  // A placeholder's note names its source type.
+  return primitive.kind === 'placeholder'
+    ? `mesh|placeholder|${primitive.sourceType}`
+    : `mesh|${primitive.kind}`;
 }
 
 export class Inspector {
@@ -41,15 +56,24 @@ export class Inspector {
   readonly #editor: Editor;
   readonly #body: HTMLElement;
   readonly #unsubscribes: Unsubscribe[] = [];
-  /** structureKey of the node shown ('' = none); null until the first build. */
-  #structure: string | null = null;
+  /** Whether the header and transform are built (a node is shown); null until the first build. */
+  #built: boolean | null = null;
+  /** kindKey of the node whose type sections are shown (null: none built). */
+  #kind: string | null = null;
+  /** The node the parts show and edit ('' = none). */
+  #shownId = '';
+  /** The header's and transform's parts, then the type sections' part (if any). */
   #parts: InspectorPart[] = [];
+  #kindPart: InspectorPart | null = null;
+  #iconBox: HTMLElement | null = null;
   // Header pieces (live while a node is shown).
   #nameInput: HTMLInputElement | null = null;
   #caption: HTMLElement | null = null;
   #badge: HTMLElement | null = null;
   #multi: HTMLElement | null = null;
   #nameShown = '';
+  /** The node the header's name field renames. */
+  #headerTarget: { id: string } | null = null;
 
   constructor(editor: Editor) {
     this.#editor = editor;
@@ -72,12 +96,21 @@ export class Inspector {
     const selection = editor.selection;
     const id = selection.length > 0 ? selection[selection.length - 1] : undefined;
     const node = id === undefined ? undefined : editor.node(id);
-    const key = node === undefined ? '' : structureKey(node);
-    if (key !== this.#structure) {
-      this.#structure = key;
+    const nextId = node?.id ?? '';
+    const built = node !== undefined;
+    if (built !== this.#built || (nextId !== this.#shownId && this.#busy())) {
+      this.#built = built;
+      this.#shownId = nextId;
       this.#build(node);
     }
+    this.#shownId = nextId;
     if (node === undefined) return;
+    if (this.#headerTarget !== null) this.#headerTarget.id = nextId;
+    const kind = kindKey(node);
+    if (kind !== this.#kind) {
+      this.#kind = kind;
+      this.#buildKind(node);
+    }
 
     if (this.#multi) {
       const more = selection.length - 1;
@@ -97,6 +130,7 @@ export class Inspector {
     if (this.#badge) this.#badge.hidden = !editor.pendingIds.includes(node.id);
     const pose = editor.poseOf(node.id);
     for (const part of this.#parts) part.refresh(pose);
+    this.#kindPart?.refresh(pose);
   }
 
   dispose(): void {
@@ -106,17 +140,36 @@ export class Inspector {
     this.dom.remove();
   }
 
+  /**
+   * Whether the user is in the middle of something in the shown sections
+   * (focus in a field, half-typed or refused text): another node then gets
+   * fresh sections, and a late blur still commits to the node it was typed for.
+   */
+  #busy(): boolean {
+    const body = this.#body;
+    return (
+      body.contains(document.activeElement) ||
+      body.querySelector('.nf-invalid, [aria-invalid="true"]') !== null
+    );
+  }
+
   #clear(): void {
     // Detach the whole body at once, then let the parts go: each part
     // removing its own elements from the live document costs a style
     // invalidation apiece (measured on ArrowDown in a 1000-node outliner).
     this.#body.replaceChildren();
     for (const part of this.#parts) part.dispose();
+    this.#kindPart?.dispose();
     this.#parts = [];
+    this.#kindPart = null;
+    this.#kind = null;
+    this.#iconBox = null;
     this.#nameInput = this.#caption = this.#badge = this.#multi = null;
+    this.#headerTarget = null;
     this.#nameShown = '';
   }
 
+  /** The header and transform (or the empty message); the type sections follow in #buildKind. */
   #build(node: ReadonlySceneNode | undefined): void {
     this.#clear();
     if (node === undefined) {
@@ -131,12 +184,12 @@ export class Inspector {
       return;
     }
     const editor = this.#editor;
-    const id = node.id;
+    const shown = (): string => this.#shownId;
     this.#body.append(this.#buildHeader(node));
     const transform = [
-      vectorRow(editor, id, 'translation'),
-      vectorRow(editor, id, 'rotation'),
-      vectorRow(editor, id, 'scale'),
+      vectorRow(editor, shown, 'translation'),
+      vectorRow(editor, shown, 'rotation'),
+      vectorRow(editor, shown, 'scale'),
     ];
     this.#parts.push(...transform);
     this.#body.append(
@@ -145,24 +198,45 @@ export class Inspector {
         transform.map((p) => p.el),
       ),
     );
-    if (node.type === 'mesh') this.#parts.push(meshSections(editor, id));
-    if (node.type === 'light') this.#parts.push(lightSection(editor, id));
-    for (const part of this.#parts.slice(transform.length)) this.#body.append(part.el);
+  }
+
+  /** The sections of the shown node's type (and its icon), after a change of kind. */
+  #buildKind(node: ReadonlySceneNode): void {
+    const old = this.#kindPart;
+    if (old !== null) {
+      old.el.remove();
+      old.dispose();
+    }
+    const shown = (): string => this.#shownId;
+    this.#kindPart =
+      node.type === 'mesh'
+        ? node.primitive.kind === 'model'
+          ? modelMeshSection(this.#editor, shown)
+          : meshSections(this.#editor, shown)
+        : node.type === 'light'
+          ? lightSection(this.#editor, shown)
+          : null;
+    if (this.#kindPart !== null) this.#body.append(this.#kindPart.el);
+    this.#iconBox?.replaceChildren(icon(nodeIcon(node)));
   }
 
   #buildHeader(node: ReadonlySceneNode): HTMLElement {
-    const iconBox = h('span', 'ins-node-icon', {}, [icon(nodeIcon(node))]);
+    // Its icon is drawn by #buildKind.
+    const iconBox = h('span', 'ins-node-icon');
+    this.#iconBox = iconBox;
     const name = h('input', 'ins-name', {
       type: 'text',
       'aria-label': 'Name',
       spellcheck: 'false',
       autocomplete: 'off',
     });
-    // The id is fixed per header: a late blur after the selection moved on
-    // must still rename the node the text was typed for.
-    const id = node.id;
+    // The header's own node (moved on only while nothing is typed, see
+    // update): a late blur after the selection moved on must still rename
+    // the node the text was typed for.
+    const target = { id: node.id };
+    this.#headerTarget = target;
     const commit = (): void => {
-      const current = this.#editor.node(id);
+      const current = this.#editor.node(target.id);
       if (current === undefined) return;
       if (name.value !== current.name) this.#editor.renameNode(current.id, name.value);
       // The core refuses an empty name with a notice: show the real name again.
