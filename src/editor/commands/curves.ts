@@ -90,10 +90,19 @@ const COMPONENT_NAMES: Readonly<Record<Channel, readonly string[]>> = {
 };
 
 function checkEasing(easing: unknown): void {
-  if (easing === null || isValidEasing(easing)) return;
-  refuse(
-    `Easing must be 'ease-in', 'ease-out', 'ease-in-out', [x1, y1, x2, y2] with x1 and x2 in 0..1, or null; got ${JSON.stringify(easing)}`,
-  );
+  if (easing !== null && !isValidEasing(easing)) {
+    refuse(
+      `Easing must be 'ease-in', 'ease-out', 'ease-in-out', [x1, y1, x2, y2] with x1 and x2 in 0..1, or null; got ${JSON.stringify(easing)}`,
+    );
+  }
+  if (Array.isArray(easing)) {
+    // The file format's bound on y (a y of 1000 already overshoots some 400 times).
+    const { min, max } = VALUE_LIMITS.easingY;
+    const [, y1, , y2] = easing as number[];
+    if (y1 < min || y1 > max || y2 < min || y2 > max) {
+      refuse(`Easing y1 and y2 must be between ${min} and ${max}, got ${y1} and ${y2}`);
+    }
+  }
 }
 
 function checkPatch(patch: KeyCurvePatch): void {

@@ -69,6 +69,7 @@ describe('setKeyInterpolation', () => {
       { easing: [1.5, 0, 0.5, 1] },
       { easing: [0.5, 0, 0.5] },
       { easing: [0.5, Number.NaN, 0.5, 1] },
+      { easing: [0.5, 1001, 0.5, 1] },
       { handleType: 'auto' },
       null,
     ];
