@@ -38,7 +38,8 @@ import {
   type SceneNode,
   VALUE_LIMITS,
 } from '../../scene/index.ts';
-import { CHANNEL_NAMES, isKeyRef, type KeyRef } from '../key-refs.ts';
+import { CHANNEL_NAMES, type KeyRef } from '../key-refs.ts';
+import type { KeyListEdit } from '../key-translation.ts';
 import type { Transaction } from './edits.ts';
 import { checkRefs, countRefs, plural } from './key-checks.ts';
 import { requireNode } from './nodes.ts';
@@ -89,10 +90,19 @@ const COMPONENT_NAMES: Readonly<Record<Channel, readonly string[]>> = {
 };
 
 function checkEasing(easing: unknown): void {
-  if (easing === null || isValidEasing(easing)) return;
-  refuse(
-    `Easing must be 'ease-in', 'ease-out', 'ease-in-out', [x1, y1, x2, y2] with x1 and x2 in 0..1, or null; got ${JSON.stringify(easing)}`,
-  );
+  if (easing !== null && !isValidEasing(easing)) {
+    refuse(
+      `Easing must be 'ease-in', 'ease-out', 'ease-in-out', [x1, y1, x2, y2] with x1 and x2 in 0..1, or null; got ${JSON.stringify(easing)}`,
+    );
+  }
+  if (Array.isArray(easing)) {
+    // The file format's bound on y (a y of 1000 already overshoots some 400 times).
+    const { min, max } = VALUE_LIMITS.easingY;
+    const [, y1, , y2] = easing as number[];
+    if (y1 < min || y1 > max || y2 < min || y2 > max) {
+      refuse(`Easing y1 and y2 must be between ${min} and ${max}, got ${y1} and ${y2}`);
+    }
+  }
 }
 
 function checkPatch(patch: KeyCurvePatch): void {
@@ -322,16 +332,24 @@ function checkHandle(handle: unknown, side: 'in' | 'out'): asserts handle is Han
   }
 }
 
-/** setKeyHandles: one component's handles of one key (an auto-clamped or vector key becomes aligned). */
-export function setKeyHandles(
-  tx: Transaction,
+/**
+ * setKeyHandles as a key-list edit (key-translation.ts previews or commits
+ * it): one component's handles of `ref`'s key, computed from `keys` (the
+ * node's list before any preview). An auto-clamped or vector key becomes
+ * aligned.
+ */
+export function keyHandlesEdit(
+  node: SceneNode,
+  keys: readonly Key[],
   ref: KeyRef,
   component: number,
   patch: HandlePatch,
-): CommandInfo {
-  if (!isKeyRef(ref)) refuse(`Not a key: ${JSON.stringify(ref)} (needs nodeId, channel, frame)`);
-  const [{ node }] = checkRefs(tx, [ref]).values();
+): KeyListEdit {
   const channel = ref.channel;
+  const i = keys.findIndex((key) => key.frame === ref.frame);
+  if (i < 0 || keys[i][channel] === undefined) {
+    refuse(`${node.name} has no ${CHANNEL_NAMES[channel]} key at frame ${ref.frame}`);
+  }
   if (!channelHasHandles(node, channel)) {
     refuse(
       `${node.name}'s rotation is in quaternion mode: its keys have no Bezier handles (switch it to Euler rotation)`,
@@ -354,7 +372,7 @@ export function setKeyHandles(
   }
   if (patch.in !== undefined) checkHandle(patch.in, 'in');
   if (patch.out !== undefined) checkHandle(patch.out, 'out');
-  const shown = keyHandles(node, channel, ref.frame, { clamped: false })!;
+  const shown = keyHandles({ ...node, keys }, channel, ref.frame, { clamped: false })!;
   const type: HandleType =
     shown.handleType === 'auto-clamped' || shown.handleType === 'vector'
       ? 'aligned'
@@ -368,19 +386,14 @@ export function setKeyHandles(
     if (patch.out !== undefined) h.in = alignedHandle(h.out, h.in);
     else h.out = alignedHandle(h.in, h.out);
   }
-  const i = node.keys.findIndex((key) => key.frame === ref.frame);
-  const key = node.keys[i];
+  const key = keys[i];
   const next = withCurve(key, channel, { ...key.curves?.[channel], handleType: type, handles });
-  if (next !== key)
-    tx.replaceKeys(
-      node,
-      node.keys.map((k, j) => (j === i ? next : k)),
-    );
   const part = COMPONENT_NAMES[channel][component];
   const what = `${CHANNEL_NAMES[channel]}${part === '' ? '' : ` ${part}`}`;
   return {
+    keys: keys.map((k, j) => (j === i ? next : k)),
     label: `Edit ${node.name} ${what} handles at frame ${ref.frame}`,
-    // A handle drag sends a stream of these: they merge into one undo step.
+    // Calls without preview on the same handle in quick succession merge into one undo step.
     mergeKey: `handles\u0000${node.id}\u0000${channel}\u0000${ref.frame}\u0000${component}`,
   };
 }
