@@ -8,17 +8,36 @@
 import type { ReadonlyScene } from './readonly.ts';
 import type { Asset } from './types.ts';
 
-/** Bytes per btoa / String.fromCharCode call: keeps the argument list far below engine limits. */
-const ENCODE_CHUNK = 3 * 0x2000;
+const BASE64_ALPHABET = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/';
+/** Character codes of the alphabet, by 6-bit value. */
+const BASE64_CODES = Uint8Array.from(BASE64_ALPHABET, (c) => c.charCodeAt(0));
+const PAD = 61; // '='
 
-/** The bytes as standard, padded base64. */
+/**
+ * The bytes as standard, padded base64. A table lookup into a byte buffer
+ * decoded as ASCII once: btoa needs a binary string first, which costs
+ * several times more (and a 10 MB model is a normal import).
+ */
 export function bytesToBase64(bytes: Uint8Array): string {
-  const parts: string[] = [];
-  for (let i = 0; i < bytes.length; i += ENCODE_CHUNK) {
-    // A multiple of 3 bytes per chunk: the parts join without inner padding.
-    parts.push(btoa(String.fromCharCode(...bytes.subarray(i, i + ENCODE_CHUNK))));
+  const out = new Uint8Array(Math.ceil(bytes.length / 3) * 4);
+  const whole = bytes.length - (bytes.length % 3);
+  let o = 0;
+  for (let i = 0; i < whole; i += 3) {
+    const n = (bytes[i] << 16) | (bytes[i + 1] << 8) | bytes[i + 2];
+    out[o++] = BASE64_CODES[n >> 18];
+    out[o++] = BASE64_CODES[(n >> 12) & 63];
+    out[o++] = BASE64_CODES[(n >> 6) & 63];
+    out[o++] = BASE64_CODES[n & 63];
   }
-  return parts.join('');
+  const rest = bytes.length - whole;
+  if (rest > 0) {
+    const n = (bytes[whole] << 16) | (rest === 2 ? bytes[whole + 1] << 8 : 0);
+    out[o++] = BASE64_CODES[n >> 18];
+    out[o++] = BASE64_CODES[(n >> 12) & 63];
+    out[o++] = rest === 2 ? BASE64_CODES[(n >> 6) & 63] : PAD;
+    out[o++] = PAD;
+  }
+  return new TextDecoder('latin1').decode(out);
 }
 
 /** Decodes standard base64 (throws on other input, as atob does). */
