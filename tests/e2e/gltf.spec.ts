@@ -1,10 +1,13 @@
 // glTF through the menus: File ▸ "Export glTF (.glb)…" downloads
 // `<scene name>.glb`, a valid binary glTF of the open document; File ▸
 // "Import glTF…" and dropping a .glb add the model's hierarchy as a group
-// named after the file, one undo step; a bad file is refused, nothing changes.
+// named after the file, one undo step, and draws it with the file's own
+// materials (each part picked and inspected as a "Model mesh"); a bad file is
+// refused, nothing changes.
 
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import type { Page } from '@playwright/test';
 import validator from 'gltf-validator';
 import { expect, menu, openApp, openScene, test, testScene, treeItem, treeNames } from './app.ts';
 
@@ -99,4 +102,59 @@ test('a file that is not glTF is refused with a message naming it; the scene is 
     'is not a glTF file',
   );
   expect(await treeNames(page)).toEqual(before);
+});
+
+/** Viewport pixels (CSS px, from the top left) whose colour is the lamp shade's orange-red, not grey. */
+async function shadePixels(page: Page): Promise<{ x: number; y: number }[]> {
+  const canvas = page.getByRole('img', { name: 'Viewport' });
+  const png = await canvas.screenshot();
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(img, 0, 0);
+    const { data } = ctx.getImageData(0, 0, c.width, c.height);
+    const found: { x: number; y: number }[] = [];
+    for (let y = 0; y < c.height; y += 2) {
+      for (let x = 0; x < c.width; x += 2) {
+        const i = (y * c.width + x) * 4;
+        const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
+        if (r > 120 && r > g + 50 && r > b + 60) found.push({ x, y });
+      }
+    }
+    return found;
+  }, png.toString('base64'));
+}
+
+test('an imported model is drawn with its own materials, picked and inspected as its parts', async ({
+  page,
+}) => {
+  await openApp(page);
+  await menu(page, 'File', 'New');
+  const chooser = page.waitForEvent('filechooser');
+  await menu(page, 'File', 'Import glTF…');
+  await (await chooser).setFiles(LAMP);
+  await expect(treeItem(page, 'desk-lamp')).toBeVisible();
+  // The placeholder is a grey wire box: the shade's orange-red appears once the model has decoded.
+  await page.getByRole('img', { name: 'Viewport' }).focus();
+  await page.keyboard.press('Home');
+  await expect.poll(async () => (await shadePixels(page)).length).toBeGreaterThan(40);
+
+  // A click on the shade selects the scene node of that glTF node, nothing below it.
+  const pixels = await shadePixels(page);
+  const middle = pixels[Math.floor(pixels.length / 2)];
+  await page.getByRole('img', { name: 'Viewport' }).click({ position: middle });
+  await expect(treeItem(page, 'Shade')).toHaveAttribute('aria-selected', 'true');
+
+  const inspector = page.getByRole('complementary', { name: 'Inspector' });
+  await expect(inspector.getByText('Model mesh', { exact: true }).first()).toBeVisible();
+  await expect(inspector.getByLabel('Model file')).toHaveText('desk-lamp.glb');
+  await expect(inspector.getByLabel('glTF node')).toContainText('Shade');
+  await expect(inspector.getByLabel('Triangles')).toHaveText(/^[1-9]\d*$/);
+  // Not editable as a primitive: no Primitive select, no size fields.
+  await expect(inspector.getByRole('combobox', { name: 'Primitive' })).toHaveCount(0);
 });
