@@ -3,6 +3,13 @@
 
 // --- model, ids, keyframes, evaluation, compile (scene core) ---
 export { type CompiledScene, compileScene, LIGHT_STRIDE, POSE_STRIDE } from './eval/compile.ts';
+export {
+  alignedHandle,
+  channelHasHandles,
+  type KeyHandles,
+  keyHandles,
+  segmentInterpolation,
+} from './eval/curves.ts';
 export { evaluateNode, evaluateScene, stateAt } from './eval/evaluate.ts';
 export { buildNodeTracks, type NodeTracks } from './eval/tracks.ts';
 export {
@@ -35,6 +42,7 @@ export {
   sha256Hex,
   usedAssetKeys,
 } from './model/assets.ts';
+export { allowedInterpolations, CHANNEL_COMPONENTS } from './model/curves.ts';
 export { searchKeys } from './model/frames.ts';
 export { newId, newIds, slugify } from './model/ids.ts';
 export {

@@ -150,12 +150,19 @@ function readJsonChunk(base64: string): GltfJsonLite | null {
   }
 }
 
-/** The asset keys that some 'model' mesh of the scene draws from. */
+/**
+ * The asset keys that some 'model' mesh of the scene draws from. Iterative,
+ * visiting each node object once, so a tree that contains itself (which the
+ * writer then reports) cannot loop forever.
+ */
 export function usedAssetKeys(scene: ReadonlyScene): Set<string> {
   const used = new Set<string>();
   const stack = [scene.root];
+  const seen = new Set<object>();
   while (stack.length > 0) {
     const node = stack.pop()!;
+    if (seen.has(node)) continue;
+    seen.add(node);
     if (node.type === 'mesh' && node.primitive.kind === 'model') used.add(node.primitive.asset);
     for (const child of node.children) stack.push(child);
   }
