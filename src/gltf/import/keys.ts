@@ -1,20 +1,39 @@
 // One glTF animation channel → keys of one of our channels.
 //
-// Our keys sit on whole frames and a channel interpolates the way the scene
-// says (translation / scale linear or Catmull-Rom, rotation slerp). A glTF
-// channel is taken key for key when that gives the same curve: its key times
-// are whole frames at the scene's fps (within 1e-3 frame) and its sampler is
-// LINEAR where we interpolate linearly (rotations: always; translation and
-// scale: in a linear scene). Anything else — STEP, CUBICSPLINE (until our
-// keys carry Bezier handles, issue 11), LINEAR in a cubic scene, or key times
-// between frames — is resampled at every whole frame of its time range:
-// exact at every frame, our interpolation in between. The result reports how
-// many source keys were off-frame and the worst deviation between our curve
-// and the source, measured at every frame and half frame and at the source keys.
-// Runs of equal values are thinned to their ends where that changes nothing
-// (linear and slerp; Catmull-Rom tangents need every key).
+// Our keys sit on whole frames. A glTF channel whose key times are whole
+// frames at the scene's fps (within 1e-3 frame) is taken key for key, the
+// sampler's interpolation becoming each key's curve (format v2, Key.curves):
+//   LINEAR      → 'auto' where the scene interpolates linearly (rotations:
+//                 always, glTF's LINEAR rotation is our slerp), else 'linear';
+//   STEP        → 'constant';
+//   CUBICSPLINE → 'bezier' with handles converted exactly (translation,
+//                 scale): glTF's Hermite segment over d seconds,
+//                 p(s) = h00·v_k + h10·d·b_k + h01·v_k+1 + h11·d·a_k+1, is the
+//                 cubic Bezier with P1 = v_k + d·b_k / 3, P2 = v_k+1 − d·a_k+1 / 3
+//                 at times 1/3 and 2/3 of the segment (so time stays linear in
+//                 s and our x(s) solve is exact). As offsets (frames, value)
+//                 with D = the segment in frames and m = tangent / fps (value
+//                 per frame): out_k = (D_k / 3, m_out,k · D_k / 3), in_k+1 =
+//                 (−D_k / 3, −m_in,k+1 · D_k / 3). End keys' unused outer
+//                 handles mirror their inner segment. Handle type 'aligned'
+//                 where in- and out-tangents agree, else 'free'.
+// CUBICSPLINE rotations (quaternion components spline-interpolated then
+// normalised: no quaternion mode of ours is that curve) and key times between
+// frames are resampled at every whole frame of their time range: exact at
+// every frame, our interpolation in between. The result reports how many
+// source keys were off-frame and the worst deviation between our curve and
+// the source, measured at every frame and half frame and at the source keys.
+// Runs of equal resampled values are thinned to their ends where that changes
+// nothing (linear and slerp; Catmull-Rom tangents need every key).
 
-import { createTrack, type InterpolationMode, quatDot, sampleTrack } from '../../anim/index.ts';
+import {
+  alignQuatHemispheres,
+  createTrack,
+  type InterpolationMode,
+  quatDot,
+  sampleTrack,
+} from '../../anim/index.ts';
+import type { ChannelCurve, ComponentHandles } from '../../scene/index.ts';
 import { evaluateSampler, type GltfSampler } from './sampler.ts';
 
 /** How close to a whole frame a key time must be to count as on it, in frames. */
@@ -26,6 +45,8 @@ export interface ImportedChannel {
   readonly frames: number[];
   /** `stride` numbers per key (rotations: unit quaternions x y z w). */
   readonly values: number[];
+  /** Per key, how the segment leaving it interpolates (absent: the scene's rule, 'auto'). */
+  readonly curves?: ChannelCurve[];
   readonly resampled: boolean;
   /** Source keys whose time was not a whole frame. */
   readonly offFrameKeys: number;
@@ -42,7 +63,23 @@ function pushValueAt(sampler: GltfSampler, timeSec: number, values: number[]): v
   for (let c = 0; c < sampler.stride; c++) values.push(scratch[c]);
 }
 
-/** `mode`: how our scene will interpolate this channel. */
+/** How a channel on whole frames is taken over: its values as they are, with these curves. */
+type Direct = 'auto' | 'constant' | 'linear' | 'bezier';
+
+function directMode(sampler: GltfSampler, mode: InterpolationMode): Direct | null {
+  switch (sampler.interpolation) {
+    case 'LINEAR':
+      return sampler.quaternion || mode === 'linear' ? 'auto' : 'linear';
+    case 'STEP':
+      return 'constant';
+    case 'CUBICSPLINE':
+      return sampler.quaternion ? null : 'bezier';
+    default:
+      return null;
+  }
+}
+
+/** `mode`: how our scene interpolates this channel ('auto' keys). */
 export function importChannel(
   sampler: GltfSampler,
   fps: number,
@@ -53,49 +90,66 @@ export function importChannel(
   const offFrameKeys = sourceFrames.filter(
     (f) => Math.abs(f - Math.round(f)) > FRAME_SNAP || f < -FRAME_SNAP,
   ).length;
-  const sameCurve = sampler.interpolation === 'LINEAR' && (sampler.quaternion || mode === 'linear');
   const rounded = sourceFrames.map((f) => Math.max(0, Math.round(f)));
-  const direct =
-    offFrameKeys === 0 &&
-    (sameCurve || input.length === 1) &&
-    rounded.every((f, k) => k === 0 || f > rounded[k - 1]);
+  const onFrames = offFrameKeys === 0 && rounded.every((f, k) => k === 0 || f > rounded[k - 1]);
+  const direct = !onFrames ? null : input.length === 1 ? 'auto' : directMode(sampler, mode);
   let frames: number[];
-  let values: number[];
-  if (direct) {
+  let values: number[] = [];
+  let curves: ChannelCurve[] | undefined;
+  if (direct !== null) {
     frames = rounded;
-    values = [];
     for (let k = 0; k < input.length; k++) pushValueAt(sampler, input[k], values);
+    if (direct === 'bezier') curves = bezierCurves(sampler, frames, fps);
+    else if (direct !== 'auto') curves = frames.map(() => ({ interpolation: direct }));
   } else {
     const first = Math.max(0, Math.floor(sourceFrames[0] + FRAME_SNAP));
     const last = Math.max(first, Math.ceil(sourceFrames[sourceFrames.length - 1] - FRAME_SNAP));
     frames = [];
-    values = [];
     for (let f = first; f <= last; f++) {
       frames.push(f);
       pushValueAt(sampler, f / fps, values);
     }
   }
-  if (sampler.quaternion) alignHemispheres(values);
-  if (mode !== 'catmull-rom') ({ frames, values } = thinConstantRuns(frames, values, stride));
+  if (sampler.quaternion) alignQuatHemispheres(values);
+  // Resampled holds need not be a key per frame; the file's own keys are kept as they are.
+  if (direct === null && mode !== 'catmull-rom')
+    ({ frames, values } = thinConstantRuns(frames, values, stride));
   return {
     frames,
     values,
-    resampled: !direct,
+    ...(curves === undefined ? {} : { curves }),
+    resampled: direct === null,
     offFrameKeys,
     // Taken key for key, the curve is the same: nothing to measure.
-    deviation: direct ? 0 : deviation(sampler, fps, mode, frames, values),
+    deviation: direct !== null ? 0 : deviation(sampler, fps, mode, frames, values),
   };
 }
 
-function alignHemispheres(values: number[]): void {
-  for (let i = 4; i < values.length; i += 4) {
-    const dot =
-      values[i - 4] * values[i] +
-      values[i - 3] * values[i + 1] +
-      values[i - 2] * values[i + 2] +
-      values[i - 1] * values[i + 3];
-    if (dot < 0) for (let c = 0; c < 4; c++) values[i + c] = -values[i + c];
-  }
+/** Relative agreement of an in- and out-tangent for the handle type 'aligned'. */
+const ALIGNED_TOLERANCE = 1e-9;
+
+/** Bezier curves of a CUBICSPLINE channel on whole `frames` (see the header for the formulas). */
+function bezierCurves(sampler: GltfSampler, frames: number[], fps: number): ChannelCurve[] {
+  const { output, stride } = sampler;
+  const last = frames.length - 1;
+  return frames.map((frame, k) => {
+    const before = k > 0 ? frame - frames[k - 1] : frames[1] - frame;
+    const after = k < last ? frames[k + 1] - frame : frame - frames[k - 1];
+    let aligned = true;
+    const handles: ComponentHandles[] = [];
+    for (let c = 0; c < stride; c++) {
+      // Tangents are in value per second: / fps gives value per frame.
+      const slopeIn = output[3 * k * stride + c] / fps;
+      const slopeOut = output[(3 * k + 2) * stride + c] / fps;
+      const scale = Math.max(Math.abs(slopeIn), Math.abs(slopeOut), 1e-300);
+      if (Math.abs(slopeIn - slopeOut) > ALIGNED_TOLERANCE * scale) aligned = false;
+      handles.push({
+        in: [-before / 3, (-slopeIn * before) / 3],
+        out: [after / 3, (slopeOut * after) / 3],
+      });
+    }
+    return { interpolation: 'bezier', handleType: aligned ? 'aligned' : 'free', handles };
+  });
 }
 
 /** Drops keys equal to both neighbours (they change no linear or slerp segment). */

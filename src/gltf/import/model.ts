@@ -11,12 +11,14 @@
 // becomes a 'model' mesh that the viewport draws from those bytes with
 // three.js's GLTFLoader.
 
-import { type Accessor, type Document, type Node, WebIO } from '@gltf-transform/core';
+import { type Document, WebIO } from '@gltf-transform/core';
 import { KHRONOS_EXTENSIONS } from '@gltf-transform/extensions';
+import { mat4, quat, vec3 } from 'gl-matrix';
 import { type InterpolationMode, quatToEuler } from '../../anim/index.ts';
 import {
   type Asset,
   bytesToBase64,
+  type ChannelCurve,
   createGroup,
   createMesh,
   createScene,
@@ -28,6 +30,7 @@ import {
   type Vec3,
 } from '../../scene/index.ts';
 import { checkGltfFile, GltfImportError } from './check.ts';
+import { GlbReader, type GltfFile, MalformedGltf, UnsupportedLayout } from './glb-reader.ts';
 import { type ImportedChannel, importChannel } from './keys.ts';
 import type { GltfInterpolation, GltfSampler } from './sampler.ts';
 
@@ -68,29 +71,73 @@ function baseName(fileName: string): string {
   return fileName.replace(/^.*[\\/]/, '').replace(/\.(glb|gltf)$/i, '') || 'Model';
 }
 
-/** An accessor's elements as plain numbers, normalised integers decoded. */
-function accessorNumbers(accessor: Accessor): Float64Array {
-  const size = accessor.getElementSize();
-  const out = new Float64Array(accessor.getCount() * size);
-  const element: number[] = [];
-  for (let i = 0; i < accessor.getCount(); i++) {
-    accessor.getElement(i, element);
-    for (let c = 0; c < size; c++) out[i * size + c] = element[c];
-  }
-  return out;
+function failure(error: unknown): string {
+  return error instanceof Error ? error.message : String(error);
 }
 
-async function readDocument(bytes: Uint8Array, fileName: string, binary: boolean, json: object) {
+/** The file as .glb bytes through gltf-transform's full reader and writer (one buffer). */
+async function rewriteAsGlb(bytes: Uint8Array, fileName: string, binary: boolean, json: object) {
   const io = new WebIO().registerExtensions(KHRONOS_EXTENSIONS);
+  let document: Document;
   try {
-    return binary
+    document = binary
       ? await io.readBinary(bytes)
       : await io.readJSON({ json: json as never, resources: {} });
   } catch (error) {
-    throw new GltfImportError(
-      `'${fileName}' could not be read as glTF: ${error instanceof Error ? error.message : String(error)}`,
-    );
+    throw new GltfImportError(`'${fileName}' could not be read as glTF: ${failure(error)}`);
   }
+  // A .glb holds one buffer: everything moves into the first.
+  const [first, ...others] = document.getRoot().listBuffers();
+  if (others.length > 0) {
+    for (const accessor of document.getRoot().listAccessors()) accessor.setBuffer(first);
+    for (const buffer of others) buffer.dispose();
+  }
+  try {
+    return await io.writeBinary(document);
+  } catch (error) {
+    throw new GltfImportError(`'${fileName}' could not be converted to .glb: ${failure(error)}`);
+  }
+}
+
+interface ChannelSource {
+  node: number;
+  path: TransformPath;
+  sampler: GltfSampler;
+}
+
+/** The transform channels of animation `index`. */
+function readAnimation(reader: GlbReader, index: number) {
+  const animation = reader.json.animations?.[index];
+  const channels: ChannelSource[] = [];
+  let skipped = 0;
+  for (const channel of animation?.channels ?? []) {
+    const path = channel.target?.path;
+    const node = channel.target?.node;
+    const sampler = animation?.samplers?.[channel.sampler ?? -1];
+    if (
+      node === undefined ||
+      sampler?.input === undefined ||
+      sampler.output === undefined ||
+      (path !== 'translation' && path !== 'rotation' && path !== 'scale')
+    ) {
+      skipped++;
+      continue;
+    }
+    const input = reader.accessor(sampler.input).values;
+    const output = reader.accessor(sampler.output).values;
+    channels.push({
+      node,
+      path,
+      sampler: {
+        interpolation: (sampler.interpolation ?? 'LINEAR') as GltfInterpolation,
+        input,
+        output,
+        stride: path === 'rotation' ? 4 : 3,
+        quaternion: path === 'rotation',
+      },
+    });
+  }
+  return { channels, skipped };
 }
 
 /** Reads and checks a model file; throws GltfImportError with a message for the user. */
@@ -100,77 +147,84 @@ export async function readGltfModel(
   options: GltfReadOptions,
 ): Promise<GltfModel> {
   const { binary, json } = checkGltfFile(bytes, fileName);
-  const document = await readDocument(bytes, fileName, binary, json);
-  const root = document.getRoot();
-  const allNodes = root.listNodes();
-  const nodeIndex = new Map<Node, number>(allNodes.map((node, index) => [node, index]));
+  try {
+    // The original bytes when they are a .glb already (what the user gave, bit for bit).
+    const glb = binary ? bytes : await rewriteAsGlb(bytes, fileName, binary, json);
+    try {
+      return await modelOf(new GlbReader(glb), glb, fileName, binary, options);
+    } catch (error) {
+      if (!(error instanceof UnsupportedLayout)) throw error;
+      // Data in more than the binary chunk: read the one-buffer rewrite, keep the original.
+      const rewritten = await rewriteAsGlb(bytes, fileName, binary, json);
+      return await modelOf(new GlbReader(rewritten), glb, fileName, binary, options);
+    }
+  } catch (error) {
+    if (error instanceof GltfImportError) throw error;
+    throw new GltfImportError(`'${fileName}' could not be read as glTF: ${failure(error)}`);
+  }
+}
+
+async function modelOf(
+  reader: GlbReader,
+  glb: Uint8Array,
+  fileName: string,
+  binary: boolean,
+  options: GltfReadOptions,
+): Promise<GltfModel> {
+  const file = reader.json;
+  const nodeDefs = file.nodes ?? [];
   const warnings: string[] = [];
   const vectorMode: InterpolationMode = options.interpolation;
 
-  // Channels of the first animation, by node and path.
-  const channels = new Map<Node, Map<TransformPath, ImportedChannel>>();
-  const animations = root.listAnimations();
+  // Channels of the first animation, by glTF node index and path.
+  const channels = new Map<number, Map<TransformPath, ImportedChannel>>();
+  const animations = file.animations ?? [];
   if (animations.length > 1) {
     warnings.push(
-      `'${fileName}' has ${animations.length} animations: only the first, '${animations[0].getName() || 'unnamed'}', became keys (a scene has one timeline).`,
+      `'${fileName}' has ${animations.length} animations: only the first, '${animations[0].name || 'unnamed'}', became keys (a scene has one timeline).`,
     );
   }
-  let skippedChannels = 0;
-  for (const channel of animations[0]?.listChannels() ?? []) {
-    const node = channel.getTargetNode();
-    const path = channel.getTargetPath();
-    const sampler = channel.getSampler();
-    const input = sampler?.getInput();
-    const output = sampler?.getOutput();
-    if (
-      node === null ||
-      !input ||
-      !output ||
-      (path !== 'translation' && path !== 'rotation' && path !== 'scale')
-    ) {
-      skippedChannels++;
-      continue;
-    }
-    const gltfSampler: GltfSampler = {
-      interpolation: sampler!.getInterpolation() as GltfInterpolation,
-      input: accessorNumbers(input),
-      output: accessorNumbers(output),
-      stride: path === 'rotation' ? 4 : 3,
-      quaternion: path === 'rotation',
-    };
-    if (gltfSampler.input.length === 0) continue;
+  const { channels: sources, skipped } = readAnimation(reader, 0);
+  for (const { node, path, sampler } of sources) {
+    if (nodeDefs[node] === undefined) throw new MalformedGltf(`an animation targets node ${node}`);
+    if (sampler.input.length === 0) continue;
     const mode = path === 'rotation' ? 'slerp' : vectorMode;
     const byPath = channels.get(node) ?? new Map<TransformPath, ImportedChannel>();
-    byPath.set(path, importChannel(gltfSampler, options.fps, mode));
+    byPath.set(path, importChannel(sampler, options.fps, mode));
     channels.set(node, byPath);
   }
-  if (skippedChannels > 0) {
+  if (skipped > 0) {
     warnings.push(
-      `${skippedChannels} animation channel(s) of '${fileName}' (morph weights or extension pointers) were not imported.`,
+      `${skipped} animation channel(s) of '${fileName}' (morph weights or extension pointers) were not imported.`,
     );
   }
   warnings.push(...resamplingWarnings(fileName, options.fps, channels));
-  if (root.listSkins().length > 0) {
+  if ((file.skins?.length ?? 0) > 0) {
     warnings.push(`'${fileName}' has skinned meshes: they are drawn in their bind pose.`);
   }
 
   let lastFrame = 0;
-  const toModelNode = (node: Node): ModelNode => {
-    const keys = nodeKeys(node, channels.get(node));
+  const visiting = new Set<number>();
+  const toModelNode = (index: number): ModelNode => {
+    const def = nodeDefs[index];
+    if (def === undefined || visiting.has(index))
+      throw new MalformedGltf(`node ${index} is missing or its own ancestor`);
+    visiting.add(index);
+    const keys = nodeKeys(restPose(def), channels.get(index));
     lastFrame = Math.max(lastFrame, keys[keys.length - 1].frame);
-    return {
-      gltfNode: nodeIndex.get(node)!,
-      name: node.getName() || `Node ${nodeIndex.get(node)}`,
-      hasMesh: node.getMesh() !== null,
+    const model: ModelNode = {
+      gltfNode: index,
+      name: def.name || `Node ${index}`,
+      hasMesh: def.mesh !== undefined,
       keys,
-      children: node.listChildren().map(toModelNode),
+      children: (def.children ?? []).map(toModelNode),
     };
+    visiting.delete(index);
+    return model;
   };
-  const scene = root.getDefaultScene() ?? root.listScenes()[0];
-  const roots = scene?.listChildren().map(toModelNode) ?? [];
+  const scene = file.scenes?.[file.scene ?? 0];
+  const roots = (scene?.nodes ?? []).map(toModelNode);
   if (roots.length === 0) throw new GltfImportError(`'${fileName}' has no nodes to import.`);
-  // The original bytes when they are a .glb already (what the user gave, bit for bit).
-  const glb = binary ? bytes : await writeGlb(document, fileName);
   const asset: Asset = {
     name: fileName.replace(/^.*[\\/]/, '').replace(/\.gltf$/i, '.glb'),
     mediaType: 'model/gltf-binary',
@@ -186,18 +240,36 @@ export async function readGltfModel(
   };
 }
 
-async function writeGlb(document: Document, fileName: string): Promise<Uint8Array> {
-  try {
-    return await new WebIO().registerExtensions(KHRONOS_EXTENSIONS).writeBinary(document);
-  } catch (error) {
-    throw new GltfImportError(
-      `'${fileName}' could not be converted to .glb: ${error instanceof Error ? error.message : String(error)}`,
-    );
+interface RestPose {
+  translation: Vec3;
+  /** Unit quaternion x y z w. */
+  rotation: ArrayLike<number>;
+  scale: Vec3;
+}
+
+/** A node's rest TRS (glTF 2.0 §5.25: `matrix` or TRS, identity by default). */
+function restPose(def: NonNullable<GltfFile['nodes']>[number]): RestPose {
+  if (def.matrix !== undefined && def.matrix.length === 16) {
+    const matrix = def.matrix as unknown as mat4;
+    const t = mat4.getTranslation(vec3.create(), matrix);
+    const s = mat4.getScaling(vec3.create(), matrix);
+    const q = mat4.getRotation(quat.create(), matrix);
+    return { translation: [t[0], t[1], t[2]], rotation: q, scale: [s[0], s[1], s[2]] };
   }
+  const t = def.translation ?? [0, 0, 0];
+  const s = def.scale ?? [1, 1, 1];
+  return {
+    translation: [t[0], t[1], t[2]],
+    rotation: def.rotation ?? [0, 0, 0, 1],
+    scale: [s[0], s[1], s[2]],
+  };
 }
 
 /** The node's keys: the rest TRS at frame 0, then every animated channel's keys. */
-function nodeKeys(node: Node, animated: Map<TransformPath, ImportedChannel> | undefined): Key[] {
+function nodeKeys(
+  rest: RestPose,
+  animated: Map<TransformPath, ImportedChannel> | undefined,
+): Key[] {
   const byFrame = new Map<number, Key>();
   const keyAt = (frame: number): Key => {
     let key = byFrame.get(frame);
@@ -207,31 +279,48 @@ function nodeKeys(node: Node, animated: Map<TransformPath, ImportedChannel> | un
     }
     return key;
   };
-  const rest = keyAt(0);
-  rest.translation = [...node.getTranslation()] as Vec3;
-  rest.rotation = eulerOf(node.getRotation(), 0);
-  rest.scale = [...node.getScale()] as Vec3;
+  const first = keyAt(0);
+  first.translation = rest.translation;
+  first.rotation = eulerOf(rest.rotation, 0);
+  first.scale = rest.scale;
   for (const [path, channel] of animated ?? []) {
+    const { values, curves, frames } = channel;
     // Before its first key a channel holds the first value: that is its frame-0 value.
-    const value = (k: number) =>
+    const value = (k: number): Vec3 =>
       path === 'rotation'
-        ? eulerOf(channel.values, k * 4)
-        : (channel.values.slice(k * 3, k * 3 + 3) as Vec3);
-    rest[path] = value(0);
-    for (let k = 0; k < channel.frames.length; k++) keyAt(channel.frames[k])[path] = value(k);
+        ? eulerOf(values, k * 4)
+        : [values[k * 3], values[k * 3 + 1], values[k * 3 + 2]];
+    first[path] = value(0);
+    // Held until the first key, as glTF holds it (whatever the scene's interpolation).
+    if (frames[0] > 0) setCurve(first, path, { interpolation: 'constant' });
+    for (let k = 0; k < frames.length; k++) {
+      const key = keyAt(frames[k]);
+      key[path] = value(k);
+      if (curves !== undefined) setCurve(key, path, curves[k]);
+    }
   }
   return [...byFrame.values()].sort((a, b) => a.frame - b.frame);
 }
 
+function setCurve(key: Key, path: TransformPath, curve: ChannelCurve): void {
+  // The key is new and ours: filled in place.
+  key.curves ??= {};
+  key.curves[path] = curve;
+}
+
+// quatToEuler's output; copied into a new key value at once.
+const euler = new Float64Array(3);
+
 function eulerOf(values: ArrayLike<number>, offset: number): Vec3 {
   const q = [values[offset], values[offset + 1], values[offset + 2], values[offset + 3]];
-  return Array.from(quatToEuler(q)).slice(0, 3) as Vec3;
+  quatToEuler(q, euler);
+  return [euler[0], euler[1], euler[2]];
 }
 
 function resamplingWarnings(
   fileName: string,
   fps: number,
-  channels: Map<Node, Map<TransformPath, ImportedChannel>>,
+  channels: Map<number, Map<TransformPath, ImportedChannel>>,
 ): string[] {
   const all = [...channels.values()].flatMap((byPath) => [...byPath.entries()]);
   const resampled = all.filter(([, channel]) => channel.resampled);

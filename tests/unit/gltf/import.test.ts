@@ -1,5 +1,7 @@
-// Import: export → import gives the same poses at every frame; what is
-// resampled says so; bad input is refused with a clear message.
+// Import: export → import gives the same poses at every frame (cubic
+// channels come back as Bezier keys, key for key); STEP / LINEAR / CUBICSPLINE
+// become constant / linear / Bezier keys exactly; what is resampled says so;
+// bad input is refused with a clear message.
 
 import { Document, WebIO } from '@gltf-transform/core';
 import { describe, expect, test } from 'vitest';
@@ -13,7 +15,9 @@ import {
 import {
   addNode,
   createScene,
+  findNode,
   type Interpolation,
+  type ReadonlySceneNode,
   ROOT_ID,
   type Scene,
   walkNodes,
@@ -55,14 +59,12 @@ describe('export → import round trip', () => {
         const { model, target, gltfNodes } = await roundTrip(scene, interpolation);
         const original = [...walkNodes(scene)];
         expect(gltfNodes.size).toBe(original.length);
-        // Cubic curves come back resampled per frame (no Bezier keys yet), and say so.
-        const cubicChannels = original.some(
-          (n) =>
-            n.keys.filter((k) => k.translation).length > 1 ||
-            n.keys.filter((k) => k.scale).length > 1,
-        );
-        if (interpolation === 'catmull-rom' && cubicChannels) {
-          expect(model.warnings.join(' ')).toMatch(/resampled at every whole frame/);
+        // Every channel comes back key for key (cubic ones as Bezier keys): nothing resampled.
+        expect(model.warnings.join(' ')).not.toMatch(/resampled/);
+        const transformFrames = (n: ReadonlySceneNode) =>
+          n.keys.filter((k) => k.translation || k.rotation || k.scale).map((k) => k.frame);
+        for (const [id, index] of gltfNodes) {
+          expect(transformFrames(findNode(target, id)!)).toEqual(transformFrames(original[index]));
         }
         for (let frame = 0; frame <= scene.endFrame; frame++) {
           const expected = evaluatedWorldPoses(scene, frame, interpolation);
@@ -145,6 +147,21 @@ async function glbWithSampler(
   return new WebIO().writeBinary(document);
 }
 
+/** The model of `bytes` imported into a scene at `fps`; `id`: the scene node of its first glTF node. */
+async function importedAt(
+  bytes: Uint8Array,
+  name: string,
+  fps: number,
+  interpolation: Interpolation,
+) {
+  const model = await readGltfModel(bytes, name, { fps, interpolation });
+  const scene = createScene({ fps, interpolation, endFrame: 100 });
+  const { group, gltfNodes } = modelToSceneNodes(model);
+  addNode(scene, ROOT_ID, group);
+  const id = [...gltfNodes].find(([, index]) => index === 0)![0];
+  return { scene, id, model };
+}
+
 describe('what is resampled', () => {
   test('LINEAR keys on whole frames are taken as they are, without a warning', async () => {
     const bytes = await glbWithSampler([0, 1], [0, 0, 0, 3, 0, 0], 'LINEAR');
@@ -168,16 +185,54 @@ describe('what is resampled', () => {
     expect(deviation).toBeLessThan(0.2);
     expect(model.roots[0].keys.map((k) => k.frame)).toEqual([0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]);
   });
+});
 
-  test('STEP becomes a held value: exact at every frame, thinned to the ends of each hold', async () => {
-    const bytes = await glbWithSampler([0, 1], [1, 0, 0, 2, 0, 0], 'STEP');
-    const model = await readGltfModel(bytes, 'step.glb', { fps: 10, interpolation: 'linear' });
-    const keys = model.roots[0].keys;
-    expect(keys.map((k) => [k.frame, k.translation?.[0]])).toEqual([
-      [0, 1],
-      [9, 1],
-      [10, 2],
-    ]);
+describe('CUBICSPLINE → Bezier keys with handles converted exactly', () => {
+  // Keys at 0, 1 and 3 s (frames 0, 10, 30 at 10 fps); per key: in-tangent, value, out-tangent.
+  const times = [0, 1, 3];
+  const triples = [
+    [0, 0, 0],
+    [0, 0, 0],
+    [6, -3, 1],
+    [-2, 1, 0],
+    [5, 2, 1],
+    [4, 1, 0],
+    [7, 0, 0],
+    [1, 1, 1],
+    [0, 0, 0],
+  ];
+
+  test('handles: out = (D/3, m_out·D/3), in = (−D/3, −m_in·D/3), m = tangent / fps', async () => {
+    const bytes = await glbWithSampler(times, triples.flat(), 'CUBICSPLINE');
+    const { scene, id, model } = await importedAt(bytes, 'cubic.glb', 10, 'linear');
+    expect(model.warnings).toEqual([]);
+    const keys = findNode(scene, id)!.keys;
+    expect(keys.map((k) => k.frame)).toEqual([0, 10, 30]);
+    const middle = keys[1].curves!.translation!;
+    expect(middle.interpolation).toBe('bezier');
+    // Key 1: in-tangent (-2, 1, 0)/s over the 10 frames before, out-tangent (4, 1, 0)/s over the 20 after.
+    const expected = [
+      { in: [-10 / 3, (2 / 10) * (10 / 3)], out: [20 / 3, (4 / 10) * (20 / 3)] },
+      { in: [-10 / 3, (-1 / 10) * (10 / 3)], out: [20 / 3, (1 / 10) * (20 / 3)] },
+      { in: [-10 / 3, 0], out: [20 / 3, 0] },
+    ];
+    middle.handles!.forEach((h, c) => {
+      expect(h.in[0]).toBeCloseTo(expected[c].in[0], 12);
+      expect(h.in[1]).toBeCloseTo(expected[c].in[1], 6);
+      expect(h.out[0]).toBeCloseTo(expected[c].out[0], 12);
+      expect(h.out[1]).toBeCloseTo(expected[c].out[1], 6);
+    });
+    // Different in and out tangents: the handles are free.
+    expect(middle.handleType).toBe('free');
+  });
+
+  test('equal in- and out-tangents give aligned handles', async () => {
+    const smooth = [
+      0, 0, 0, 0, 0, 0, 1, 1, 1, 2, 2, 2, 5, 5, 5, 2, 2, 2, 0, 0, 0, 1, 1, 1, 0, 0, 0,
+    ];
+    const bytes = await glbWithSampler(times, smooth, 'CUBICSPLINE');
+    const { scene, id } = await importedAt(bytes, 'smooth.glb', 10, 'linear');
+    expect(findNode(scene, id)!.keys[1].curves!.translation!.handleType).toBe('aligned');
   });
 });
 

@@ -1,7 +1,7 @@
 // Autosave of imported models: each asset (Scene.assets) is stored ONCE per
 // slot, as a Blob under `<slot>/asset/<sha256>`, written with the first
 // manifest that names it and never again while it stays; node records and
-// manifests name it by hash.
+// manifests name it by hash. Restoring re-attaches it to the document.
 
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -10,7 +10,7 @@ import type { Editor } from '../../../src/editor/index.ts';
 import { modelToSceneNodes, readGltfModel } from '../../../src/gltf/index.ts';
 import { createScene } from '../../../src/scene/index.ts';
 import { REPO } from '../gltf/helpers.ts';
-import { type FakeStore, setup } from './fakes.ts';
+import { type FakeStore, openTab, setup } from './fakes.ts';
 
 const LAMP_BYTES = new Uint8Array(readFileSync(resolve(REPO, 'scenes/models/desk-lamp.glb')));
 
@@ -76,5 +76,24 @@ describe('autosave of imported models', () => {
     editor.undo();
     await timers.advance(1000);
     expect(assetKeys(store).length).toBe(1);
+  });
+});
+
+describe('restoring work with imported models', () => {
+  it('re-attaches the stored assets: the restored document draws the same model', async () => {
+    const { store, tabs, timers, editor } = await setup({ scene: createScene({ name: 'Desk' }) });
+    const { hash } = await importLamp(editor);
+    await timers.advance(1000);
+    tabs.close('A');
+    const next = await openTab(store, tabs, timers, 'B');
+    expect(next.start.restored).not.toBeNull();
+    expect(next.editor.scene.assets?.[hash]).toEqual(editor.scene.assets![hash]);
+    expect(JSON.stringify(next.editor.scene.root)).toBe(JSON.stringify(editor.scene.root));
+    // The restored slot goes on without writing the asset again.
+    const before = store.transactions.length;
+    next.editor.renameNode(next.editor.scene.root.children[0].id, 'Lamp');
+    await timers.advance(1000);
+    for (const t of store.transactions.slice(before))
+      expect(t.puts.filter((key) => key.includes('/asset/'))).toEqual([]);
   });
 });
