@@ -11,6 +11,7 @@ import { fileURLToPath } from 'node:url';
 import { parseScene, type Scene, serializeScene } from '../src/scene/index.ts';
 import { makeLightShow } from './samples/light-show.ts';
 import { makePendulumChain } from './samples/pendulum-chain.ts';
+import { makeReadingLamp } from './samples/reading-lamp.ts';
 import { makeRobotArm } from './samples/robot-arm.ts';
 
 const outDir = resolve(dirname(fileURLToPath(import.meta.url)), '../scenes');
@@ -19,6 +20,8 @@ const samples: [string, Scene][] = [
   ['robot-arm.json', makeRobotArm()],
   ['pendulum-chain.json', makePendulumChain()],
   ['light-show.json', makeLightShow()],
+  // Imports scenes/models/desk-lamp.glb (make-models.ts writes it).
+  ['reading-lamp.json', await makeReadingLamp()],
 ];
 for (const [file, scene] of samples) {
   const text = serializeScene(scene);

@@ -158,3 +158,27 @@ test('an imported model is drawn with its own materials, picked and inspected as
   // Not editable as a primitive: no Primitive select, no size fields.
   await expect(inspector.getByRole('combobox', { name: 'Primitive' })).toHaveCount(0);
 });
+
+test('the Reading lamp sample opens with its imported lamp drawn, animated like any node', async ({
+  page,
+}) => {
+  await openApp(page);
+  await menu(page, 'File', 'Open sample', 'Reading lamp');
+  await expect(page).toHaveTitle(/reading-lamp.json/);
+  await expect(treeItem(page, 'Desk lamp')).toBeVisible();
+  // The model decodes from the scene's own assets: the shade's colour appears (a placeholder is grey wire).
+  await expect.poll(async () => (await shadePixels(page)).length).toBeGreaterThan(40);
+  const atStart = await shadePixels(page);
+  // At frame 105 the lamp has swivelled and leans in over the book: the shade is elsewhere.
+  const frame = page.getByLabel('Current frame', { exact: true });
+  await frame.fill('105');
+  await frame.press('Enter');
+  await expect
+    .poll(async () => {
+      const now = await shadePixels(page);
+      const centre = (ps: { x: number; y: number }[]) =>
+        ps.reduce((sum, p) => sum + p.x, 0) / Math.max(1, ps.length);
+      return Math.abs(centre(now) - centre(atStart));
+    })
+    .toBeGreaterThan(20);
+});
