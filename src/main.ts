@@ -108,7 +108,8 @@ const nodeLines = {
   lines: () => outliner.visibleRows(),
   onChange: (listener: () => void) => outliner.onRowsChange(listener),
 };
-layout.fill(layout.animation, new AnimationPanel(editor, { nodeLines }).dom);
+const animationPanel = new AnimationPanel(editor, { nodeLines });
+layout.fill(layout.animation, animationPanel.dom);
 
 // The viewport frames the scene by itself after New / Open.
 // File ▸ Export glTF (.glb)… / Import glTF… and dropped .glb / .gltf (src/gltf).
@@ -167,7 +168,16 @@ const openExport = (kind: ExportKind) =>
     },
     kind,
   );
-const app = new AppCommands(editor, files, outliner, view, openExport, gltf, alerts);
+const app = new AppCommands(
+  editor,
+  files,
+  outliner,
+  view,
+  openExport,
+  gltf,
+  alerts,
+  animationPanel,
+);
 layout.menubar.append(new MenuBar(appMenus(app)).dom);
 layout.title.append(new SceneTitle(editor).dom);
 bindDocumentTitle(editor);

@@ -29,11 +29,41 @@ import { defaultState } from '../model/model.ts';
 import type { ReadonlyKey, ReadonlySceneNode } from '../model/readonly.ts';
 import type {
   Channel,
+  ChannelCurve,
   ComponentHandles,
   Handle,
   HandleType,
+  KeyEasing,
   KeyInterpolation,
 } from '../model/types.ts';
+
+/**
+ * `curve` as it may stand on `channel` of `node`: an interpolation the
+ * channel does not allow removed (it would evaluate as 'auto'), and on a
+ * quaternion rotation the handle type and handles too. `curve` itself when
+ * it fits; undefined when nothing is left.
+ */
+export function fitCurve(
+  node: ReadonlySceneNode,
+  channel: Channel,
+  curve: ChannelCurve | undefined,
+): ChannelCurve | undefined {
+  if (curve === undefined) return undefined;
+  const allowed = allowedInterpolations(channel, node.rotationMode);
+  const badInterpolation =
+    curve.interpolation !== undefined && !allowed.includes(curve.interpolation);
+  const noHandles =
+    !channelHasHandles(node, channel) &&
+    (curve.handleType !== undefined || curve.handles !== undefined);
+  if (!badInterpolation && !noHandles) return curve;
+  const fitted: ChannelCurve = { ...curve };
+  if (badInterpolation) delete fitted.interpolation;
+  if (noHandles) {
+    delete fitted.handleType;
+    delete fitted.handles;
+  }
+  return Object.keys(fitted).length === 0 ? undefined : fitted;
+}
 
 /** Whether `channel` of `node` has Bezier handles at all (every channel but a quaternion rotation). */
 export function channelHasHandles(node: ReadonlySceneNode, channel: Channel): boolean {
@@ -51,6 +81,16 @@ export function segmentInterpolation(
   return allowedInterpolations(channel, node.rotationMode).includes(interpolation)
     ? interpolation
     : 'auto';
+}
+
+const EASING_PRESET_NAMES: readonly string[] = ['ease-in', 'ease-out', 'ease-in-out'];
+
+/** Whether `easing` is a preset name or [x1, y1, x2, y2] finite with x1, x2 in [0, 1] (else evaluation ignores it). */
+export function isValidEasing(easing: unknown): easing is KeyEasing {
+  if (typeof easing === 'string') return EASING_PRESET_NAMES.includes(easing);
+  if (!Array.isArray(easing) || easing.length !== 4) return false;
+  if (!easing.every((v) => typeof v === 'number' && Number.isFinite(v))) return false;
+  return easing[0] >= 0 && easing[0] <= 1 && easing[2] >= 0 && easing[2] <= 1;
 }
 
 /** A channel's keys (those carrying it) with their frames and values (`stride` numbers per key, key-major). */
