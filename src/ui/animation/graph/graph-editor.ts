@@ -59,7 +59,7 @@ export class GraphEditor {
   readonly #offs: Unsubscribe[] = [];
   readonly #resize: ResizeObserver;
   #window: GraphWindow = { frame0: -5, frame1: 105, value0: -2, value1: 2 };
-  /** Whether the view was framed for the current selection (Home is automatic until the user navigates). */
+  /** The node selection the view was last framed for: a new selection is framed at once, as Blender does on Home. */
   #framedFor: string | null = null;
   #width = 0;
   #height = 0;
@@ -162,10 +162,8 @@ export class GraphEditor {
   setShown(shown: boolean): void {
     this.#shown = shown;
     this.dom.hidden = !shown;
-    if (shown) {
-      this.#measure();
-      this.#rebuild();
-    }
+    if (shown) this.#measure();
+    this.#rebuild();
   }
 
   get shown(): boolean {
@@ -180,7 +178,6 @@ export class GraphEditor {
 
   setWindow(window: GraphWindow): void {
     this.#window = window;
-    this.#framedFor = 'user';
     this.requestPaint();
   }
 
@@ -279,12 +276,11 @@ export class GraphEditor {
   }
 
   #rebuild(): void {
-    this.#channels.setGroups(this.#model.groups());
+    // Hidden, it lists nothing: its items ("Translation X") must not answer for the inspector's fields.
+    this.#channels.setGroups(this.#shown ? this.#model.groups() : []);
     this.#updateStatus();
-    // A new selection is framed at once (until the user zooms or pans).
-    if (this.#shown && this.#width > 0 && this.#framedFor !== this.#selectionId()) {
-      if (this.#framedFor !== 'user' || this.#editor.selection.length > 0) this.frameAll();
-    }
+    // A new selection is framed at once; edits (a drag's previews included) keep the view.
+    if (this.#shown && this.#width > 0 && this.#framedFor !== this.#selectionId()) this.frameAll();
     this.requestPaint();
   }
 

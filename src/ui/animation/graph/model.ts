@@ -46,6 +46,8 @@ export interface ShownCurve extends GraphCurveId {
 }
 
 interface NodeCache {
+  /** The last visible sampling (frames from, to, count), reused while nothing changed (playback repaints). */
+  visible?: { from: number; to: number; count: number; samples: NodeSamples };
   keys: ReadonlySceneNode['keys'];
   interpolation: string;
   endFrame: number;
