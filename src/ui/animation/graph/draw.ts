@@ -41,6 +41,29 @@ export interface GraphColors {
   handleLine: string;
 }
 
+/** The plot's colours: the app's theme variables where it has them (src/ui/kit/theme.css). */
+export function readGraphColors(el: Element): GraphColors {
+  const css = getComputedStyle(el);
+  const v = (name: string, fallback: string): string =>
+    css.getPropertyValue(name).trim() || fallback;
+  return {
+    background: '#1c1f25',
+    outside: 'rgba(0, 0, 0, 0.22)',
+    ruler: v('--panel', '#1f2229'),
+    grid: 'rgba(255, 255, 255, 0.035)',
+    gridMajor: 'rgba(255, 255, 255, 0.075)',
+    zeroLine: 'rgba(255, 255, 255, 0.16)',
+    text: v('--text', '#d7dae0'),
+    textDim: v('--text-dim', '#8b919e'),
+    playhead: v('--accent-2', '#4d9de0'),
+    keyFill: '#e9ebef',
+    keyOutline: '#121418',
+    selected: v('--accent', '#f2a93b'),
+    selectedRim: '#fff3dc',
+    handleLine: 'rgba(233, 235, 239, 0.55)',
+  };
+}
+
 /** One curve as drawn: its polyline (document frames, DISPLAY values) and its keys. */
 export interface DrawnCurve {
   readonly color: string;

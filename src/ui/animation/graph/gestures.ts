@@ -6,20 +6,14 @@
 // previewBatch (the document shows it live) committed as ONE undo step, or
 // reverted on Escape.
 
-import type { Editor, KeyRef, KeyValueEdit } from '../../../editor/index.ts';
+import type { Editor, KeyRef } from '../../../editor/index.ts';
 import { beginPointerDrag } from '../../kit/index.ts';
 import { HANDLE_RADIUS_PX, KEY_RADIUS_PX } from './draw.ts';
-import type { GraphEditor, PlotCurve } from './graph-editor.ts';
+import type { GraphEditor } from './graph-editor.ts';
 import { setHandleOffset } from './handles.ts';
-import {
-  frameToX,
-  panWindow,
-  unitsPerPx,
-  valueToY,
-  xToFrame,
-  yToValue,
-  zoomWindow,
-} from './view.ts';
+import { KeyDragSession } from './key-drag-session.ts';
+import type { PlotCurve } from './model.ts';
+import { frameToX, panWindow, valueToY, xToFrame, yToValue, zoomWindow } from './view.ts';
 
 /** How close (CSS px) a press must be to a key or handle to hit it. */
 const HIT_PX = 7;
@@ -35,10 +29,6 @@ export interface HandleHit {
 interface KeyHit {
   readonly curve: PlotCurve;
   readonly frame: number;
-}
-
-function plural(n: number, word: string): string {
-  return `${n} ${word}${n === 1 ? '' : 's'}`;
 }
 
 function refOf(curve: PlotCurve, frame: number): KeyRef {
@@ -334,68 +324,5 @@ export class GraphGestures {
       }
     }
     return refs;
-  }
-}
-
-/**
- * Dragging the selected keys: each move is one previewBatch of the stored
- * values plus the pointer's value offset (every visible component curve of
- * a selected key; rotation: its Euler angle) and a whole-frame time offset.
- */
-class KeyDragSession {
-  readonly #editor: Editor;
-  readonly #graph: GraphEditor;
-  readonly #refs: readonly KeyRef[];
-  /** Refs that may move in time (frame 0 stays: it keeps every node's full state). */
-  readonly #movable: readonly KeyRef[];
-  readonly #lowestFrame: number;
-  /** One entry per (selected key, visible component curve): its stored value and the curve's scale. */
-  readonly #values: readonly { ref: KeyRef; component: number; stored: number; scale: number }[];
-
-  constructor(editor: Editor, graph: GraphEditor) {
-    this.#editor = editor;
-    this.#graph = graph;
-    this.#refs = editor.keySelection;
-    this.#movable = this.#refs.filter((r) => r.frame !== 0);
-    this.#lowestFrame = Math.min(...this.#movable.map((r) => r.frame), Number.POSITIVE_INFINITY);
-    const values: { ref: KeyRef; component: number; stored: number; scale: number }[] = [];
-    const curves = graph.plotCurves();
-    for (const ref of this.#refs) {
-      const node = editor.node(ref.nodeId);
-      const key = node?.keys.find((k) => k.frame === ref.frame);
-      const stored = key?.[ref.channel];
-      if (stored === undefined) continue;
-      for (const curve of curves) {
-        if (curve.nodeId !== ref.nodeId || curve.channel !== ref.channel) continue;
-        const value = typeof stored === 'number' ? stored : stored[curve.component];
-        values.push({ ref, component: curve.component, stored: value, scale: curve.scale });
-      }
-    }
-    this.#values = values;
-  }
-
-  move(dxPx: number, dyPx: number, lockAxis: boolean): void {
-    const per = unitsPerPx(this.#graph.window, this.#graph.rect);
-    const lockTime = lockAxis && Math.abs(dyPx) > Math.abs(dxPx);
-    const lockValue = lockAxis && !lockTime;
-    let deltaFrames = lockTime ? 0 : Math.round(dxPx * per.frames);
-    if (this.#movable.length > 0) deltaFrames = Math.max(deltaFrames, -this.#lowestFrame);
-    else deltaFrames = 0;
-    const deltaDisplay = lockValue ? 0 : -dyPx * per.values;
-    const edits: KeyValueEdit[] =
-      deltaDisplay === 0
-        ? []
-        : this.#values.map((v) => ({
-            ...v.ref,
-            component: v.component,
-            value: v.stored + deltaDisplay / v.scale,
-          }));
-    const n = this.#refs.length;
-    const label = deltaFrames !== 0 ? `Move ${plural(n, 'key')}` : `Edit ${plural(n, 'key')}`;
-    const editor = this.#editor;
-    editor.previewBatch(label, () => {
-      if (edits.length > 0) editor.setKeyValues(edits);
-      if (deltaFrames !== 0) editor.moveKeys(this.#movable, deltaFrames);
-    });
   }
 }

@@ -15,16 +15,17 @@
 //   └─────────────────┴─────────────────────────────────────────────────┘
 
 import './graph-editor.css';
-import type { Editor, KeyRef, Unsubscribe } from '../../../editor/index.ts';
+import type { Editor, Unsubscribe } from '../../../editor/index.ts';
 import { h } from '../../kit/index.ts';
 import { ChannelList } from './channels.ts';
 import {
-  type DrawnCurve,
   type GraphColors,
   type GraphPaint,
   paintGraph,
   plotRect,
+  readGraphColors,
 } from './draw.ts';
+import { drawnCurves } from './drawn.ts';
 import { GraphGestures } from './gestures.ts';
 import {
   openCurveMenu,
@@ -32,18 +33,12 @@ import {
   openHandleTypeMenu,
   openInterpolationMenu,
 } from './menus.ts';
-import { GraphModel, normalizeMapping, type ShownCurve } from './model.ts';
+import { GraphModel, normalizeMapping, type PlotCurve } from './model.ts';
 import { curveKey, type GraphCurveId } from './samples.ts';
 import { frameAllWindow, type GraphWindow, type PlotRect } from './view.ts';
 
 /** Samples per CSS px of plot width (2 px per segment is smooth at any zoom). */
 const SAMPLES_PER_PX = 0.5;
-
-/** A curve as the gestures see it: what is drawn, with the Normalize mapping. */
-export interface PlotCurve extends ShownCurve {
-  readonly offset: number;
-  readonly scale: number;
-}
 
 export class GraphEditor {
   readonly dom: HTMLElement;
@@ -317,80 +312,11 @@ export class GraphEditor {
     this.requestPaint();
   }
 
-  #readColors(): GraphColors {
-    const css = getComputedStyle(this.dom);
-    const v = (name: string, fallback: string): string =>
-      css.getPropertyValue(name).trim() || fallback;
-    return {
-      background: '#1c1f25',
-      outside: 'rgba(0, 0, 0, 0.22)',
-      ruler: v('--panel', '#1f2229'),
-      grid: 'rgba(255, 255, 255, 0.035)',
-      gridMajor: 'rgba(255, 255, 255, 0.075)',
-      zeroLine: 'rgba(255, 255, 255, 0.16)',
-      text: v('--text', '#d7dae0'),
-      textDim: v('--text-dim', '#8b919e'),
-      playhead: v('--accent-2', '#4d9de0'),
-      keyFill: '#e9ebef',
-      keyOutline: '#121418',
-      selected: v('--accent', '#f2a93b'),
-      selectedRim: '#fff3dc',
-      handleLine: 'rgba(233, 235, 239, 0.55)',
-    };
-  }
-
-  /** What is drawn now: the visible curves sampled over the visible frames, in display units. */
-  drawnCurves(): DrawnCurve[] {
-    const editor = this.#editor;
-    const w = this.#window;
-    const count = Math.max(16, this.rect.width * SAMPLES_PER_PX);
-    const curves = this.plotCurves();
-    const drawn: DrawnCurve[] = [];
-    const byNode = new Map<string, PlotCurve[]>();
-    for (const c of curves) byNode.set(c.nodeId, [...(byNode.get(c.nodeId) ?? []), c]);
-    for (const [nodeId, nodeCurves] of byNode) {
-      const node = editor.node(nodeId);
-      if (node === undefined) continue;
-      const samples = this.#model.sampleVisible(node, w.frame0, w.frame1, count);
-      for (const c of nodeCurves) {
-        const raw = samples.values[c.channel]?.[c.component];
-        if (raw === undefined) continue;
-        const values = new Float64Array(raw.length);
-        for (let i = 0; i < raw.length; i++) values[i] = (raw[i] - c.offset) * c.scale;
-        const selectedHandle = this.#gestures.selectedHandle;
-        let active = false;
-        const keys = c.keys.map((key) => {
-          const selected = editor.isKeySelected(nodeId, c.channel, key.frame);
-          if (selected) active = true;
-          const handles: { frame: number; value: number; selected: boolean }[] = [];
-          if (selected && key.handles !== undefined) {
-            for (const side of ['in', 'out'] as const) {
-              const offset = key.handles[side];
-              if (offset === undefined) continue;
-              handles.push({
-                frame: key.frame + offset[0],
-                value: (key.value + offset[1] - c.offset) * c.scale,
-                selected:
-                  selectedHandle !== null &&
-                  selectedHandle.curve === c.id &&
-                  selectedHandle.frame === key.frame &&
-                  selectedHandle.side === side,
-              });
-            }
-          }
-          return { frame: key.frame, value: (key.value - c.offset) * c.scale, selected, handles };
-        });
-        drawn.push({ color: c.color, frames: samples.frames, values, active, keys });
-      }
-    }
-    return drawn;
-  }
-
   #paint(): void {
     if (this.#width === 0 || this.#height === 0) return;
     const ctx = this.#canvas.getContext('2d');
     if (ctx === null) return;
-    this.#colors ??= this.#readColors();
+    this.#colors ??= readGraphColors(this.dom);
     const dpr = window.devicePixelRatio || 1;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const paint: GraphPaint = {
@@ -400,19 +326,17 @@ export class GraphEditor {
       rect: this.rect,
       endFrame: this.#editor.scene.endFrame,
       playheadFrame: this.#editor.frame,
-      curves: this.drawnCurves(),
+      curves: drawnCurves(
+        this.#editor,
+        this.#model,
+        this.plotCurves(),
+        this.#window,
+        Math.max(16, this.rect.width * SAMPLES_PER_PX),
+        this.#gestures.selectedHandle,
+      ),
       box: this.box,
       normalized: this.normalized,
     };
     paintGraph(ctx, paint, this.#colors);
-  }
-
-  /** The refs of keys: for gestures (selection by key point). */
-  refsOf(points: readonly { curve: PlotCurve; frame: number }[]): KeyRef[] {
-    return points.map(({ curve, frame }) => ({
-      nodeId: curve.nodeId,
-      channel: curve.channel,
-      frame,
-    }));
   }
 }

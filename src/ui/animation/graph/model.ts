@@ -45,6 +45,12 @@ export interface ShownCurve extends GraphCurveId {
   readonly max: number;
 }
 
+/** A curve as drawn and hit-tested: with its Normalize mapping (display = (value − offset) × scale). */
+export interface PlotCurve extends ShownCurve {
+  readonly offset: number;
+  readonly scale: number;
+}
+
 interface NodeCache {
   /** The last visible sampling (frames from, to, count), reused while nothing changed (playback repaints). */
   visible?: { from: number; to: number; count: number; samples: NodeSamples };
