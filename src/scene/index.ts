@@ -5,10 +5,8 @@
 export { type CompiledScene, compileScene, LIGHT_STRIDE, POSE_STRIDE } from './eval/compile.ts';
 export {
   alignedHandle,
-  allowedInterpolations,
-  CHANNEL_COMPONENTS,
   channelHasHandles,
-  HANDLE_LIMITS,
+  fitCurve,
   isValidEasing,
   type KeyHandles,
   keyHandles,
@@ -35,6 +33,23 @@ export {
   sceneJsonSchema,
   sceneJsonSchemaText,
 } from './io/schema.ts';
+export {
+  assetBytes,
+  base64ToBytes,
+  bytesToBase64,
+  glbJsonText,
+  isGlb,
+  type ModelNodeSummary,
+  modelNodeSummary,
+  sha256Hex,
+  usedAssetKeys,
+} from './model/assets.ts';
+export {
+  allowedInterpolations,
+  CHANNEL_COMPONENTS,
+  mirrorEasing,
+  retimeCurves,
+} from './model/curves.ts';
 export { searchKeys } from './model/frames.ts';
 export { newId, newIds, slugify } from './model/ids.ts';
 export {

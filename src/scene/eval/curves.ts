@@ -24,49 +24,45 @@ import {
   clampHandleFrame,
   computeHandles,
 } from '../../anim/index.ts';
+import { allowedInterpolations, CHANNEL_COMPONENTS } from '../model/curves.ts';
 import { defaultState } from '../model/model.ts';
 import type { ReadonlyKey, ReadonlySceneNode } from '../model/readonly.ts';
 import type {
   Channel,
+  ChannelCurve,
   ComponentHandles,
   Handle,
   HandleType,
   KeyEasing,
   KeyInterpolation,
-  RotationMode,
 } from '../model/types.ts';
 
 /**
- * Bounds of a stored handle offset: frames within the format's frame range,
- * values within ±1e6 (the channels' own range). The editor refuses handles
- * outside them.
+ * `curve` as it may stand on `channel` of `node`: an interpolation the
+ * channel does not allow removed (it would evaluate as 'auto'), and on a
+ * quaternion rotation the handle type and handles too. `curve` itself when
+ * it fits; undefined when nothing is left.
  */
-export const HANDLE_LIMITS = { frames: 1_000_000, value: 1e6 } as const;
-
-/** Numbers per key of each channel (rotation: the three Euler angles). */
-export const CHANNEL_COMPONENTS: Readonly<Record<Channel, number>> = {
-  translation: 3,
-  rotation: 3,
-  scale: 3,
-  color: 3,
-  intensity: 1,
-};
-
-const QUATERNION_ROTATION: readonly KeyInterpolation[] = ['auto', 'constant', 'linear', 'smooth'];
-const PER_COMPONENT: readonly KeyInterpolation[] = [
-  'auto',
-  'constant',
-  'linear',
-  'catmull-rom',
-  'bezier',
-];
-
-/** The interpolations a key of `channel` may have on a node with `rotationMode` (absent = 'quaternion'). */
-export function allowedInterpolations(
+export function fitCurve(
+  node: ReadonlySceneNode,
   channel: Channel,
-  rotationMode: RotationMode | undefined,
-): readonly KeyInterpolation[] {
-  return channel === 'rotation' && rotationMode !== 'euler' ? QUATERNION_ROTATION : PER_COMPONENT;
+  curve: ChannelCurve | undefined,
+): ChannelCurve | undefined {
+  if (curve === undefined) return undefined;
+  const allowed = allowedInterpolations(channel, node.rotationMode);
+  const badInterpolation =
+    curve.interpolation !== undefined && !allowed.includes(curve.interpolation);
+  const noHandles =
+    !channelHasHandles(node, channel) &&
+    (curve.handleType !== undefined || curve.handles !== undefined);
+  if (!badInterpolation && !noHandles) return curve;
+  const fitted: ChannelCurve = { ...curve };
+  if (badInterpolation) delete fitted.interpolation;
+  if (noHandles) {
+    delete fitted.handleType;
+    delete fitted.handles;
+  }
+  return Object.keys(fitted).length === 0 ? undefined : fitted;
 }
 
 /** Whether `channel` of `node` has Bezier handles at all (every channel but a quaternion rotation). */
