@@ -37,6 +37,7 @@ import {
   type ReadonlyKey,
   type ReadonlyScene,
   type ReadonlySceneNode,
+  type RotationMode,
   SCENE_FORMAT,
   SCENE_FORMAT_VERSION,
   type Scene,
@@ -105,6 +106,8 @@ export interface NodeRecord {
   primitive?: DeepReadonly<Primitive>;
   material?: DeepReadonly<Material>;
   light?: DeepReadonly<LightParams>;
+  /** Absent for 'quaternion' (the default), as in the file. */
+  rotationMode?: RotationMode;
   keys: readonly ReadonlyKey[];
 }
 
@@ -185,6 +188,7 @@ interface Written {
   primitive: unknown;
   material: unknown;
   light: unknown;
+  rotationMode: RotationMode | undefined;
 }
 
 function fieldsOf(node: ReadonlySceneNode): Omit<Written, 'record'> {
@@ -194,6 +198,7 @@ function fieldsOf(node: ReadonlySceneNode): Omit<Written, 'record'> {
     primitive: node.type === 'mesh' ? node.primitive : undefined,
     material: node.type === 'mesh' ? node.material : undefined,
     light: node.type === 'light' ? node.light : undefined,
+    rotationMode: node.rotationMode,
   };
 }
 
@@ -203,7 +208,8 @@ function sameFields(a: Omit<Written, 'record'>, b: Omit<Written, 'record'>): boo
     a.keys === b.keys &&
     a.primitive === b.primitive &&
     a.material === b.material &&
-    a.light === b.light
+    a.light === b.light &&
+    a.rotationMode === b.rotationMode
   );
 }
 
@@ -215,6 +221,7 @@ function recordOf(node: ReadonlySceneNode): NodeRecord {
   } else if (node.type === 'light') {
     record.light = node.light;
   }
+  if (node.rotationMode !== undefined) record.rotationMode = node.rotationMode;
   return record;
 }
 

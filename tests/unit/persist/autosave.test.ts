@@ -322,6 +322,22 @@ describe('restoring', () => {
     expect(next.editor.sourceName).toBe('arm.json');
   });
 
+  it('restores per-key curves and a node\'s Euler rotation mode', async () => {
+    const { store, tabs, timers, editor } = await setup();
+    editor.openFile('arm.json', serializeScene(sampleScene()));
+    editor.setRotationMode('box', 'euler');
+    expect(editor.node('box')?.rotationMode).toBe('euler');
+    const ref = { nodeId: 'box', channel: 'translation', frame: 0 } as const;
+    editor.setKeyInterpolation([ref], { interpolation: 'constant', easing: 'ease-in' });
+    expect(editor.node('box')?.keys[0].curves?.translation?.interpolation).toBe('constant');
+    await timers.advance(1000);
+    // Only the mode changed after the first write: it must reach the store too.
+    tabs.close('A');
+    const next = await openTab(store, tabs, timers, 'B');
+    expect(next.editor.node('box')?.rotationMode).toBe('euler');
+    expect(serializeScene(next.editor.scene)).toBe(serializeScene(editor.scene));
+  });
+
   it('restores a clean document as clean', async () => {
     const { store, tabs, timers, editor } = await setup();
     editor.openFile('arm.json', serializeScene(sampleScene()));
