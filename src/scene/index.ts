@@ -3,6 +3,15 @@
 
 // --- model, ids, keyframes, evaluation, compile (scene core) ---
 export { type CompiledScene, compileScene, LIGHT_STRIDE, POSE_STRIDE } from './eval/compile.ts';
+export {
+  alignedHandle,
+  channelHasHandles,
+  fitCurve,
+  isValidEasing,
+  type KeyHandles,
+  keyHandles,
+  segmentInterpolation,
+} from './eval/curves.ts';
 export { evaluateNode, evaluateScene, stateAt } from './eval/evaluate.ts';
 export { buildNodeTracks, type NodeTracks } from './eval/tracks.ts';
 export {
@@ -24,7 +33,23 @@ export {
   sceneJsonSchema,
   sceneJsonSchemaText,
 } from './io/schema.ts';
-export { CHANNEL_COMPONENTS, interpolationProblem } from './model/curve-rules.ts';
+export {
+  assetBytes,
+  base64ToBytes,
+  bytesToBase64,
+  glbJsonText,
+  isGlb,
+  type ModelNodeSummary,
+  modelNodeSummary,
+  sha256Hex,
+  usedAssetKeys,
+} from './model/assets.ts';
+export {
+  allowedInterpolations,
+  CHANNEL_COMPONENTS,
+  mirrorEasing,
+  retimeCurves,
+} from './model/curves.ts';
 export { searchKeys } from './model/frames.ts';
 export { newId, newIds, slugify } from './model/ids.ts';
 export {

@@ -16,6 +16,7 @@
 // It is written for speed (plain string appends, no per-value path tracking):
 // the path of a bad number is found by a second walk only when one is met.
 
+import { usedAssetKeys } from '../model/assets.ts';
 import type { ReadonlyKey, ReadonlyScene, ReadonlySceneNode } from '../model/readonly.ts';
 import { formatPath, type PathSegment, SceneFormatError } from './format-errors.ts';
 import { keyCurves } from './format-write-curves.ts';
@@ -98,26 +99,11 @@ function node(n: ReadonlySceneNode, indent: string, depth: number): string {
 
 class TooDeep extends Error {}
 
-/** Hashes of the assets the model meshes use, in tree order (iterative: the tree depth is checked by node()). */
-function referencedAssets(root: ReadonlySceneNode): Set<string> {
-  const used = new Set<string>();
-  const stack: ReadonlySceneNode[] = [root];
-  let visited = 0;
-  while (stack.length > 0) {
-    const n = stack.pop()!;
-    // A node inside itself: node() reports it; stop here rather than loop forever.
-    if (++visited > 4 * SCENE_LIMITS.maxNodes) break;
-    if (n.type === 'mesh' && n.primitive.kind === 'model') used.add(n.primitive.asset);
-    for (let i = n.children.length - 1; i >= 0; i--) stack.push(n.children[i]);
-  }
-  return used;
-}
-
 /** The `assets` member (with its leading comma), or '' when no node uses one the scene has. */
 function assets(scene: ReadonlyScene): string {
   const all = scene.assets;
   if (all === undefined) return '';
-  const used = referencedAssets(scene.root);
+  const used = usedAssetKeys(scene);
   let body = '';
   for (const hash of Object.keys(all)) {
     if (!used.has(hash)) continue;

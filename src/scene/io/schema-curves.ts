@@ -6,7 +6,7 @@
 
 import { z } from 'zod';
 import { EASING_PRESETS, type EasingPreset } from '../../anim/index.ts';
-import { CHANNEL_COMPONENTS } from '../model/curve-rules.ts';
+import { CHANNEL_COMPONENTS } from '../model/curves.ts';
 import { formatLimit, VALUE_LIMITS } from '../model/limits.ts';
 import { type Channel, HANDLE_TYPES, KEY_INTERPOLATIONS } from '../model/types.ts';
 import { doc, ranged, rangeWords } from './schema-doc.ts';

@@ -11,6 +11,7 @@ import { VALUE_LIMITS } from '../../scene/index.ts';
 import './panel.css';
 import { formatFixed, formatTrimmed, h, NumberField } from '../kit/index.ts';
 import { DopeSheet, type DopeSheetOptions } from './dope-sheet/dope-sheet.ts';
+import { AreaSwitch, GraphEditor, type TimelineMode } from './graph/index.ts';
 import { KeyframeList } from './keyframe-list.ts';
 import type { Timeline } from './timeline.ts';
 import { lowerBound } from './timeline-draw.ts';
@@ -50,6 +51,10 @@ export class AnimationPanel {
   readonly dopeSheet: DopeSheet;
   readonly timeline: Timeline;
   readonly keyframeList: KeyframeList;
+  /** Shares the timeline area with the dope sheet ("Dope sheet | Graph", Ctrl+Tab). */
+  readonly graphEditor: GraphEditor;
+  readonly #areaSwitch: AreaSwitch;
+  #timelineMode: TimelineMode = 'dope-sheet';
   readonly #editor: Editor;
   readonly #unsubscribes: Unsubscribe[] = [];
   readonly #frameField: NumberField;
@@ -224,11 +229,13 @@ export class AnimationPanel {
     this.#endField.dom.classList.add('ap-endframe');
     this.#frameField.dom.classList.add('ap-current');
 
+    this.#areaSwitch = new AreaSwitch((mode) => this.setTimelineMode(mode));
     const toolbar = h('div', 'ap-toolbar', {}, [
       transport,
       frameBox,
       keying,
       h('div', 'ap-spacer'),
+      this.#areaSwitch.dom,
       options,
       settings,
     ]);
@@ -236,16 +243,30 @@ export class AnimationPanel {
     this.dopeSheet = new DopeSheet(editor, sheetOptions);
     this.timeline = this.dopeSheet.timeline;
     this.keyframeList = new KeyframeList(editor);
+    this.graphEditor = new GraphEditor(editor);
     this.dom = h('section', 'ap', { 'aria-label': 'Animation' }, [
       toolbar,
-      h('div', 'ap-main', {}, [this.dopeSheet.dom, this.keyframeList.dom]),
+      h('div', 'ap-main', {}, [this.dopeSheet.dom, this.graphEditor.dom, this.keyframeList.dom]),
     ]);
+    this.setTimelineMode('dope-sheet');
 
     const update = (): void => this.update();
     for (const type of ['frame', 'document', 'playback', 'pending', 'prefs'] as const) {
       this.#unsubscribes.push(editor.on(type, update));
     }
     this.update();
+  }
+
+  get timelineMode(): TimelineMode {
+    return this.#timelineMode;
+  }
+
+  /** Shows the dope sheet or the graph editor in the timeline area. */
+  setTimelineMode(mode: TimelineMode): void {
+    this.#timelineMode = mode;
+    this.#areaSwitch.set(mode);
+    this.dopeSheet.dom.hidden = mode !== 'dope-sheet';
+    this.graphEditor.setShown(mode === 'graph');
   }
 
   /** Re-reads the editor; writes only what changed. */
@@ -288,6 +309,7 @@ export class AnimationPanel {
     this.#unsubscribes.length = 0;
     this.dopeSheet.dispose();
     this.keyframeList.dispose();
+    this.graphEditor.dispose();
     this.#frameField.dispose();
     this.#fpsField.dispose();
     this.#endField.dispose();

@@ -59,11 +59,19 @@ export function keyAria(notation: string): string {
   return notation.replace('Mod', 'Control');
 }
 
-/** The command actions by chord, checking that no chord is bound twice. */
-export function bindings(actions: readonly AppAction[]): Map<string, CommandAction> {
+/** Where the 'graph' scope's keys work: inside the graph editor (it marks its root so). */
+const GRAPH_SCOPE = '[data-shortcut-scope="graph"]';
+
+/**
+ * The command actions by chord, checking that no chord is bound twice.
+ * `graph`: only the actions of scope 'graph' (the graph editor's own keys,
+ * which win over the app's while it has focus), else all the others.
+ */
+export function bindings(actions: readonly AppAction[], graph = false): Map<string, CommandAction> {
   const map = new Map<string, CommandAction>();
   for (const action of actions) {
     if (!('run' in action)) continue;
+    if ((action.scope === 'graph') !== graph) continue;
     for (const notation of action.keys ?? []) {
       const id = chordId(parseKey(notation));
       const other = map.get(id);
@@ -86,6 +94,7 @@ export function installShortcuts(
   actions: readonly AppAction[] = APP_ACTIONS,
 ): () => void {
   const byChord = bindings(actions);
+  const graphByChord = bindings(actions, true);
 
   const inDeleteScope = (target: EventTarget | null): boolean => {
     if (target === document.body || target === document.documentElement || target === null)
@@ -103,6 +112,8 @@ export function installShortcuts(
         return !within(target, SPACE_OWNERS);
       case 'delete':
         return inDeleteScope(target);
+      case 'graph':
+        return within(target, GRAPH_SCOPE);
     }
   };
 
@@ -117,10 +128,11 @@ export function installShortcuts(
       shift: e.shiftKey,
       alt: e.altKey,
     };
-    // Shift+key falls back to key when Shift+key itself is not bound.
-    const action =
-      byChord.get(chordId(chord)) ??
-      (chord.shift ? byChord.get(chordId({ ...chord, shift: false })) : undefined);
+    // Shift+key falls back to key when Shift+key itself is not bound; in the graph editor its own keys first.
+    const find = (map: Map<string, CommandAction>) =>
+      map.get(chordId(chord)) ??
+      (chord.shift ? map.get(chordId({ ...chord, shift: false })) : undefined);
+    const action = (within(target, GRAPH_SCOPE) ? find(graphByChord) : undefined) ?? find(byChord);
     if (action === undefined) return;
     const scope = action.scope ?? 'app';
     if (isTextEntry(target)) {

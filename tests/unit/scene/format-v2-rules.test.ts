@@ -5,7 +5,8 @@
 
 import { describe, expect, it } from 'vitest';
 import {
-  interpolationProblem,
+  allowedInterpolations,
+  KEY_INTERPOLATIONS,
   type MeshNode,
   parseScene,
   serializeScene,
@@ -68,7 +69,7 @@ describe('curves: repairs', () => {
     const { scene, warnings } = parseWithWarnings(file);
     expect(scene.root.children[0].keys[0].curves).toEqual({ translation: { easing: 'ease-out' } });
     expect(warnings).toHaveLength(1);
-    expect(warnings[0]).toContain("'smooth' is for rotations only");
+    expect(warnings[0]).toContain("'smooth' is for quaternion rotations only");
     expect(warnings[0]).toContain('keys[0].curves.translation.interpolation');
   });
 
@@ -92,12 +93,22 @@ describe('curves: repairs', () => {
     },
   );
 
-  it('words the rule as interpolationProblem does, which the editor shares', () => {
-    expect(interpolationProblem('scale', 'smooth')).toBe("'smooth' is for rotations only");
-    expect(interpolationProblem('rotation', 'bezier')).toContain('rotation mode Euler');
-    expect(interpolationProblem('rotation', 'bezier', 'euler')).toBeNull();
-    expect(interpolationProblem('rotation', 'smooth')).toBeNull();
-    expect(interpolationProblem('intensity', 'catmull-rom')).toBeNull();
+  it('keeps exactly what allowedInterpolations (which the editor shares) allows', () => {
+    for (const mode of ['quaternion', 'euler'] as const) {
+      for (const channel of ['translation', 'rotation', 'scale'] as const) {
+        for (const interpolation of KEY_INTERPOLATIONS) {
+          const file = v2File((box) => {
+            box.rotationMode = mode;
+            box.keys[0].curves = { [channel]: { interpolation } };
+          });
+          const kept = parseWithWarnings(file).scene.root.children[0].keys[0].curves;
+          const allowed = allowedInterpolations(channel, mode).includes(interpolation);
+          expect(kept?.[channel]?.interpolation, `${mode} ${channel} ${interpolation}`).toBe(
+            allowed ? interpolation : undefined,
+          );
+        }
+      }
+    }
   });
 
   it('keeps what each rotation mode allows', () => {
