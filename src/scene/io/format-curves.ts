@@ -3,38 +3,21 @@
 // node (scenes/README.md, "What the loader repairs"):
 // - a curve on a channel the key does not carry is dropped (it describes a
 //   segment that does not exist);
-// - an interpolation the channel does not allow (allowedInterpolations,
-//   model/curves.ts) is dropped, so that segment interpolates as 'auto';
+// - an interpolation the channel does not allow (model/curves.ts) is
+//   dropped, so that segment interpolates as 'auto';
 // - fields an object input holds as `undefined`, and entries left empty, are
 //   removed, so the document round-trips through the writer.
 
-import { allowedInterpolations } from '../model/curves.ts';
+import { interpolationProblem } from '../model/curves.ts';
 import {
-  type Channel,
   type ChannelCurve,
   type Key,
-  type KeyInterpolation,
   LIGHT_CHANNELS,
   type RotationMode,
   type WarningHandler,
 } from '../model/types.ts';
 
 const CURVE_FIELDS = ['interpolation', 'easing', 'handleType', 'handles'] as const;
-
-/** Why the loader drops `interpolation` from `channel`, or null when the channel allows it. */
-function disallowed(
-  channel: Channel,
-  interpolation: KeyInterpolation,
-  mode: RotationMode,
-): string | null {
-  const allowed = allowedInterpolations(channel, mode);
-  if (allowed.includes(interpolation)) return null;
-  if (channel !== 'rotation') return `'${interpolation}' is for quaternion rotations only`;
-  const list = allowed.join(', ');
-  return mode === 'euler'
-    ? `'${interpolation}' is a quaternion spline; this node's rotation mode is Euler (it allows ${list})`
-    : `'${interpolation}' on a rotation needs the node's rotation mode Euler (quaternion rotations allow ${list})`;
-}
 
 /** Repairs of one kind on one node: counted, with the first few places as examples. */
 class Repairs {
@@ -84,7 +67,9 @@ export class CurveRules {
       }
       const interpolation = curve.interpolation;
       const reason =
-        interpolation === undefined ? null : disallowed(channel, interpolation, this.rotationMode);
+        interpolation === undefined
+          ? null
+          : interpolationProblem(channel, interpolation, this.rotationMode);
       if (reason !== null) {
         delete curve.interpolation;
         if (this.modes.count === 0) this.firstModeReason = reason;

@@ -6,6 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   allowedInterpolations,
+  interpolationProblem,
   KEY_INTERPOLATIONS,
   type MeshNode,
   parseScene,
@@ -69,7 +70,7 @@ describe('curves: repairs', () => {
     const { scene, warnings } = parseWithWarnings(file);
     expect(scene.root.children[0].keys[0].curves).toEqual({ translation: { easing: 'ease-out' } });
     expect(warnings).toHaveLength(1);
-    expect(warnings[0]).toContain("'smooth' is for quaternion rotations only");
+    expect(warnings[0]).toContain("'smooth' is for rotations only");
     expect(warnings[0]).toContain('keys[0].curves.translation.interpolation');
   });
 
@@ -92,6 +93,14 @@ describe('curves: repairs', () => {
       expect(warnings[0]).toContain("interpolate as 'auto'");
     },
   );
+
+  it('words the rule as interpolationProblem does, which the editor shares', () => {
+    expect(interpolationProblem('scale', 'smooth')).toBe("'smooth' is for rotations only");
+    expect(interpolationProblem('rotation', 'bezier')).toContain('rotation mode Euler');
+    expect(interpolationProblem('rotation', 'bezier', 'euler')).toBeNull();
+    expect(interpolationProblem('rotation', 'smooth')).toBeNull();
+    expect(interpolationProblem('intensity', 'catmull-rom')).toBeNull();
+  });
 
   it('keeps exactly what allowedInterpolations (which the editor shares) allows', () => {
     for (const mode of ['quaternion', 'euler'] as const) {
