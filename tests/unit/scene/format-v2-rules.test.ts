@@ -5,7 +5,9 @@
 
 import { describe, expect, it } from 'vitest';
 import {
+  allowedInterpolations,
   interpolationProblem,
+  KEY_INTERPOLATIONS,
   type MeshNode,
   parseScene,
   serializeScene,
@@ -98,6 +100,24 @@ describe('curves: repairs', () => {
     expect(interpolationProblem('rotation', 'bezier', 'euler')).toBeNull();
     expect(interpolationProblem('rotation', 'smooth')).toBeNull();
     expect(interpolationProblem('intensity', 'catmull-rom')).toBeNull();
+  });
+
+  it('keeps exactly what allowedInterpolations (which the editor shares) allows', () => {
+    for (const mode of ['quaternion', 'euler'] as const) {
+      for (const channel of ['translation', 'rotation', 'scale'] as const) {
+        for (const interpolation of KEY_INTERPOLATIONS) {
+          const file = v2File((box) => {
+            box.rotationMode = mode;
+            box.keys[0].curves = { [channel]: { interpolation } };
+          });
+          const kept = parseWithWarnings(file).scene.root.children[0].keys[0].curves;
+          const allowed = allowedInterpolations(channel, mode).includes(interpolation);
+          expect(kept?.[channel]?.interpolation, `${mode} ${channel} ${interpolation}`).toBe(
+            allowed ? interpolation : undefined,
+          );
+        }
+      }
+    }
   });
 
   it('keeps what each rotation mode allows', () => {
