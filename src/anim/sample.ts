@@ -84,7 +84,9 @@ export function sampleLinear<T extends NumberBuffer>(
   if (track.modes) return sampleMixed(track, time, 'linear', out, outOffset);
   const i = intervalAt(track, time);
   if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
-  lerpInterval(track, i, time, out, outOffset);
+  const stride = track.stride;
+  const o1 = i * stride;
+  lerpSegment(out, outOffset, track.values, o1, o1 + stride, stride, progress(track, i, time));
   return out;
 }
 
@@ -109,7 +111,13 @@ export function sampleCatmullRom<T extends NumberBuffer>(
   if (track.modes) return sampleMixed(track, time, 'catmull-rom', out, outOffset);
   const i = intervalAt(track, time);
   if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
-  catmullRomInterval(track, i, time, out, outOffset);
+  const stride = track.stride;
+  const o1 = i * stride;
+  const o2 = o1 + stride;
+  // Duplicated end keys stand in for the missing outer neighbours.
+  const o0 = i === 0 ? o1 : o1 - stride;
+  const o3 = i + 2 === track.times.length ? o2 : o2 + stride;
+  catmullRomSegment(out, outOffset, track.values, o0, o1, o2, o3, stride, progress(track, i, time));
   return out;
 }
 
@@ -143,10 +151,17 @@ function samplePrepared<T extends NumberBuffer>(
   outOffset: number,
 ): T {
   if (track.modes) return sampleMixed(track, time, mode, out, outOffset);
-  const length = preparedLength(mode, track.stride); // throws for a stride that is not 4k
+  const stride = track.stride;
+  const length = preparedLength(mode, stride); // throws for a stride that is not 4k
   const i = intervalAt(track, time);
   if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
-  preparedInterval(track, i, time, mode, tag, length, out, outOffset);
+  const at = intervalEntry(track, mode, tag, i, length);
+  const cache = track.intervalCache as Float64Array;
+  const o1 = i * stride;
+  const o2 = o1 + stride;
+  // The outer neighbours (smooth) are read by intervalEntry's prepare, not here.
+  const t = progress(track, i, time);
+  interpolateSegment(mode, t, track.values, o1, o1, o2, o2, stride, cache, at, out, outOffset);
   return out;
 }
 
@@ -166,95 +181,39 @@ function sampleMixed<T extends NumberBuffer>(
   if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
   const code = (track.modes as Uint8Array)[i];
   const own: IntervalMode = code === 0 ? mode : MODE_OF_CODE[code];
+  const stride = track.stride;
+  const values = track.values;
+  const o1 = i * stride;
+  const o2 = o1 + stride;
   switch (own) {
     case 'constant':
       return holdKey(track, i, out, outOffset);
     case 'linear':
-      lerpInterval(track, i, time, out, outOffset);
+      lerpSegment(out, outOffset, values, o1, o2, stride, progress(track, i, time));
       return out;
-    case 'catmull-rom':
-      catmullRomInterval(track, i, time, out, outOffset);
+    case 'catmull-rom': {
+      const o0 = i === 0 ? o1 : o1 - stride;
+      const o3 = i + 2 === track.times.length ? o2 : o2 + stride;
+      catmullRomSegment(out, outOffset, values, o0, o1, o2, o3, stride, progress(track, i, time));
       return out;
-    case 'bezier':
-      bezierInterval(track, i, time, out, outOffset);
+    }
+    case 'bezier': {
+      // The interval's control points are the track's data: no cache needed.
+      const at = i * preparedLength('bezier', stride);
+      const t = progress(track, i, time);
+      const bezier = track.bezier as Float64Array;
+      interpolateSegment(own, t, values, o1, o1, o2, o2, stride, bezier, at, out, outOffset);
       return out;
+    }
     case 'slerp':
     case 'smooth': {
-      const length = preparedLength(own, track.stride);
-      preparedInterval(track, i, time, own, MODE_TAG[own], length, out, outOffset);
+      const at = intervalEntry(track, own, MODE_TAG[own], i, preparedLength(own, stride));
+      const t = progress(track, i, time);
+      const cache = track.intervalCache as Float64Array;
+      interpolateSegment(own, t, values, o1, o1, o2, o2, stride, cache, at, out, outOffset);
       return out;
     }
   }
-}
-
-// One function per kernel on a track's interval i (f_i < time < f_{i+1}),
-// shared by the one-mode paths and sampleMixed.
-
-/** Linear on interval i. */
-function lerpInterval(track: Track, i: number, time: number, out: NumberBuffer, o: number): void {
-  const stride = track.stride;
-  const o1 = i * stride;
-  lerpSegment(out, o, track.values, o1, o1 + stride, stride, progress(track, i, time));
-}
-
-/** Catmull-Rom on interval i, duplicated end keys standing in for the missing outer neighbours. */
-function catmullRomInterval(
-  track: Track,
-  i: number,
-  time: number,
-  out: NumberBuffer,
-  o: number,
-): void {
-  const stride = track.stride;
-  const o1 = i * stride;
-  const o2 = o1 + stride;
-  const o0 = i === 0 ? o1 : o1 - stride;
-  const o3 = i + 2 === track.times.length ? o2 : o2 + stride;
-  catmullRomSegment(out, o, track.values, o0, o1, o2, o3, stride, progress(track, i, time));
-}
-
-/** Bezier on interval i: its control points are the track's data (no cache needed). */
-function bezierInterval(track: Track, i: number, time: number, out: NumberBuffer, o: number): void {
-  const stride = track.stride;
-  const o1 = i * stride;
-  const at = i * preparedLength('bezier', stride);
-  const bezier = track.bezier as Float64Array;
-  const t = progress(track, i, time);
-  interpolateSegment(
-    'bezier',
-    t,
-    track.values,
-    o1,
-    o1,
-    o1 + stride,
-    o1 + stride,
-    stride,
-    bezier,
-    at,
-    out,
-    o,
-  );
-}
-
-/** Slerp / smooth on interval i, with its constants from the interval cache (`length` numbers). */
-function preparedInterval(
-  track: Track,
-  i: number,
-  time: number,
-  mode: 'slerp' | 'smooth',
-  tag: number,
-  length: number,
-  out: NumberBuffer,
-  o: number,
-): void {
-  const stride = track.stride;
-  const at = intervalEntry(track, mode, tag, i, length);
-  const cache = track.intervalCache as Float64Array;
-  const o1 = i * stride;
-  const o2 = o1 + stride;
-  // The outer neighbours (smooth) are read by intervalEntry's prepare, not here.
-  const t = progress(track, i, time);
-  interpolateSegment(mode, t, track.values, o1, o1, o2, o2, stride, cache, at, out, o);
 }
 
 /** The region of `time` (interval.ts), from the track's cursor, which it updates. */
