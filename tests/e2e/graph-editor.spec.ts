@@ -251,6 +251,96 @@ test('drags a Bezier handle (one undo step)', async ({ page }) => {
   expect(keyHandles(await boxNode(page), 'translation', 20)!.handles[0].out).toEqual(out);
 });
 
+test('box select, Delete and undo; the wheel zooms, Home frames all again', async ({ page }) => {
+  await openGraph(page);
+  const a = await pointOf(page, 15, 4.25);
+  const b = await pointOf(page, 43, 1.5);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(b.x, b.y, { steps: 5 });
+  await page.mouse.up();
+  await expect(graph(page).getByRole('status')).toHaveText('2 keys selected');
+  await page.keyboard.press('Delete');
+  expect((await boxNode(page)).keys.map((k) => k.frame)).toEqual([0]);
+  expect(await page.evaluate(() => window.keyframeEditor.undoLabel)).toBe('Delete 2 keys');
+  await page.keyboard.press('Control+z');
+  expect((await boxNode(page)).keys.map((k) => k.frame)).toEqual([0, 20, 40]);
+  // Zoomed in about the pointer, the key at 20 is no longer where Home drew it…
+  const key = await pointOf(page, 20, 4);
+  const box = (await plot(page).boundingBox())!;
+  await page.mouse.move(box.x + 100, box.y + box.height / 2);
+  await page.mouse.wheel(0, -600);
+  await page.mouse.click(key.x, key.y);
+  await expect(graph(page).getByRole('status')).toHaveText('');
+  // …and Home brings it back.
+  await page.keyboard.press('Home');
+  await page.mouse.click(key.x, key.y);
+  await expect(graph(page).getByRole('status')).toHaveText('1 key selected');
+});
+
+test('drags a rotation key: its Euler angle changes and the quaternion follows; right-click sets Euler mode', async ({
+  page,
+}) => {
+  await openApp(page);
+  const scene = createScene({ name: 'Spin', endFrame: 40 });
+  scene.interpolation = 'linear';
+  const box = createMesh(scene, 'box', 'Box');
+  addNode(scene, ROOT_ID, box);
+  keyNode(box, 20, { rotation: [0, 0, 90] });
+  keyNode(box, 40, { rotation: [0, 0, 0] });
+  await openScene(page, scene);
+  await treeItem(page, 'Box').click();
+  await page.getByRole('radio', { name: 'Graph' }).check();
+  for (const name of [
+    'Translation X',
+    'Translation Y',
+    'Translation Z',
+    'Rotation X',
+    'Rotation Y',
+  ]) {
+    await graph(page)
+      .getByRole('checkbox', { name: `Show ${name}` })
+      .uncheck();
+  }
+  for (const name of ['Scale X', 'Scale Y', 'Scale Z']) {
+    await graph(page)
+      .getByRole('checkbox', { name: `Show ${name}` })
+      .uncheck();
+  }
+  await plot(page).focus();
+  await page.keyboard.press('Home');
+  const key = await pointOf(page, 20, 90, 0, 90);
+  const target = await pointOf(page, 20, 60, 0, 90);
+  await page.mouse.move(key.x, key.y);
+  await page.mouse.down();
+  await page.mouse.move(target.x, target.y, { steps: 6 });
+  await page.mouse.up();
+  const z = (await boxNode(page)).keys.find((k) => k.frame === 20)!.rotation![2];
+  expect(z).toBeGreaterThan(55);
+  expect(z).toBeLessThan(65);
+  const q = await page.evaluate(() => {
+    const ed = window.keyframeEditor;
+    ed.goToFrame(20);
+    return ed.poseOf(ed.scene.root.children[0].id).quaternion;
+  });
+  const half = (z * Math.PI) / 360;
+  expect(Math.abs(q[2]) - Math.sin(half)).toBeCloseTo(0, 9);
+  expect(Math.abs(q[3]) - Math.cos(half)).toBeCloseTo(0, 9);
+  expect(await page.evaluate(() => window.keyframeEditor.undoLabel)).toBe('Edit 1 key');
+  await page.mouse.click(key.x + 40, key.y + 40, { button: 'right' });
+  await page.getByRole('menu').getByRole('menuitem', { name: 'Rotation: Euler angles' }).click();
+  expect(await page.evaluate(() => window.keyframeEditor.undoLabel)).toBe(
+    'Set Box rotation to Euler',
+  );
+  expect((await boxNode(page)).rotationMode).toBe('euler');
+  await plot(page).focus();
+  await page.keyboard.press('Control+z');
+  await page.keyboard.press('Control+z');
+  const back = await boxNode(page);
+  expect(back.rotationMode).toBeUndefined();
+  expect(back.keys.find((k) => k.frame === 20)!.rotation).toEqual([0, 0, 90]);
+});
+
 test('screenshot: a Bezier curve in the graph editor', async ({ page }) => {
   await openApp(page);
   const scene = graphScene();

@@ -165,7 +165,41 @@ export function openHandleTypeMenu(editor: Editor, x: number, y: number, back: H
   );
 }
 
-/** Right-click: the three menus above, Frame all and Delete keys. */
+/**
+ * The selected nodes' rotation mode (Blender's rotation modes): 'Euler angles'
+ * interpolates the keyed angles (0° → 720° spins twice), 'Quaternion' the
+ * shortest arc. Both for all selected nodes as ONE undo step.
+ */
+function rotationModeActions(editor: Editor): MenuAction[] {
+  const nodes = editor.selection.flatMap((id) => editor.node(id) ?? []);
+  const euler = nodes.length > 0 && nodes.every((n) => n.rotationMode === 'euler');
+  const quaternion = nodes.length > 0 && nodes.every((n) => n.rotationMode !== 'euler');
+  const set = (mode: 'euler' | 'quaternion', label: string) => () => {
+    // One node: its own command and label ('Set Arm rotation to Euler').
+    if (nodes.length === 1) editor.setRotationMode(nodes[0].id, mode);
+    else {
+      editor.batch(label, () => {
+        for (const node of nodes) editor.setRotationMode(node.id, mode);
+      });
+    }
+  };
+  return [
+    {
+      label: 'Rotation: Quaternion (shortest arc)',
+      hint: quaternion ? CHECK : undefined,
+      disabled: nodes.length === 0,
+      run: set('quaternion', `Set ${plural(nodes.length, 'node')} rotation to Quaternion`),
+    },
+    {
+      label: 'Rotation: Euler angles',
+      hint: euler ? CHECK : undefined,
+      disabled: nodes.length === 0,
+      run: set('euler', `Set ${plural(nodes.length, 'node')} rotation to Euler`),
+    },
+  ];
+}
+
+/** Right-click: the three menus above, Delete keys, the rotation mode, Frame all. */
 export function openCurveMenu(
   editor: Editor,
   x: number,
@@ -186,6 +220,7 @@ export function openCurveMenu(
         disabled,
         run: () => editor.deleteKeys(editor.keySelection),
       },
+      ...rotationModeActions(editor),
       { label: 'Frame all', hint: 'Home', disabled: false, run: open.frameAll },
     ],
     x,
