@@ -37,6 +37,11 @@ function graphScene(): Scene {
   return scene;
 }
 
+/** A mesh's curves, in channel-list order. */
+const TRANSFORM_CURVES = ['Translation', 'Rotation', 'Scale'].flatMap((channel) =>
+  ['X', 'Y', 'Z'].map((axis) => `${channel} ${axis}`),
+);
+
 function graph(page: Page): Locator {
   return page.getByRole('region', { name: 'Graph editor' });
 }
@@ -65,11 +70,7 @@ async function openGraph(page: Page): Promise<void> {
   for (const name of ['Translation Y', 'Translation Z', 'Rotation X', 'Rotation Y', 'Rotation Z']) {
     await graph(page).getByRole('listitem', { name }).getByRole('checkbox').uncheck();
   }
-  for (const name of ['Scale X', 'Scale Y', 'Scale Z']) {
-    await graph(page)
-      .getByRole('checkbox', { name: `Show ${name}` })
-      .uncheck();
-  }
+  await hideCurves(page, ['Scale X', 'Scale Y', 'Scale Z']);
   await plot(page).focus();
   await page.keyboard.press('Home');
 }
@@ -80,6 +81,28 @@ async function pointOf(page: Page, frame: number, value: number, lo = 0, hi = 4)
   const rect = plotRect(Math.floor(box.width), Math.floor(box.height));
   const w: GraphWindow = frameAllWindow(0, 40, lo, hi);
   return { x: box.x + frameToX(w, rect, frame), y: box.y + valueToY(w, rect, value) };
+}
+
+/** A real mouse drag from `a` to `b` (page px). */
+async function drag(
+  page: Page,
+  a: { x: number; y: number },
+  b: { x: number; y: number },
+  steps = 6,
+): Promise<void> {
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(b.x, b.y, { steps });
+  await page.mouse.up();
+}
+
+/** Unticks "Show <name>" in the channel list for each name. */
+async function hideCurves(page: Page, names: readonly string[]): Promise<void> {
+  for (const name of names) {
+    await graph(page)
+      .getByRole('checkbox', { name: `Show ${name}` })
+      .uncheck();
+  }
 }
 
 /** The share of pixels (0…1) that differ noticeably between two PNG screenshots of the same size. */
@@ -136,18 +159,7 @@ test('switches the timeline area between the dope sheet and the graph (radio gro
   const names = await graph(page)
     .getByRole('listitem')
     .evaluateAll((items) => items.map((i) => i.getAttribute('aria-label')));
-  expect(names).toEqual([
-    'Box',
-    'Translation X',
-    'Translation Y',
-    'Translation Z',
-    'Rotation X',
-    'Rotation Y',
-    'Rotation Z',
-    'Scale X',
-    'Scale Y',
-    'Scale Z',
-  ]);
+  expect(names).toEqual(['Box', ...TRANSFORM_CURVES]);
   await plot(page).focus();
   await page.keyboard.press('Control+Tab');
   await expect(dope).toBeVisible();
@@ -202,10 +214,7 @@ test('drags a key in value (one undo step) and Shift locks it to time', async ({
   await openGraph(page);
   const key = await pointOf(page, 20, 4);
   const target = await pointOf(page, 20, 3);
-  await page.mouse.move(key.x, key.y);
-  await page.mouse.down();
-  await page.mouse.move(target.x, target.y, { steps: 6 });
-  await page.mouse.up();
+  await drag(page, key, target);
   const node = await boxNode(page);
   const moved = node.keys.find((k) => k.frame === 20)!.translation![0];
   expect(moved).toBeCloseTo(3, 1);
@@ -239,10 +248,7 @@ test('drags a Bezier handle (one undo step)', async ({ page }) => {
   const handle = await pointOf(page, 20 + out[0], 4 + out[1]);
   const target = await pointOf(page, 20 + out[0], 4 + out[1] + 0.6);
   const steps = await page.evaluate(() => window.keyframeEditor.undoDepth);
-  await page.mouse.move(handle.x, handle.y);
-  await page.mouse.down();
-  await page.mouse.move(target.x, target.y, { steps: 6 });
-  await page.mouse.up();
+  await drag(page, handle, target);
   expect(await page.evaluate(() => window.keyframeEditor.undoDepth)).toBe(steps + 1);
   const edited = keyHandles(await boxNode(page), 'translation', 20)!.handles[0].out;
   expect(edited[1]).toBeCloseTo(out[1] + 0.6, 1);
@@ -255,10 +261,7 @@ test('box select, Delete and undo; the wheel zooms, Home frames all again', asyn
   await openGraph(page);
   const a = await pointOf(page, 15, 4.25);
   const b = await pointOf(page, 43, 1.5);
-  await page.mouse.move(a.x, a.y);
-  await page.mouse.down();
-  await page.mouse.move(b.x, b.y, { steps: 5 });
-  await page.mouse.up();
+  await drag(page, a, b);
   await expect(graph(page).getByRole('status')).toHaveText('2 keys selected');
   await page.keyboard.press('Delete');
   expect((await boxNode(page)).keys.map((k) => k.frame)).toEqual([0]);
@@ -291,30 +294,19 @@ test('drags a rotation key: its Euler angle changes and the quaternion follows; 
   await openScene(page, scene);
   await treeItem(page, 'Box').click();
   await page.getByRole('radio', { name: 'Graph' }).check();
-  for (const name of [
+  await hideCurves(page, [
     'Translation X',
     'Translation Y',
     'Translation Z',
     'Rotation X',
     'Rotation Y',
-  ]) {
-    await graph(page)
-      .getByRole('checkbox', { name: `Show ${name}` })
-      .uncheck();
-  }
-  for (const name of ['Scale X', 'Scale Y', 'Scale Z']) {
-    await graph(page)
-      .getByRole('checkbox', { name: `Show ${name}` })
-      .uncheck();
-  }
+  ]);
+  await hideCurves(page, ['Scale X', 'Scale Y', 'Scale Z']);
   await plot(page).focus();
   await page.keyboard.press('Home');
   const key = await pointOf(page, 20, 90, 0, 90);
   const target = await pointOf(page, 20, 60, 0, 90);
-  await page.mouse.move(key.x, key.y);
-  await page.mouse.down();
-  await page.mouse.move(target.x, target.y, { steps: 6 });
-  await page.mouse.up();
+  await drag(page, key, target);
   const z = (await boxNode(page)).keys.find((k) => k.frame === 20)!.rotation![2];
   expect(z).toBeGreaterThan(55);
   expect(z).toBeLessThan(65);
@@ -358,16 +350,10 @@ test('screenshot: a Bezier curve in the graph editor', async ({ page }) => {
   // A taller animation panel, as one would give a graph editor.
   const splitter = page.getByRole('separator', { name: 'Resize animation panel' });
   const bar = (await splitter.boundingBox())!;
-  await page.mouse.move(bar.x + bar.width / 2, bar.y + bar.height / 2);
-  await page.mouse.down();
-  await page.mouse.move(bar.x + bar.width / 2, bar.y + bar.height / 2 - 170, { steps: 5 });
-  await page.mouse.up();
+  const middle = { x: bar.x + bar.width / 2, y: bar.y + bar.height / 2 };
+  await drag(page, middle, { x: middle.x, y: middle.y - 170 }, 5);
   await page.getByRole('radio', { name: 'Graph' }).check();
-  for (const name of ['Rotation X', 'Rotation Y', 'Rotation Z', 'Scale X', 'Scale Y', 'Scale Z']) {
-    await graph(page)
-      .getByRole('checkbox', { name: `Show ${name}` })
-      .uncheck();
-  }
+  await hideCurves(page, TRANSFORM_CURVES.slice(3));
   await plot(page).focus();
   await page.keyboard.press('Home');
   await page.getByRole('img', { name: 'Viewport' }).hover({ position: { x: 5, y: 5 } });
