@@ -47,6 +47,7 @@ export {
 export {
   allowedInterpolations,
   CHANNEL_COMPONENTS,
+  interpolationProblem,
   mirrorEasing,
   retimeCurves,
 } from './model/curves.ts';
