@@ -322,7 +322,7 @@ describe('restoring', () => {
     expect(next.editor.sourceName).toBe('arm.json');
   });
 
-  it('restores per-key curves and a node\'s Euler rotation mode', async () => {
+  it("restores per-key curves and a node's Euler rotation mode", async () => {
     const { store, tabs, timers, editor } = await setup();
     editor.openFile('arm.json', serializeScene(sampleScene()));
     editor.setRotationMode('box', 'euler');
