@@ -6,6 +6,7 @@
 import { Document, WebIO } from '@gltf-transform/core';
 import { describe, expect, test } from 'vitest';
 import {
+  evaluateSampler,
   exportGlb,
   GltfImportError,
   MAX_MODEL_BYTES,
@@ -15,6 +16,7 @@ import {
 import {
   addNode,
   createScene,
+  evaluateScene,
   findNode,
   type Interpolation,
   type ReadonlySceneNode,
@@ -162,6 +164,10 @@ async function importedAt(
   return { scene, id, model };
 }
 
+function xAt(scene: Scene, id: string, frame: number): number {
+  return evaluateScene(scene, frame).get(id)!.translation[0];
+}
+
 describe('what is resampled', () => {
   test('LINEAR keys on whole frames are taken as they are, without a warning', async () => {
     const bytes = await glbWithSampler([0, 1], [0, 0, 0, 3, 0, 0], 'LINEAR');
@@ -184,6 +190,37 @@ describe('what is resampled', () => {
     expect(deviation).toBeGreaterThan(0.1);
     expect(deviation).toBeLessThan(0.2);
     expect(model.roots[0].keys.map((k) => k.frame)).toEqual([0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]);
+  });
+  test('STEP becomes constant keys, key for key: exact at every frame', async () => {
+    const bytes = await glbWithSampler([0, 1], [1, 0, 0, 2, 0, 0], 'STEP');
+    const { scene, id, model } = await importedAt(bytes, 'step.glb', 10, 'linear');
+    expect(model.warnings).toEqual([]);
+    const keys = findNode(scene, id)!.keys;
+    expect(keys.map((k) => [k.frame, k.translation?.[0], k.curves?.translation])).toEqual([
+      [0, 1, { interpolation: 'constant' }],
+      [10, 2, { interpolation: 'constant' }],
+    ]);
+    expect(xAt(scene, id, 9.5)).toBe(1);
+    expect(xAt(scene, id, 10)).toBe(2);
+  });
+
+  test('LINEAR in a Catmull-Rom scene becomes linear keys (no resampling)', async () => {
+    const bytes = await glbWithSampler([0, 1, 2], [0, 0, 0, 3, 0, 0, 1, 0, 0], 'LINEAR');
+    const { scene, id, model } = await importedAt(bytes, 'move.glb', 10, 'catmull-rom');
+    expect(model.warnings).toEqual([]);
+    const keys = findNode(scene, id)!.keys;
+    expect(keys.map((k) => k.frame)).toEqual([0, 10, 20]);
+    expect(keys.every((k) => k.curves?.translation?.interpolation === 'linear')).toBe(true);
+    expect(xAt(scene, id, 5)).toBeCloseTo(1.5, 12);
+    expect(xAt(scene, id, 15)).toBeCloseTo(2, 12);
+  });
+
+  test('a channel whose first key is after frame 0 holds its first value until then', async () => {
+    const bytes = await glbWithSampler([0.5, 1], [2, 0, 0, 4, 0, 0], 'LINEAR');
+    const { scene, id } = await importedAt(bytes, 'late.glb', 10, 'catmull-rom');
+    const rest = findNode(scene, id)!.keys[0];
+    expect(rest.curves?.translation).toEqual({ interpolation: 'constant' });
+    for (const frame of [0, 2.5, 4.9]) expect(xAt(scene, id, frame)).toBe(2);
   });
 });
 
@@ -224,6 +261,29 @@ describe('CUBICSPLINE → Bezier keys with handles converted exactly', () => {
     });
     // Different in and out tangents: the handles are free.
     expect(middle.handleType).toBe('free');
+  });
+
+  test('the Bezier keys are the Hermite curve at every frame and half frame (≤ 1e-6)', async () => {
+    const bytes = await glbWithSampler(times, triples.flat(), 'CUBICSPLINE');
+    const { scene, id } = await importedAt(bytes, 'cubic.glb', 10, 'linear');
+    const io = new WebIO();
+    const source = (await io.readBinary(bytes)).getRoot().listAnimations()[0].listSamplers()[0];
+    const sampler = {
+      interpolation: 'CUBICSPLINE' as const,
+      input: source.getInput()!.getArray()!,
+      output: source.getOutput()!.getArray()!,
+      stride: 3,
+      quaternion: false,
+    };
+    const out = new Float64Array(3);
+    let worst = 0;
+    for (let half = 0; half <= 60; half++) {
+      const frame = half / 2;
+      const ours = evaluateScene(scene, frame).get(id)!.translation;
+      evaluateSampler(sampler, frame / 10, out);
+      for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(ours[c] - out[c]));
+    }
+    expect(worst).toBeLessThanOrEqual(1e-6);
   });
 
   test('equal in- and out-tangents give aligned handles', async () => {
