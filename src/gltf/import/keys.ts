@@ -16,7 +16,9 @@
 //                 per frame): out_k = (D_k / 3, m_out,k · D_k / 3), in_k+1 =
 //                 (−D_k / 3, −m_in,k+1 · D_k / 3). End keys' unused outer
 //                 handles mirror their inner segment. Handle type 'aligned'
-//                 where in- and out-tangents agree, else 'free'.
+//                 where in- and out-tangents agree, else 'free'. Tangents that
+//                 are our uniform Catmull-Rom's (what our exporter writes)
+//                 come back as Catmull-Rom keys ('auto' in a cubic scene).
 // CUBICSPLINE rotations (quaternion components spline-interpolated then
 // normalised: no quaternion mode of ours is that curve) and key times between
 // frames are resampled at every whole frame of their time range: exact at
@@ -64,7 +66,7 @@ function pushValueAt(sampler: GltfSampler, timeSec: number, values: number[]): v
 }
 
 /** How a channel on whole frames is taken over: its values as they are, with these curves. */
-type Direct = 'auto' | 'constant' | 'linear' | 'bezier';
+type Direct = 'auto' | 'constant' | 'linear' | 'catmull-rom' | 'bezier';
 
 function directMode(sampler: GltfSampler, mode: InterpolationMode): Direct | null {
   switch (sampler.interpolation) {
@@ -99,8 +101,16 @@ export function importChannel(
   if (direct !== null) {
     frames = rounded;
     for (let k = 0; k < input.length; k++) pushValueAt(sampler, input[k], values);
-    if (direct === 'bezier') curves = bezierCurves(sampler, frames, fps);
-    else if (direct !== 'auto') curves = frames.map(() => ({ interpolation: direct }));
+    let how = direct;
+    // Our own Catmull-Rom as CUBICSPLINE (what our exporter writes): Catmull-Rom keys again,
+    // editable as such, not frozen Bezier handles.
+    if (how === 'bezier' && isCatmullRom(sampler, frames, fps))
+      how = mode === 'catmull-rom' ? 'auto' : 'catmull-rom';
+    if (how === 'bezier') curves = bezierCurves(sampler, frames, fps);
+    else if (how !== 'auto') {
+      const curve: ChannelCurve = { interpolation: how };
+      curves = frames.map(() => curve);
+    }
   } else {
     const first = Math.max(0, Math.floor(sourceFrames[0] + FRAME_SNAP));
     const last = Math.max(first, Math.ceil(sourceFrames[sourceFrames.length - 1] - FRAME_SNAP));
@@ -123,6 +133,34 @@ export function importChannel(
     // Taken key for key, the curve is the same: nothing to measure.
     deviation: direct !== null ? 0 : deviation(sampler, fps, mode, frames, values),
   };
+}
+
+/** Agreement, relative to the values' size, of float32 tangents with ours (float32 has ~6e-8). */
+const CATMULL_ROM_TOLERANCE = 1e-6;
+
+/**
+ * Whether a CUBICSPLINE channel's tangents are our uniform Catmull-Rom's:
+ * b_k·d_k = (p_k+1 − p_k−1) / 2 and a_k+1·d_k = (p_k+2 − p_k) / 2 with the
+ * end keys duplicated (export/curves.ts writes exactly these).
+ */
+function isCatmullRom(sampler: GltfSampler, frames: number[], fps: number): boolean {
+  const { output, stride } = sampler;
+  const last = frames.length - 1;
+  const value = (k: number, c: number) =>
+    output[(3 * Math.min(last, Math.max(0, k)) + 1) * stride + c];
+  for (let k = 0; k < last; k++) {
+    const durationSec = (frames[k + 1] - frames[k]) / fps;
+    for (let c = 0; c < stride; c++) {
+      const outTangent = output[(3 * k + 2) * stride + c] * durationSec;
+      const inTangent = output[3 * (k + 1) * stride + c] * durationSec;
+      const m0 = (value(k + 1, c) - value(k - 1, c)) / 2;
+      const m1 = (value(k + 2, c) - value(k, c)) / 2;
+      const scale =
+        CATMULL_ROM_TOLERANCE * Math.max(1, Math.abs(value(k, c)), Math.abs(value(k + 1, c)));
+      if (Math.abs(outTangent - m0) > scale || Math.abs(inTangent - m1) > scale) return false;
+    }
+  }
+  return true;
 }
 
 /** Relative agreement of an in- and out-tangent for the handle type 'aligned'. */

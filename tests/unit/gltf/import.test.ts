@@ -286,6 +286,38 @@ describe('CUBICSPLINE → Bezier keys with handles converted exactly', () => {
     expect(worst).toBeLessThanOrEqual(1e-6);
   });
 
+  test('our own Catmull-Rom export comes back as Catmull-Rom keys, even into a linear scene', async () => {
+    const { scene } = sampleScenes().find((s) => s.label.endsWith('robot-arm.json'))!;
+    const { bytes } = await exportGlb(scene, { interpolation: 'catmull-rom' });
+    const model = await readGltfModel(bytes, 'arm.glb', {
+      fps: scene.fps,
+      interpolation: 'linear',
+    });
+    const target = createScene({
+      fps: scene.fps,
+      interpolation: 'linear',
+      endFrame: scene.endFrame,
+    });
+    const { group, gltfNodes } = modelToSceneNodes(model);
+    addNode(target, ROOT_ID, group);
+    const curves = [...walkNodes(target)].flatMap((n) =>
+      n.keys.flatMap((k) => Object.values(k.curves ?? {})),
+    );
+    expect(curves.some((c) => c.interpolation === 'catmull-rom')).toBe(true);
+    expect(curves.every((c) => c.handles === undefined)).toBe(true);
+    const original = [...walkNodes(scene)];
+    let worst = 0;
+    for (let frame = 0; frame <= scene.endFrame; frame += 0.5) {
+      const expected = evaluatedWorldPoses(scene, frame, 'catmull-rom');
+      const actual = evaluatedWorldPoses(target, frame, 'linear');
+      for (const [id, index] of gltfNodes) {
+        const e = expected.get(original[index].id)!.position;
+        worst = Math.max(worst, actual.get(id)!.position.distanceTo(e) / Math.max(1, e.length()));
+      }
+    }
+    expect(worst).toBeLessThanOrEqual(TOLERANCE);
+  });
+
   test('equal in- and out-tangents give aligned handles', async () => {
     const smooth = [
       0, 0, 0, 0, 0, 0, 1, 1, 1, 2, 2, 2, 5, 5, 5, 2, 2, 2, 0, 0, 0, 1, 1, 1, 0, 0, 0,
