@@ -22,6 +22,7 @@ import { expect, type Page, test } from '@playwright/test';
 import { profiled } from './profile.ts';
 import { formatTable, section, statCells, stats, Targets } from './report.ts';
 import { benchSceneText, KEY_SPACING, KEYS_PER_NODE, NODE_COUNT } from './scene.ts';
+import { cpuMsIn, GpuTrace } from './trace.ts';
 
 const REPAINTS = 20;
 const SCROLL_STEPS = 40;
@@ -35,13 +36,24 @@ const SETTLE_MS = 1200;
 
 declare global {
   interface Window {
-    __dope: { inputAt: number; steps: number[]; paints: number[] };
+    __dope: {
+      inputAt: number;
+      steps: number[];
+      /** Each step's [input, end of its repaint], page ms. */
+      windows: [number, number][];
+      paints: number[];
+    };
   }
 }
 
 /** In the page before the app starts: input → next full repaint end, and every repaint's duration. */
 function installStepTimer(): void {
-  const state = { inputAt: 0, steps: [] as number[], paints: [] as number[] };
+  const state = {
+    inputAt: 0,
+    steps: [] as number[],
+    windows: [] as [number, number][],
+    paints: [] as number[],
+  };
   window.__dope = state;
   for (const type of ['pointerup', 'keydown', 'wheel']) {
     document.addEventListener(
@@ -59,6 +71,7 @@ function installStepTimer(): void {
       state.paints.push(entry.duration);
       if (state.inputAt > 0 && entry.startTime >= state.inputAt) {
         state.steps.push(entry.startTime + entry.duration - state.inputAt);
+        state.windows.push([state.inputAt, entry.startTime + entry.duration]);
         state.inputAt = 0;
       }
     }
@@ -88,21 +101,27 @@ async function settle(page: Page): Promise<void> {
       new Promise<void>((resolve) => {
         const started = performance.now();
         let quietSince = started;
+        // With a timeout: a page that is never idle would never call back (a timed-out call counts as busy).
         const tick = (deadline: IdleDeadline) => {
           const now = performance.now();
-          if (deadline.timeRemaining() < 40) quietSince = now;
+          if (deadline.didTimeout || deadline.timeRemaining() < 40) quietSince = now;
           if (now - quietSince >= quietMs || now - started > 10_000) resolve();
-          else requestIdleCallback(tick);
+          else requestIdleCallback(tick, { timeout: 200 });
         };
-        requestIdleCallback(tick);
+        requestIdleCallback(tick, { timeout: 200 });
       }),
     SETTLE_MS,
   );
 }
 
+type StepKind = 'repaint' | 'box' | 'move' | 'undo' | 'scroll';
+/** What each timed step was, in the page's step order. */
+const stepKinds: StepKind[] = [];
+
 /** Runs `act` and returns the time from its input event to the end of the repaint it caused. */
-async function step(page: Page, act: () => Promise<void>): Promise<number> {
+async function step(page: Page, kind: StepKind, act: () => Promise<void>): Promise<number> {
   const before = await page.evaluate(() => window.__dope.steps.length);
+  stepKinds[before] = kind;
   await act();
   await page.waitForFunction((n) => window.__dope.steps.length > n, before);
   return page.evaluate(() => window.__dope.steps.at(-1)!);
@@ -135,6 +154,9 @@ test('the dope sheet on 1000 nodes × 100 keys, Only selected off', async ({ pag
       `${rowsInDom} row headers in the DOM`,
   );
 
+  // The main thread's tasks, for each step's CPU time (trace.ts cpuMsIn).
+  const trace = await GpuTrace.start(page, { tasks: true });
+
   // 1. Full repaints: zooming on the ruler repaints every visible row.
   await page.evaluate(() => {
     window.__dope.paints.length = 0;
@@ -142,7 +164,7 @@ test('the dope sheet on 1000 nodes × 100 keys, Only selected off', async ({ pag
   const ruler = { x: track.x + track.width / 2, y: track.y + 10 };
   await page.mouse.move(ruler.x, ruler.y);
   for (let i = 0; i < REPAINTS; i++) {
-    await step(page, () => page.mouse.wheel(0, i % 2 === 0 ? -120 : 120));
+    await step(page, 'repaint', () => page.mouse.wheel(0, i % 2 === 0 ? -120 : 120));
   }
   const paints = stats(await page.evaluate(() => window.__dope.paints.slice()));
   await page.mouse.dblclick(ruler.x, ruler.y); // the whole range again
@@ -170,7 +192,7 @@ test('the dope sheet on 1000 nodes × 100 keys, Only selected off', async ({ pag
     // Every frame has a Summary diamond here: Shift lets the box start on one (and adds to nothing).
     boxSteps.push(
       await only('dope-box-select', () =>
-        step(page, async () => {
+        step(page, 'box', async () => {
           await page.keyboard.down('Shift');
           await page.mouse.move(frameX(BOX_FIRST_FRAME - 0.4), y - 8);
           await page.mouse.down();
@@ -184,13 +206,13 @@ test('the dope sheet on 1000 nodes × 100 keys, Only selected off', async ({ pag
     expect(selected).toBeGreaterThan(9000);
     await settle(page);
     moveSteps.push(
-      await only('dope-move', () => step(page, () => page.keyboard.press('ArrowRight'))),
+      await only('dope-move', () => step(page, 'move', () => page.keyboard.press('ArrowRight'))),
     );
     const label = await page.evaluate(() => window.keyframeEditor.undoLabel);
     expect(label).toBe(`Move ${selected} keys`);
     await settle(page);
     undoSteps.push(
-      await only('dope-undo', () => step(page, () => page.keyboard.press('Control+z'))),
+      await only('dope-undo', () => step(page, 'undo', () => page.keyboard.press('Control+z'))),
     );
     expect(await page.evaluate(() => window.keyframeEditor.undoLabel)).not.toBe(label);
   }
@@ -205,10 +227,16 @@ test('the dope sheet on 1000 nodes × 100 keys, Only selected off', async ({ pag
   const scrolls: number[] = [];
   await profiled(page, 'dope-scroll', async () => {
     for (let i = 0; i < SCROLL_STEPS; i++) {
-      scrolls.push(await step(page, () => page.mouse.wheel(0, 66)));
+      scrolls.push(await step(page, 'scroll', () => page.mouse.wheel(0, 66)));
     }
   });
   const scroll = stats(scrolls);
+  const { tasks } = await trace.stopWithTasks(page);
+  const windows = await page.evaluate(() => window.__dope.windows.slice());
+  const cpu = (kind: StepKind) =>
+    stats(
+      windows.filter((_, i) => stepKinds[i] === kind).map(([from, to]) => cpuMsIn(tasks, from, to)),
+    );
   const rowsAfter = await dope.getByRole('rowheader').count();
 
   console.log(
@@ -246,6 +274,29 @@ test('the dope sheet on 1000 nodes × 100 keys, Only selected off', async ({ pag
           ...targets.check('dope sheet: scroll step, max', scroll.max, 16),
         ],
       ],
+    ),
+  );
+  console.log(
+    formatTable(
+      [
+        'step: main-thread CPU time (Chrome trace, without waiting for a core)',
+        'n',
+        'median ms',
+        'p95 ms',
+        'max ms',
+      ],
+      (
+        [
+          ['full repaint (wheel on the ruler → repainted)', 'repaint'],
+          ['box select', 'box'],
+          ['move', 'move'],
+          ['undo', 'undo'],
+          ['scroll step', 'scroll'],
+        ] as const
+      ).map(([label, kind]) => {
+        const s = cpu(kind);
+        return [label, String(s.n), ...statCells(s)];
+      }),
     ),
   );
   console.log(`row headers in the DOM while scrolled: ${rowsAfter}`);

@@ -23,6 +23,8 @@ interface TraceEvent {
   tid: number;
   ts: number;
   dur?: number;
+  /** Thread (CPU) time of a complete event, µs: without the time spent waiting for a core. */
+  tdur?: number;
   args?: { name?: string; data?: { startTime?: number } };
 }
 
@@ -30,6 +32,17 @@ interface TraceEvent {
 export interface Span {
   start: number;
   end: number;
+}
+
+/** A task of the renderer's main thread in page time, with the CPU time it really ran. */
+export interface TaskSpan extends Span {
+  cpuMs: number;
+}
+
+/** What a trace gives back: the readback waits and, if asked for, the main thread's tasks. */
+export interface TraceResult {
+  waits: Span[];
+  tasks: TaskSpan[];
 }
 
 const CLOCK_MARK = 'bench-trace-clock';
@@ -45,10 +58,11 @@ export class GpuTrace {
     });
   }
 
-  static async start(page: Page): Promise<GpuTrace> {
+  /** `tasks`: also record the main thread's tasks (category `toplevel`) for stopWithTasks. */
+  static async start(page: Page, options: { tasks?: boolean } = {}): Promise<GpuTrace> {
     const trace = new GpuTrace(await page.context().newCDPSession(page));
     await trace.#cdp.send('Tracing.start', {
-      categories: 'gpu,blink.user_timing',
+      categories: `gpu,blink.user_timing${options.tasks ? ',toplevel' : ''}`,
       transferMode: 'ReportEvents',
     });
     return trace;
@@ -56,6 +70,11 @@ export class GpuTrace {
 
   /** Ends the trace; returns the renderer main thread's readback waits in page time. */
   async stop(page: Page): Promise<Span[]> {
+    return (await this.stopWithTasks(page)).waits;
+  }
+
+  /** Ends the trace; the readback waits and the main thread's top-level tasks, in page time. */
+  async stopWithTasks(page: Page): Promise<TraceResult> {
     await page.evaluate((name) => void performance.mark(name), CLOCK_MARK);
     const complete = new Promise<void>((resolve) => {
       this.#cdp.once('Tracing.tracingComplete', () => resolve());
@@ -78,15 +97,35 @@ export class GpuTrace {
         )
         .map((e) => `${e.pid}:${e.tid}`),
     );
-    return events
-      .filter(
-        (e) => e.name === 'GLES2::ReadPixels' && e.ph === 'X' && main.has(`${e.pid}:${e.tid}`),
-      )
-      .map((e) => {
-        const start = e.ts / 1000 - offsetMs;
-        return { start, end: start + (e.dur ?? 0) / 1000 };
-      });
+    const onMain = (e: TraceEvent) => e.ph === 'X' && main.has(`${e.pid}:${e.tid}`);
+    const span = (e: TraceEvent): Span => {
+      const start = e.ts / 1000 - offsetMs;
+      return { start, end: start + (e.dur ?? 0) / 1000 };
+    };
+    return {
+      waits: events.filter((e) => e.name === 'GLES2::ReadPixels' && onMain(e)).map(span),
+      tasks: events
+        .filter((e) => e.cat === 'toplevel' && e.name.endsWith('RunTask') && onMain(e))
+        .map((e) => ({ ...span(e), cpuMs: (e.tdur ?? e.dur ?? 0) / 1000 })),
+    };
   }
+}
+
+/**
+ * The main thread's CPU time within [from, to] (page ms): each task's CPU
+ * time in proportion to the part of it inside the window. On a shared
+ * machine it leaves out the time the thread waited for a core, which wall
+ * time includes.
+ */
+export function cpuMsIn(tasks: readonly TaskSpan[], from: number, to: number): number {
+  let sum = 0;
+  for (const t of tasks) {
+    const inside = Math.min(t.end, to) - Math.max(t.start, from);
+    if (inside <= 0) continue;
+    const wall = t.end - t.start;
+    sum += wall <= 0 ? t.cpuMs : t.cpuMs * (inside / wall);
+  }
+  return sum;
 }
 
 /** Milliseconds of `spans` inside [from, to]. */
