@@ -111,7 +111,9 @@ test('Escape clears the selection in the outliner and in the viewport', async ({
   await expect(treeItem(page, 'Crate')).toHaveAttribute('aria-selected', 'true');
   await page.keyboard.press('Escape');
   await expect(treeItem(page, 'Crate')).toHaveAttribute('aria-selected', 'false');
-  await expect(page.getByText('Select a node')).toBeVisible();
+  await expect(
+    page.getByRole('complementary', { name: 'Inspector' }).getByText('Select a node'),
+  ).toBeVisible();
 
   await treeItem(page, 'Crate').click();
   await viewport(page).focus();
