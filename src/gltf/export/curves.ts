@@ -98,7 +98,12 @@ function cubicOutput(
  * The Hermite tangents (per unit segment parameter) of segment k: at its start
  * into out[0 .. stride − 1], at its end into out[stride .. 2·stride − 1].
  */
-function segmentTangents(keys: ChannelKeys, k: number, mode: SegmentMode, out: Float64Array): void {
+export function segmentTangents(
+  keys: ChannelKeys,
+  k: number,
+  mode: SegmentMode,
+  out: Float64Array,
+): void {
   const { values, stride } = keys;
   const last = keys.frames.length - 1;
   // Value offsets of keys k − 1, k, k + 1, k + 2, the ends duplicated.

@@ -41,6 +41,7 @@ import {
 } from '../../scene/index.ts';
 import { KHRAnimationPointer } from './animation-pointer.ts';
 import { type ChannelKeys, type SamplerData, type SegmentMode, samplerFor } from './curves.ts';
+import { curvedSampler } from './keyed-curves.ts';
 import { MeshTable } from './meshes.ts';
 import { ModelMeshes, type ModelSources, readModelSources } from './models.ts';
 
@@ -64,6 +65,8 @@ interface Context {
   readonly models: ModelMeshes;
   /** Model meshes exported as boxes (their asset missing or unreadable). */
   boxedModels: number;
+  /** Channels whose per-key curves glTF cannot hold: sampled at every frame. */
+  sampledChannels: number;
   readonly lights: KHRLightsPunctual;
   readonly pointers: KHRAnimationPointer;
   readonly animation: Animation;
@@ -79,12 +82,21 @@ function trackKeys(track: Track): ChannelKeys {
   return { frames: track.times, values: track.values, stride: track.stride };
 }
 
-/** Adds a sampler for `keys` to the animation; null for a channel with a single key (rest pose only). */
-function addSampler(context: Context, keys: ChannelKeys, mode: SegmentMode, stride: number) {
+/**
+ * Adds a sampler for `keys` to the animation (or for `data`, already made by
+ * keyed-curves.ts); null for a channel with a single key (rest pose only).
+ */
+function addSampler(
+  context: Context,
+  keys: ChannelKeys,
+  mode: SegmentMode,
+  stride: number,
+  made?: SamplerData,
+) {
   if (keys.frames.length < 2) return null;
-  const data: SamplerData = samplerFor(keys, () => mode, context.fps);
+  const data: SamplerData = made ?? samplerFor(keys, () => mode, context.fps);
   const { document, buffer } = context;
-  const inputKey = Array.prototype.join.call(keys.frames, ',');
+  const inputKey = Array.prototype.join.call(data.input, ',');
   let input = context.inputs.get(inputKey);
   if (input === undefined) {
     input = document.createAccessor().setType('SCALAR').setArray(data.input).setBuffer(buffer);
@@ -119,7 +131,11 @@ function exportNode(context: Context, node: ReadonlySceneNode): Node {
     ['scale', tracks.scale, context.vectorMode],
   ] as const;
   for (const [path, track, mode] of transforms) {
-    const sampler = addSampler(context, trackKeys(track), mode, track.stride);
+    const euler = path === 'rotation' ? tracks.eulerRotation : undefined;
+    const defaultMode = path === 'rotation' ? 'slerp' : context.vectorMode;
+    const curved = curvedSampler(node, path, track, defaultMode, context.fps, euler);
+    if (curved?.sampled) context.sampledChannels++;
+    const sampler = addSampler(context, trackKeys(track), mode, track.stride, curved?.data);
     if (sampler === null) continue;
     context.animation.addChannel(
       context.document
@@ -214,6 +230,7 @@ export function buildGltfDocument(
     meshes: new MeshTable(document, buffer, scene),
     models: new ModelMeshes(document, buffer, options.models ?? new Map()),
     boxedModels: 0,
+    sampledChannels: 0,
     lights: document.createExtension(KHRLightsPunctual),
     pointers: document.createExtension(KHRAnimationPointer),
     animation: document.createAnimation(scene.name),
@@ -224,6 +241,11 @@ export function buildGltfDocument(
     lightCount: 0,
   };
   const gltfScene = document.createScene(scene.name).addChild(exportNode(context, scene.root));
+  if (context.sampledChannels > 0) {
+    context.notes.push(
+      `${context.sampledChannels} channel(s) with eased, Smooth, Euler-mode or free-timed Bezier segments were sampled at every frame (exact at frames).`,
+    );
+  }
   if (context.boxedModels > 0) {
     context.notes.push(
       `${context.boxedModels} model mesh(es) whose glTF file is missing or unreadable were exported as boxes.`,
