@@ -4,8 +4,15 @@
 
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { basename, resolve } from 'node:path';
+import { WebIO } from '@gltf-transform/core';
+import { KHRLightsPunctual } from '@gltf-transform/extensions';
 import * as THREE from 'three';
 import { type GLTF, GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import {
+  type GltfSampler,
+  KHR_ANIMATION_POINTER,
+  KHRAnimationPointer,
+} from '../../../src/gltf/index.ts';
 import {
   evaluateScene,
   type Interpolation,
@@ -181,4 +188,58 @@ export class WorstError {
   toString(): string {
     return `${this.value.toExponential(2)} (${this.where || 'no error'})`;
   }
+}
+
+/** The JSON chunk of a .glb (header 12 bytes, then chunk length, type 'JSON', data). */
+export function glbJson(bytes: Uint8Array) {
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const length = view.getUint32(12, true);
+  return JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + length)));
+}
+
+/**
+ * Worst world-pose error (relative position and scale, rotation in radians)
+ * of three.js playing `bytes` against evaluateScene at each of `frames`.
+ */
+export async function playbackWorst(
+  scene: Scene,
+  bytes: Uint8Array,
+  frames: Iterable<number>,
+): Promise<WorstError> {
+  const player = playerOf(await loadWithThree(bytes));
+  const objects = objectsById(player.root);
+  const worst = new WorstError();
+  for (const frame of frames) {
+    player.setTime(frame / scene.fps);
+    for (const [id, pose] of evaluatedWorldPoses(scene, frame, scene.interpolation)) {
+      const object = objects.get(id)!;
+      const error = poseError(decompose(object.matrixWorld), pose);
+      worst.note(Math.max(error.position, error.rotationRad, error.scale), () => `frame ${frame}`);
+    }
+  }
+  return worst;
+}
+
+/** The file's KHR_animation_pointer channels as evaluable samplers, by pointer. */
+export async function pointerSamplers(bytes: Uint8Array): Promise<Map<string, GltfSampler>> {
+  const json = glbJson(bytes);
+  const io = new WebIO().registerExtensions([KHRLightsPunctual, KHRAnimationPointer]);
+  const document = await io.readBinary(bytes);
+  const accessors = document.getRoot().listAccessors();
+  const numbers = (index: number) => Float64Array.from(accessors[index].getArray()!);
+  const animation = json.animations[0];
+  const samplers = new Map<string, GltfSampler>();
+  for (const channel of animation.channels) {
+    if (channel.target.path !== 'pointer') continue;
+    const pointer: string = channel.target.extensions[KHR_ANIMATION_POINTER].pointer;
+    const def = animation.samplers[channel.sampler];
+    samplers.set(pointer, {
+      interpolation: def.interpolation ?? 'LINEAR',
+      input: numbers(def.input),
+      output: numbers(def.output),
+      stride: pointer.endsWith('/color') ? 3 : 1,
+      quaternion: false,
+    });
+  }
+  return samplers;
 }

@@ -2,27 +2,19 @@
 // (infos allowed: the validator says its KHR_animation_pointer support is
 // incomplete), and carries what the header of export/document.ts promises.
 
-import { WebIO } from '@gltf-transform/core';
-import { KHRLightsPunctual } from '@gltf-transform/extensions';
 import validator from 'gltf-validator';
 import { describe, expect, test } from 'vitest';
-import {
-  evaluateSampler,
-  exportGlb,
-  type GltfSampler,
-  KHR_ANIMATION_POINTER,
-} from '../../../src/gltf/index.ts';
+import { evaluateSampler, exportGlb, KHR_ANIMATION_POINTER } from '../../../src/gltf/index.ts';
 import { evaluateScene, walkNodes } from '../../../src/scene/index.ts';
-import { courseScenes, legacyFixtureScenes, sampleScenes } from './helpers.ts';
+import {
+  courseScenes,
+  glbJson,
+  legacyFixtureScenes,
+  pointerSamplers,
+  sampleScenes,
+} from './helpers.ts';
 
 const scenes = [...sampleScenes(), ...legacyFixtureScenes(), ...courseScenes()];
-
-/** The JSON chunk of a .glb (header 12 bytes, then chunk length, type 'JSON', data). */
-function glbJson(bytes: Uint8Array) {
-  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  const length = view.getUint32(12, true);
-  return JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + length)));
-}
 
 describe('gltf-validator', () => {
   for (const { label, scene } of scenes) {
@@ -99,29 +91,12 @@ describe('light colour and intensity through KHR_animation_pointer', () => {
       const { scene } = sampleScenes().find((s) => s.label.endsWith('light-show.json'))!;
       const { bytes } = await exportGlb(scene, { interpolation });
       const json = glbJson(bytes);
-      const io = new WebIO().registerExtensions([KHRLightsPunctual]);
-      const document = await io.readBinary(bytes);
-      const accessors = document.getRoot().listAccessors();
-      const numbers = (index: number) => Float64Array.from(accessors[index].getArray()!);
+      const samplers = await pointerSamplers(bytes);
       const lights = json.extensions.KHR_lights_punctual.lights;
       const nodeOfLight = new Map<number, string>();
       for (const node of json.nodes) {
         const index = node.extensions?.KHR_lights_punctual?.light;
         if (index !== undefined) nodeOfLight.set(index, node.extras.id);
-      }
-      const animation = json.animations[0];
-      const samplers = new Map<string, GltfSampler>();
-      for (const channel of animation.channels) {
-        if (channel.target.path !== 'pointer') continue;
-        const pointer: string = channel.target.extensions[KHR_ANIMATION_POINTER].pointer;
-        const def = animation.samplers[channel.sampler];
-        samplers.set(pointer, {
-          interpolation: def.interpolation,
-          input: numbers(def.input),
-          output: numbers(def.output),
-          stride: pointer.endsWith('/color') ? 3 : 1,
-          quaternion: false,
-        });
       }
       let worst = 0;
       const out = new Float64Array(4);
