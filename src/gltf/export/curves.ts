@@ -1,10 +1,11 @@
 // One animated channel of the document → one glTF animation sampler, exactly.
 //
 // glTF samplers have ONE interpolation for all their keys, our channels have
-// a mode per segment (today the same for every segment of a channel: the
-// scene's linear / Catmull-Rom for vectors and scalars, slerp for rotations;
-// per-key modes are coming, issue 11). `samplerFor` is the one place that maps
-// the segment modes of a channel to a sampler:
+// a mode per segment (the same for every segment of a channel without per-key
+// curves: the scene's linear / Catmull-Rom for vectors and scalars, slerp for
+// rotations; channels with per-key curves go through keyed-curves.ts, which
+// shares segmentTangents). `samplerFor` maps the segment modes of a channel to
+// a sampler:
 //   every segment linear           → LINEAR (identical, per component)
 //   every segment slerp            → LINEAR (glTF's LINEAR rotation is the
 //                                    shortest-arc slerp; keys hemisphere-aligned)

@@ -4,7 +4,10 @@
 // the node's id is kept in `extras.id`. Its TRS is the frame-0 key (every
 // channel is keyed there): the rest pose. One animation (named after the
 // scene) holds every channel with two or more keys, each over the keys that
-// carry that channel (the document's rule), through `samplerFor`.
+// carry that channel (the document's rule), through `samplerFor` (curves.ts)
+// or, for a channel with per-key curves, `curvedSampler` (keyed-curves.ts:
+// exact segments kept, the others sampled at the frames inside them, their
+// count in `notes`).
 //
 // Lights (KHR_lights_punctual; directional and spot along the node's −Z, as
 // in the viewport): glTF intensity = ours × π (the viewport's three.js light
@@ -32,6 +35,7 @@ import { KHRLightsPunctual, KHRONOS_EXTENSIONS, type Light } from '@gltf-transfo
 import type { Track } from '../../anim/index.ts';
 import {
   buildNodeTracks,
+  type Channel,
   type DeepReadonly,
   type Interpolation,
   type LightNode,
@@ -65,8 +69,8 @@ interface Context {
   readonly models: ModelMeshes;
   /** Model meshes exported as boxes (their asset missing or unreadable). */
   boxedModels: number;
-  /** Channels whose per-key curves glTF cannot hold: sampled at every frame. */
-  sampledChannels: number;
+  /** Segments whose per-key curves glTF cannot hold: sampled at every whole frame inside them. */
+  sampledSegments: number;
   readonly lights: KHRLightsPunctual;
   readonly pointers: KHRAnimationPointer;
   readonly animation: Animation;
@@ -83,18 +87,28 @@ function trackKeys(track: Track): ChannelKeys {
 }
 
 /**
- * Adds a sampler for `keys` to the animation (or for `data`, already made by
- * keyed-curves.ts); null for a channel with a single key (rest pose only).
+ * The sampler of one channel from its evaluation track (values already as
+ * glTF wants them): keyed-curves.ts for per-key curves, else curves.ts's
+ * samplerFor with the channel's one mode. null for a single key (rest pose only).
  */
-function addSampler(
+function channelSampler(
   context: Context,
-  keys: ChannelKeys,
+  node: ReadonlySceneNode,
+  channel: Channel,
+  track: Track,
   mode: SegmentMode,
-  stride: number,
-  made?: SamplerData,
-) {
-  if (keys.frames.length < 2) return null;
-  const data: SamplerData = made ?? samplerFor(keys, () => mode, context.fps);
+  euler?: Track,
+): SamplerData | null {
+  if (track.times.length < 2) return null;
+  const eulerMode = euler && { track: euler, mode: context.vectorMode };
+  const curved = curvedSampler(node, channel, track, mode, context.fps, eulerMode);
+  if (curved === null) return samplerFor(trackKeys(track), () => mode, context.fps);
+  context.sampledSegments += curved.sampledSegments;
+  return curved.data;
+}
+
+/** Adds `data` as a sampler of the animation (inputs shared between channels keyed alike). */
+function addSampler(context: Context, data: SamplerData, stride: number) {
   const { document, buffer } = context;
   const inputKey = Array.prototype.join.call(data.input, ',');
   let input = context.inputs.get(inputKey);
@@ -132,11 +146,9 @@ function exportNode(context: Context, node: ReadonlySceneNode): Node {
   ] as const;
   for (const [path, track, mode] of transforms) {
     const euler = path === 'rotation' ? tracks.eulerRotation : undefined;
-    const defaultMode = path === 'rotation' ? 'slerp' : context.vectorMode;
-    const curved = curvedSampler(node, path, track, defaultMode, context.fps, euler);
-    if (curved?.sampled) context.sampledChannels++;
-    const sampler = addSampler(context, trackKeys(track), mode, track.stride, curved?.data);
-    if (sampler === null) continue;
+    const data = channelSampler(context, node, path, track, mode, euler);
+    if (data === null) continue;
+    const sampler = addSampler(context, data, track.stride);
     context.animation.addChannel(
       context.document
         .createAnimationChannel()
@@ -206,11 +218,11 @@ function exportLight(
     ['color', colorKeys],
     ['intensity', intensityKeys],
   ] as const) {
-    const sampler = addSampler(context, keys, context.vectorMode, keys.stride);
-    if (sampler === null) continue;
+    if (keys.frames.length < 2) continue;
+    const data = samplerFor(keys, () => context.vectorMode, context.fps);
     context.pointers.addChannel(
       context.animation,
-      sampler,
+      addSampler(context, data, keys.stride),
       `/extensions/KHR_lights_punctual/lights/${index}/${property}`,
     );
   }
@@ -230,7 +242,7 @@ export function buildGltfDocument(
     meshes: new MeshTable(document, buffer, scene),
     models: new ModelMeshes(document, buffer, options.models ?? new Map()),
     boxedModels: 0,
-    sampledChannels: 0,
+    sampledSegments: 0,
     lights: document.createExtension(KHRLightsPunctual),
     pointers: document.createExtension(KHRAnimationPointer),
     animation: document.createAnimation(scene.name),
@@ -241,9 +253,9 @@ export function buildGltfDocument(
     lightCount: 0,
   };
   const gltfScene = document.createScene(scene.name).addChild(exportNode(context, scene.root));
-  if (context.sampledChannels > 0) {
+  if (context.sampledSegments > 0) {
     context.notes.push(
-      `${context.sampledChannels} channel(s) with eased, Smooth, Euler-mode or free-timed Bezier segments were sampled at every frame (exact at frames).`,
+      `${context.sampledSegments} eased, Smooth, Euler-mode or free-timed Bezier segment(s) were sampled at every frame inside them (exact at frames, linear between).`,
     );
   }
   if (context.boxedModels > 0) {

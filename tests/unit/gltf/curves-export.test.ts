@@ -120,7 +120,7 @@ describe('per-key curves on export', () => {
       { frame: 30, ...T(0) },
     ]);
     const { worst, notes } = await playbackError(scene, 1);
-    expect(notes.join(' ')).toMatch(/1 channel\(s\) .* sampled at every frame/);
+    expect(notes.join(' ')).toMatch(/^2 eased.* segment\(s\) were sampled at every frame/);
     expect(worst).toBeLessThanOrEqual(TOLERANCE);
   });
 
