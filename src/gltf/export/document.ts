@@ -15,7 +15,9 @@
 // stop at 1: a light whose colour keys go above 1 has them divided by their
 // largest component s and its intensities multiplied by s (the product, which
 // is what lights the scene, is unchanged and still interpolates exactly).
-// Colour and intensity animate through KHR_animation_pointer. glTF lights fall
+// Colour and intensity animate through KHR_animation_pointer, with their
+// per-key curves: the sampler is made from the rescaled track (key values and
+// Bezier control values scaled alike, scaledTrack). glTF lights fall
 // off with distance² (the viewport's do not) and have no ambient kind: an
 // ambient light is exported as an empty node (listed in `notes`).
 //
@@ -172,6 +174,22 @@ function meshOf(context: Context, node: DeepReadonly<MeshNode>) {
   return context.meshes.meshFor(node);
 }
 
+/**
+ * `track` with its values v → max(0, v) · scale and its Bezier control values
+ * y → y · scale (every kernel is linear in both, so it samples as the scaled
+ * curve); times, modes and easings shared, read-only.
+ */
+function scaledTrack(track: Track, scale: number): Track {
+  return {
+    ...track,
+    values: track.values.map((v) => Math.max(0, v) * scale),
+    // x1, y1, x2, y2 per component: the odd entries are values.
+    bezier: track.bezier?.map((b, i) => (i % 2 === 1 ? b * scale : b)),
+    cursor: 0,
+    intervalCache: null,
+  };
+}
+
 function exportLight(
   context: Context,
   node: DeepReadonly<LightNode>,
@@ -189,21 +207,13 @@ function exportLight(
   // Colours above 1 move into the intensity (see the header).
   let colorScale = 1;
   for (const c of color.values) colorScale = Math.max(colorScale, c);
-  const colorKeys: ChannelKeys = {
-    frames: color.times,
-    values: color.values.map((c) => Math.max(0, c) / colorScale),
-    stride: 3,
-  };
-  const intensityKeys: ChannelKeys = {
-    frames: intensity.times,
-    values: intensity.values.map((i) => Math.max(0, i) * Math.PI * colorScale),
-    stride: 1,
-  };
+  const colorTrack = scaledTrack(color, 1 / colorScale);
+  const intensityTrack = scaledTrack(intensity, Math.PI * colorScale);
   const light: Light = context.lights
     .createLight(node.name)
     .setType(node.light.kind)
-    .setColor([colorKeys.values[0], colorKeys.values[1], colorKeys.values[2]])
-    .setIntensity(intensityKeys.values[0]);
+    .setColor([colorTrack.values[0], colorTrack.values[1], colorTrack.values[2]])
+    .setIntensity(intensityTrack.values[0]);
   const distance = node.light.distance ?? 0;
   if (node.light.kind !== 'directional' && distance > 0) light.setRange(distance);
   if (node.light.kind === 'spot') {
@@ -214,15 +224,15 @@ function exportLight(
   gltfNode.setExtension('KHR_lights_punctual', light);
   // KHR_lights_punctual writes its lights in creation order: this one's index.
   const index = context.lightCount++;
-  for (const [property, keys] of [
-    ['color', colorKeys],
-    ['intensity', intensityKeys],
+  for (const [property, track] of [
+    ['color', colorTrack],
+    ['intensity', intensityTrack],
   ] as const) {
-    if (keys.frames.length < 2) continue;
-    const data = samplerFor(keys, () => context.vectorMode, context.fps);
+    const data = channelSampler(context, node, property, track, context.vectorMode);
+    if (data === null) continue;
     context.pointers.addChannel(
       context.animation,
-      addSampler(context, data, keys.stride),
+      addSampler(context, data, track.stride),
       `/extensions/KHR_lights_punctual/lights/${index}/${property}`,
     );
   }

@@ -2,26 +2,29 @@
 // mixing exact segments (Linear, slerp, Catmull-Rom, Bezier at the thirds,
 // holds) with eased / Smooth / free-timed ones keeps its exact segments as
 // they are and gets sub-keys at the whole frames inside the others only. The
-// sampler's key count says which segments were split; three.js playback
-// matches evaluateScene at every frame and half frame of the exact segments and at every frame of the
+// sampler's key count says which segments were split; three.js playback (or,
+// for light pointers, the file's samplers) matches evaluateScene at every
+// frame and half frame of the exact segments and at every frame of the
 // sampled ones. 30 fps: most key times round UP to float32 (a hold must still
 // have jumped by its key's time). Validator-clean.
 
 import validator from 'gltf-validator';
 import { describe, expect, test } from 'vitest';
-import { exportGlb } from '../../../src/gltf/index.ts';
+import { evaluateSampler, exportGlb } from '../../../src/gltf/index.ts';
 import {
   addNode,
   type ChannelCurve,
   type ComponentHandles,
+  createLight,
   createMesh,
   createScene,
+  evaluateScene,
   type Interpolation,
   type Key,
   ROOT_ID,
   type Scene,
 } from '../../../src/scene/index.ts';
-import { glbJson, playbackWorst } from './helpers.ts';
+import { glbJson, playbackWorst, pointerSamplers } from './helpers.ts';
 
 const TOLERANCE = 1e-5;
 const FPS = 30;
@@ -238,5 +241,86 @@ describe('only the segments glTF cannot hold are sampled', () => {
     expect(notes.join(' ')).toMatch(/^3 eased.* segment\(s\)/);
     const worst = await playbackWorst(scene, bytes, frames(0, 30, 1));
     expect(worst.value).toBeLessThanOrEqual(TOLERANCE);
+  });
+});
+
+describe('light colour and intensity keep their per-key curves', () => {
+  test('eased colour split, Bezier colour and held intensity exact, rescaled (colour above 1)', async () => {
+    const scene = createScene({
+      name: 'Lamp',
+      fps: FPS,
+      endFrame: 30,
+      interpolation: 'catmull-rom',
+    });
+    const lamp = createLight(scene, 'point', 'Lamp');
+    const bezier = (dy: number[], dyIn: number[]) =>
+      curve({ interpolation: 'bezier', handleType: 'free', handles: thirds(dy, dyIn) });
+    lamp.keys = [
+      {
+        ...lamp.keys[0],
+        color: [2, 0.5, 0.2],
+        intensity: 1,
+        curves: { color: curve({ interpolation: 'linear' }) },
+      },
+      {
+        frame: 10,
+        color: [0.2, 1.5, 0.4],
+        intensity: 2,
+        curves: {
+          color: curve({ interpolation: 'linear', easing: 'ease-out' }),
+          intensity: curve({ interpolation: 'constant' }),
+        },
+      },
+      {
+        frame: 20,
+        color: [1, 1, 1],
+        intensity: 0.5,
+        curves: { color: bezier([0.6, -0.3, 0.2], [0, 0, 0]) },
+      },
+      {
+        frame: 30,
+        color: [0.5, 0.2, 1],
+        intensity: 3,
+        curves: { color: bezier([0, 0, 0], [0.4, 0.5, -0.2]) },
+      },
+    ];
+    addNode(scene, ROOT_ID, lamp);
+    const { bytes, notes } = await exported(scene);
+    expect(notes.join(' ')).toMatch(/^1 eased.* segment\(s\)/);
+    const samplers = await pointerSamplers(bytes);
+    const color = samplers.get('/extensions/KHR_lights_punctual/lights/0/color')!;
+    const intensity = samplers.get('/extensions/KHR_lights_punctual/lights/0/intensity')!;
+    expect([color.interpolation, color.input.length]).toEqual(['CUBICSPLINE', 13]);
+    expect([intensity.interpolation, intensity.input.length]).toEqual(['CUBICSPLINE', 5]);
+    const worstAt = (checked: number[]) => {
+      let worst = 0;
+      const c = new Float64Array(3);
+      const i = new Float64Array(1);
+      for (const frame of checked) {
+        evaluateSampler(color, frame / FPS, c);
+        evaluateSampler(intensity, frame / FPS, i);
+        const pose = evaluateScene(scene, frame, scene.interpolation).get(lamp.id)!;
+        for (let k = 0; k < 3; k++) {
+          const expected = pose.color![k] * pose.intensity! * Math.PI;
+          worst = Math.max(worst, Math.abs(c[k] * i[0] - expected) / Math.max(1, expected));
+        }
+      }
+      return worst;
+    };
+    // The held intensity alone, at every half frame: ours × π × 2 (the colour's largest component).
+    let held = 0;
+    for (const frame of frames(0, 30, 0.5)) {
+      const expected = evaluateScene(scene, frame, scene.interpolation).get(lamp.id)!.intensity!;
+      const value = evaluateSampler(intensity, frame / FPS, new Float64Array(1))[0];
+      held = Math.max(held, Math.abs(value - expected * Math.PI * 2) / Math.max(1, expected));
+    }
+    expect(held).toBeLessThanOrEqual(TOLERANCE);
+    const atHalves = worstAt([...frames(0, 10, 0.5), ...frames(20, 30, 0.5)]);
+    const atFrames = worstAt(frames(10, 20, 1));
+    console.log(
+      `light: worst colour × intensity ${atHalves.toExponential(2)} (half frames), ${atFrames.toExponential(2)} (frames)`,
+    );
+    expect(atHalves).toBeLessThanOrEqual(TOLERANCE);
+    expect(atFrames).toBeLessThanOrEqual(TOLERANCE);
   });
 });
