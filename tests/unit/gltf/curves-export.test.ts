@@ -1,7 +1,8 @@
 // Per-key curves on export (keyed-curves.ts): Constant → STEP, Bezier with
 // time handles at the thirds → CUBICSPLINE, both exact between frames as
-// three.js plays them; eased, Smooth and Euler-mode channels are sampled at
-// every frame (exact there) and said so in the notes. Validator-clean.
+// three.js plays them; eased and Smooth segments and Euler-mode channels are
+// sampled at every frame (exact there) and said so in the notes (mixes of
+// exact and sampled segments: segment-sampling.test.ts). Validator-clean.
 
 import validator from 'gltf-validator';
 import * as THREE from 'three';
