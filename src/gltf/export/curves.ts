@@ -1,10 +1,11 @@
 // One animated channel of the document → one glTF animation sampler, exactly.
 //
 // glTF samplers have ONE interpolation for all their keys, our channels have
-// a mode per segment (today the same for every segment of a channel: the
-// scene's linear / Catmull-Rom for vectors and scalars, slerp for rotations;
-// per-key modes are coming, issue 11). `samplerFor` is the one place that maps
-// the segment modes of a channel to a sampler:
+// a mode per segment (the same for every segment of a channel without per-key
+// curves: the scene's linear / Catmull-Rom for vectors and scalars, slerp for
+// rotations; channels with per-key curves go through keyed-curves.ts, which
+// shares segmentTangents). `samplerFor` maps the segment modes of a channel to
+// a sampler:
 //   every segment linear           → LINEAR (identical, per component)
 //   every segment slerp            → LINEAR (glTF's LINEAR rotation is the
 //                                    shortest-arc slerp; keys hemisphere-aligned)
@@ -98,7 +99,12 @@ function cubicOutput(
  * The Hermite tangents (per unit segment parameter) of segment k: at its start
  * into out[0 .. stride − 1], at its end into out[stride .. 2·stride − 1].
  */
-function segmentTangents(keys: ChannelKeys, k: number, mode: SegmentMode, out: Float64Array): void {
+export function segmentTangents(
+  keys: ChannelKeys,
+  k: number,
+  mode: SegmentMode,
+  out: Float64Array,
+): void {
   const { values, stride } = keys;
   const last = keys.frames.length - 1;
   // Value offsets of keys k − 1, k, k + 1, k + 2, the ends duplicated.

@@ -4,7 +4,10 @@
 // the node's id is kept in `extras.id`. Its TRS is the frame-0 key (every
 // channel is keyed there): the rest pose. One animation (named after the
 // scene) holds every channel with two or more keys, each over the keys that
-// carry that channel (the document's rule), through `samplerFor`.
+// carry that channel (the document's rule), through `samplerFor` (curves.ts)
+// or, for a channel with per-key curves, `curvedSampler` (keyed-curves.ts:
+// exact segments kept, the others sampled at the frames inside them, their
+// count in `notes`).
 //
 // Lights (KHR_lights_punctual; directional and spot along the node's −Z, as
 // in the viewport): glTF intensity = ours × π (the viewport's three.js light
@@ -12,7 +15,9 @@
 // stop at 1: a light whose colour keys go above 1 has them divided by their
 // largest component s and its intensities multiplied by s (the product, which
 // is what lights the scene, is unchanged and still interpolates exactly).
-// Colour and intensity animate through KHR_animation_pointer. glTF lights fall
+// Colour and intensity animate through KHR_animation_pointer, with their
+// per-key curves: the sampler is made from the rescaled track (key values and
+// Bezier control values scaled alike, scaledTrack). glTF lights fall
 // off with distance² (the viewport's do not) and have no ambient kind: an
 // ambient light is exported as an empty node (listed in `notes`).
 //
@@ -32,6 +37,7 @@ import { KHRLightsPunctual, KHRONOS_EXTENSIONS, type Light } from '@gltf-transfo
 import type { Track } from '../../anim/index.ts';
 import {
   buildNodeTracks,
+  type Channel,
   type DeepReadonly,
   type Interpolation,
   type LightNode,
@@ -41,6 +47,7 @@ import {
 } from '../../scene/index.ts';
 import { KHRAnimationPointer } from './animation-pointer.ts';
 import { type ChannelKeys, type SamplerData, type SegmentMode, samplerFor } from './curves.ts';
+import { curvedSampler } from './keyed-curves.ts';
 import { MeshTable } from './meshes.ts';
 import { ModelMeshes, type ModelSources, readModelSources } from './models.ts';
 
@@ -64,6 +71,8 @@ interface Context {
   readonly models: ModelMeshes;
   /** Model meshes exported as boxes (their asset missing or unreadable). */
   boxedModels: number;
+  /** Segments whose per-key curves glTF cannot hold: sampled at every whole frame inside them. */
+  sampledSegments: number;
   readonly lights: KHRLightsPunctual;
   readonly pointers: KHRAnimationPointer;
   readonly animation: Animation;
@@ -79,12 +88,31 @@ function trackKeys(track: Track): ChannelKeys {
   return { frames: track.times, values: track.values, stride: track.stride };
 }
 
-/** Adds a sampler for `keys` to the animation; null for a channel with a single key (rest pose only). */
-function addSampler(context: Context, keys: ChannelKeys, mode: SegmentMode, stride: number) {
-  if (keys.frames.length < 2) return null;
-  const data: SamplerData = samplerFor(keys, () => mode, context.fps);
+/**
+ * The sampler of one channel from its evaluation track (values already as
+ * glTF wants them): keyed-curves.ts for per-key curves, else curves.ts's
+ * samplerFor with the channel's one mode. null for a single key (rest pose only).
+ */
+function channelSampler(
+  context: Context,
+  node: ReadonlySceneNode,
+  channel: Channel,
+  track: Track,
+  mode: SegmentMode,
+  euler?: Track,
+): SamplerData | null {
+  if (track.times.length < 2) return null;
+  const eulerMode = euler && { track: euler, mode: context.vectorMode };
+  const curved = curvedSampler(node, channel, track, mode, context.fps, eulerMode);
+  if (curved === null) return samplerFor(trackKeys(track), () => mode, context.fps);
+  context.sampledSegments += curved.sampledSegments;
+  return curved.data;
+}
+
+/** Adds `data` as a sampler of the animation (inputs shared between channels keyed alike). */
+function addSampler(context: Context, data: SamplerData, stride: number) {
   const { document, buffer } = context;
-  const inputKey = Array.prototype.join.call(keys.frames, ',');
+  const inputKey = Array.prototype.join.call(data.input, ',');
   let input = context.inputs.get(inputKey);
   if (input === undefined) {
     input = document.createAccessor().setType('SCALAR').setArray(data.input).setBuffer(buffer);
@@ -119,8 +147,10 @@ function exportNode(context: Context, node: ReadonlySceneNode): Node {
     ['scale', tracks.scale, context.vectorMode],
   ] as const;
   for (const [path, track, mode] of transforms) {
-    const sampler = addSampler(context, trackKeys(track), mode, track.stride);
-    if (sampler === null) continue;
+    const euler = path === 'rotation' ? tracks.eulerRotation : undefined;
+    const data = channelSampler(context, node, path, track, mode, euler);
+    if (data === null) continue;
+    const sampler = addSampler(context, data, track.stride);
     context.animation.addChannel(
       context.document
         .createAnimationChannel()
@@ -144,6 +174,22 @@ function meshOf(context: Context, node: DeepReadonly<MeshNode>) {
   return context.meshes.meshFor(node);
 }
 
+/**
+ * `track` with its values v → max(0, v) · scale and its Bezier control values
+ * y → y · scale (every kernel is linear in both, so it samples as the scaled
+ * curve); times, modes and easings shared, read-only.
+ */
+function scaledTrack(track: Track, scale: number): Track {
+  return {
+    ...track,
+    values: track.values.map((v) => Math.max(0, v) * scale),
+    // x1, y1, x2, y2 per component: the odd entries are values.
+    bezier: track.bezier?.map((b, i) => (i % 2 === 1 ? b * scale : b)),
+    cursor: 0,
+    intervalCache: null,
+  };
+}
+
 function exportLight(
   context: Context,
   node: DeepReadonly<LightNode>,
@@ -161,21 +207,13 @@ function exportLight(
   // Colours above 1 move into the intensity (see the header).
   let colorScale = 1;
   for (const c of color.values) colorScale = Math.max(colorScale, c);
-  const colorKeys: ChannelKeys = {
-    frames: color.times,
-    values: color.values.map((c) => Math.max(0, c) / colorScale),
-    stride: 3,
-  };
-  const intensityKeys: ChannelKeys = {
-    frames: intensity.times,
-    values: intensity.values.map((i) => Math.max(0, i) * Math.PI * colorScale),
-    stride: 1,
-  };
+  const colorTrack = scaledTrack(color, 1 / colorScale);
+  const intensityTrack = scaledTrack(intensity, Math.PI * colorScale);
   const light: Light = context.lights
     .createLight(node.name)
     .setType(node.light.kind)
-    .setColor([colorKeys.values[0], colorKeys.values[1], colorKeys.values[2]])
-    .setIntensity(intensityKeys.values[0]);
+    .setColor([colorTrack.values[0], colorTrack.values[1], colorTrack.values[2]])
+    .setIntensity(intensityTrack.values[0]);
   const distance = node.light.distance ?? 0;
   if (node.light.kind !== 'directional' && distance > 0) light.setRange(distance);
   if (node.light.kind === 'spot') {
@@ -186,15 +224,15 @@ function exportLight(
   gltfNode.setExtension('KHR_lights_punctual', light);
   // KHR_lights_punctual writes its lights in creation order: this one's index.
   const index = context.lightCount++;
-  for (const [property, keys] of [
-    ['color', colorKeys],
-    ['intensity', intensityKeys],
+  for (const [property, track] of [
+    ['color', colorTrack],
+    ['intensity', intensityTrack],
   ] as const) {
-    const sampler = addSampler(context, keys, context.vectorMode, keys.stride);
-    if (sampler === null) continue;
+    const data = channelSampler(context, node, property, track, context.vectorMode);
+    if (data === null) continue;
     context.pointers.addChannel(
       context.animation,
-      sampler,
+      addSampler(context, data, track.stride),
       `/extensions/KHR_lights_punctual/lights/${index}/${property}`,
     );
   }
@@ -214,6 +252,7 @@ export function buildGltfDocument(
     meshes: new MeshTable(document, buffer, scene),
     models: new ModelMeshes(document, buffer, options.models ?? new Map()),
     boxedModels: 0,
+    sampledSegments: 0,
     lights: document.createExtension(KHRLightsPunctual),
     pointers: document.createExtension(KHRAnimationPointer),
     animation: document.createAnimation(scene.name),
@@ -224,6 +263,11 @@ export function buildGltfDocument(
     lightCount: 0,
   };
   const gltfScene = document.createScene(scene.name).addChild(exportNode(context, scene.root));
+  if (context.sampledSegments > 0) {
+    context.notes.push(
+      `${context.sampledSegments} eased, Smooth, Euler-mode or free-timed Bezier segment(s) were sampled at every frame inside them (exact at frames, linear between).`,
+    );
+  }
   if (context.boxedModels > 0) {
     context.notes.push(
       `${context.boxedModels} model mesh(es) whose glTF file is missing or unreadable were exported as boxes.`,
