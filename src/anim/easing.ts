@@ -131,6 +131,9 @@ export function setIntervalEasing(track: Track, interval: number, easing: Easing
   if (!track.easing) {
     if (easing === null) return;
     track.easing = new Float64Array(intervals * 4).fill(Number.NaN);
+    // An eased track takes the samplers' per-interval path (sample.ts), so
+    // the one-mode paths never look for easing: all 0 = the sampler's mode.
+    track.modes ??= new Uint8Array(intervals);
   }
   track.easing.set(points, interval * 4);
 }

@@ -19,10 +19,12 @@
 // kernel (interpolant.ts) on the key values, the end keys duplicated as
 // Catmull-Rom's missing neighbours.
 //
-// Per-interval modes (`track.modes`, modes.ts): a track that has them is
-// sampled by `sampleMixed`, which picks each interval's own mode (or the
-// one sampleTrack was called with) and runs the same kernels; tracks
-// without them keep the one-mode paths below untouched.
+// Per-interval modes (`track.modes`, modes.ts): a track that has them — and
+// every eased track has them (setIntervalEasing) — is sampled by
+// `sampleMixed`, which picks each interval's own mode (or the one
+// sampleTrack was called with), remaps its progress by the interval's
+// easing and runs the same kernels; tracks without them keep the one-mode
+// paths below, which never look for easing.
 
 import { catmullRomSegment } from './catmull-rom.ts';
 import { easeProgress } from './easing.ts';
@@ -86,7 +88,7 @@ export function sampleLinear<T extends NumberBuffer>(
   if (holdsKey(track, i, time)) return holdKey(track, i, out, outOffset);
   const stride = track.stride;
   const o1 = i * stride;
-  lerpSegment(out, outOffset, track.values, o1, o1 + stride, stride, progress(track, i, time));
+  lerpSegment(out, outOffset, track.values, o1, o1 + stride, stride, plainProgress(track, i, time));
   return out;
 }
 
@@ -117,7 +119,17 @@ export function sampleCatmullRom<T extends NumberBuffer>(
   // Duplicated end keys stand in for the missing outer neighbours.
   const o0 = i === 0 ? o1 : o1 - stride;
   const o3 = i + 2 === track.times.length ? o2 : o2 + stride;
-  catmullRomSegment(out, outOffset, track.values, o0, o1, o2, o3, stride, progress(track, i, time));
+  catmullRomSegment(
+    out,
+    outOffset,
+    track.values,
+    o0,
+    o1,
+    o2,
+    o3,
+    stride,
+    plainProgress(track, i, time),
+  );
   return out;
 }
 
@@ -160,7 +172,7 @@ function samplePrepared<T extends NumberBuffer>(
   const o1 = i * stride;
   const o2 = o1 + stride;
   // The outer neighbours (smooth) are read by intervalEntry's prepare, not here.
-  const t = progress(track, i, time);
+  const t = plainProgress(track, i, time);
   interpolateSegment(mode, t, track.values, o1, o1, o2, o2, stride, cache, at, out, outOffset);
   return out;
 }
@@ -238,11 +250,16 @@ function holdsKey(track: Track, i: number, time: number): boolean {
 
 /** t = (time − f1) / (f2 − f1) on interval i, remapped by the interval's easing if it has one. */
 function progress(track: Track, i: number, time: number): number {
-  const times = track.times;
-  const t0 = times[i];
-  const t = (time - t0) / (times[i + 1] - t0);
+  const t = plainProgress(track, i, time);
   const easing = track.easing;
   return easing ? easeProgress(easing, i, t) : t;
+}
+
+/** t = (time − f1) / (f2 − f1) on interval i: the one-mode paths (no track there is eased). */
+function plainProgress(track: Track, i: number, time: number): number {
+  const times = track.times;
+  const t0 = times[i];
+  return (time - t0) / (times[i + 1] - t0);
 }
 
 /**

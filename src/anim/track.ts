@@ -35,7 +35,8 @@ import { buildKeyIndex, type KeyIndex } from './bracket.ts';
  * - `easing` (data, not a cache): per key interval, a cubic-bezier
  *   (x1, y1, x2, y2; x1 = NaN for none) that remaps the interval's progress
  *   before its kernel (easing.ts); null when no interval is eased. Set it
- *   with `setIntervalEasing`.
+ *   with `setIntervalEasing`, which also allocates `modes` (samplers honour
+ *   easing on their per-interval path, the one a track with `modes` takes).
  * - `modes` (data): per key interval, the mode it interpolates with (a
  *   modes.ts code; 0 = the mode the sampler is called with); null when every
  *   interval uses the sampler's. Set it with `setIntervalMode`.
