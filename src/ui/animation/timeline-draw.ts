@@ -3,7 +3,10 @@
 // drawn over the header column, dope-sheet/headers.ts) with a diamond at
 // every key. All the diamonds of a row are one path (two when some are
 // selected), filled once, so 1000 keyframes cost one fill call rather than
-// 1000 DOM nodes.
+// 1000 DOM nodes. The paths are kept (DiamondPaths) while a row's frames,
+// selection and the frame scale stay the same, so a repaint for another
+// reason (a node selected, rows scrolled) replays them instead of tracing
+// 1000 diamonds again.
 
 /** Horizontal mapping between frames and CSS pixels for the visible frame range. */
 export interface FrameScale {
@@ -94,15 +97,15 @@ export function lowerBound(frames: readonly number[], frame: number): number {
   return lo;
 }
 
+/** Traces the visible diamonds of `frames` centred on height `cy` into `path` (a Path2D or a context's current path). */
 function diamondsPath(
-  ctx: CanvasRenderingContext2D,
+  path: CanvasPath,
   scale: FrameScale,
   frames: readonly number[],
   cy: number,
   r: number,
   include?: (frame: number) => boolean,
 ): void {
-  ctx.beginPath();
   // Only the visible ones; a diamond within r of the edge still shows partly.
   const first = lowerBound(frames, scale.start - 1);
   let lastX = Number.NEGATIVE_INFINITY;
@@ -113,11 +116,63 @@ function diamondsPath(
     // Keys closer than half a pixel draw as one.
     if (x - lastX < 0.5) continue;
     lastX = x;
-    ctx.moveTo(x, cy - r);
-    ctx.lineTo(x + r, cy);
-    ctx.lineTo(x, cy + r);
-    ctx.lineTo(x - r, cy);
-    ctx.closePath();
+    path.moveTo(x, cy - r);
+    path.lineTo(x + r, cy);
+    path.lineTo(x, cy + r);
+    path.lineTo(x - r, cy);
+    path.closePath();
+  }
+}
+
+/** A row's diamonds traced at height 0: the unselected ones, and the selected ones (null: none). */
+interface RowPaths {
+  readonly plain: Path2D;
+  readonly picked: Path2D | null;
+}
+
+interface RowPathsEntry extends RowPaths {
+  readonly start: number;
+  readonly end: number;
+  readonly x0: number;
+  readonly x1: number;
+  readonly size: number;
+  readonly selected: ReadonlySet<number> | undefined;
+}
+
+/**
+ * The diamond paths of the rows last drawn, per frames array: reused while
+ * the row hands over the same frames and selection objects (the editor's
+ * keyframe list, the dope sheet's selection index) at the same scale and
+ * size. Drawing data only; a new frames array simply traces anew.
+ */
+export class DiamondPaths {
+  #entries = new WeakMap<readonly number[], RowPathsEntry>();
+
+  of(scale: FrameScale, row: TrackRow): RowPaths {
+    const { frames, selected, size } = row;
+    const entry = this.#entries.get(frames);
+    if (
+      entry !== undefined &&
+      entry.selected === selected &&
+      entry.size === size &&
+      entry.start === scale.start &&
+      entry.end === scale.end &&
+      entry.x0 === scale.x0 &&
+      entry.x1 === scale.x1
+    ) {
+      return entry;
+    }
+    const some = selected !== undefined && selected.size > 0;
+    const plain = new Path2D();
+    diamondsPath(plain, scale, frames, 0, size, some ? (f) => !selected.has(f) : undefined);
+    let picked: Path2D | null = null;
+    if (some) {
+      picked = new Path2D();
+      diamondsPath(picked, scale, frames, 0, size + 0.5, (f) => selected.has(f));
+    }
+    const { start, end, x0, x1 } = scale;
+    this.#entries.set(frames, { plain, picked, selected, size, start, end, x0, x1 });
+    return { plain, picked };
   }
 }
 
@@ -128,6 +183,7 @@ export function drawTrack(
   scale: FrameScale,
   view: TrackRows,
   c: TrackColors,
+  paths: DiamondPaths = new DiamondPaths(),
 ): void {
   const { width, height, rulerHeight, rowHeight, headerWidth } = layout;
   const { rows } = view;
@@ -202,20 +258,19 @@ export function drawTrack(
     const cy = Math.round(rowTop(r) + rowHeight / 2) + 0.5;
     if (cy > height + row.size) break;
     if (cy < rulerHeight - row.size) continue;
-    const selected = row.selected;
-    const some = selected !== undefined && selected.size > 0;
-    diamondsPath(ctx, scale, row.frames, cy, row.size, some ? (f) => !selected.has(f) : undefined);
+    const { plain, picked } = paths.of(scale, row);
+    ctx.translate(0, cy);
     ctx.fillStyle = row.summary ? c.accent : c.accentDim;
-    ctx.fill();
+    ctx.fill(plain);
     ctx.strokeStyle = c.outline;
-    ctx.stroke();
-    if (some) {
-      diamondsPath(ctx, scale, row.frames, cy, row.size + 0.5, (f) => selected.has(f));
+    ctx.stroke(plain);
+    if (picked !== null) {
       ctx.fillStyle = c.selected;
-      ctx.fill();
+      ctx.fill(picked);
       ctx.strokeStyle = c.selectedRim;
-      ctx.stroke();
+      ctx.stroke(picked);
     }
+    ctx.translate(0, -cy);
   }
   ctx.restore();
 
@@ -255,6 +310,7 @@ export function drawCurrentKeys(
     if (cy > height + row.size) break;
     const i = lowerBound(row.frames, current);
     if (row.frames[i] !== current) continue;
+    ctx.beginPath();
     diamondsPath(ctx, scale, [current], cy, row.size + 1);
     ctx.stroke();
   }

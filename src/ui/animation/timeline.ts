@@ -34,6 +34,7 @@ import {
   ROW_HEIGHT_PX,
 } from '../kit/index.ts';
 import {
+  DiamondPaths,
   drawCurrentKeys,
   drawTrack,
   type FrameScale,
@@ -108,6 +109,7 @@ export class Timeline {
   #layerDrawn = false;
   /** The rows of the last full repaint: the rims go on the same rows. */
   #layerRows: TrackRows = NO_HOST.trackRows(0);
+  readonly #diamondPaths = new DiamondPaths();
   #painted = { frame: -1, endFrame: -1 };
   /** The scrub being followed. */
   #drag: PointerDrag | null = null;
@@ -330,7 +332,7 @@ export class Timeline {
   /** The whole track but the rims, with the rows of the last full repaint (User Timing TRACK_PAINT_MEASURE). */
   #drawTrack(ctx: CanvasRenderingContext2D, layout: TrackLayout, scale: FrameScale): void {
     const startedAt = performance.now();
-    drawTrack(ctx, layout, scale, this.#layerRows, this.#colors!);
+    drawTrack(ctx, layout, scale, this.#layerRows, this.#colors!, this.#diamondPaths);
     performance.measure(TRACK_PAINT_MEASURE, { start: startedAt });
   }
 
