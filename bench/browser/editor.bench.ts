@@ -57,6 +57,11 @@ const STEP_PARTS: [keyof StepCost, string][] = [
   ['applyMs', '  of which anim-apply'],
   ['outsideRenderMs', 'outside WebGL: handler + frame − render − wait'],
 ];
+/** STEP_PARTS and, for key steps (traced tasks), the main thread's CPU time of the same. */
+const KEY_STEP_PARTS: [keyof StepCost, string][] = [
+  ...STEP_PARTS,
+  ['cpuOutsideRenderMs', 'main-thread CPU time of it (Chrome trace, thread time)'],
+];
 /** A discrete action (a click) should not be a long task. */
 const CLICK_BUDGET_MS = 50;
 
@@ -420,6 +425,7 @@ test('the editor on a 1000-node, 1000-keyframe scene', async ({ page, browser })
         [
           actionRow('ArrowDown (select the next row)', arrows.steps, FRAME_BUDGET_MS, targets),
           medianRow('ArrowDown (select the next row)', arrows.steps, ARROW_MEDIAN_MS, targets),
+          cpuMedianRow('ArrowDown (select the next row)', arrows.steps, ARROW_MEDIAN_MS, targets),
         ],
       ),
     );
@@ -427,7 +433,7 @@ test('the editor on a 1000-node, 1000-keyframe scene', async ({ page, browser })
     console.log(
       formatTable(
         ['ArrowDown per step', 'median ms', 'p95 ms', 'max ms'],
-        stepRows(arrows.steps, STEP_PARTS),
+        stepRows(arrows.steps, KEY_STEP_PARTS),
       ),
     );
   }
@@ -483,6 +489,21 @@ function medianRow(label: string, steps: StepCost[], limit: number, targets: Tar
     String(s.n),
     ...statCells(s),
     ...targets.check(`${label}: median step outside WebGL rendering`, s.median, limit),
+  ];
+}
+
+/** A table row for the median main-thread CPU time of traced key steps (cpuOutsideRenderMs). */
+function cpuMedianRow(label: string, steps: StepCost[], limit: number, targets: Targets): string[] {
+  const s = stats(steps.map((t) => t.cpuOutsideRenderMs ?? Number.NaN));
+  return [
+    `${label}, median CPU`,
+    String(s.n),
+    ...statCells(s),
+    ...targets.check(
+      `${label}: median main-thread CPU time outside WebGL rendering`,
+      s.median,
+      limit,
+    ),
   ];
 }
 

@@ -179,7 +179,7 @@ export async function keySteps(
   keys: readonly string[],
   count: number,
 ): Promise<StepsResult> {
-  const trace = await GpuTrace.start(page);
+  const trace = await GpuTrace.start(page, { tasks: true });
   const result = await page.evaluate(
     async ({ selector, keys, count }) => {
       const probe = window.__bench;
@@ -210,7 +210,8 @@ export async function keySteps(
     },
     { selector, keys, count },
   );
-  return { ...result, steps: stepCosts(result.steps, await trace.stop(page)) };
+  const { waits, tasks } = await trace.stopWithTasks(page);
+  return { ...result, steps: stepCosts(result.steps, waits, tasks) };
 }
 
 export interface OutlinerResult<Step = StepCost> {

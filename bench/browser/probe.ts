@@ -24,6 +24,8 @@ export interface MutationCount {
 
 /** One step (an input handler and the frame it caused), in page time (ms). */
 export interface StepTiming {
+  /** When the handler started (page ms). */
+  handlerStart: number;
   /** The synchronous handler (the dispatched event), ms. */
   handlerMs: number;
   /** The first animation-frame callback of the next frame. */
@@ -226,6 +228,7 @@ export function installProbe(): void {
       const callbacksEnd = performance.now();
       const paintedAt = await nextTask();
       return {
+        handlerStart: t0,
         handlerMs,
         frameStart,
         callbacksEnd,

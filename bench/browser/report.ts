@@ -39,7 +39,10 @@ export type StepPart = keyof StepCost;
 
 /** One table row per part of a series of steps: part | median | p95 | max. */
 export function stepRows(steps: readonly StepCost[], parts: [StepPart, string][]): string[][] {
-  return parts.map(([part, label]) => [label, ...statCells(stats(steps.map((s) => s[part])))]);
+  return parts.map(([part, label]) => {
+    const values = steps.map((s) => s[part]).filter((v): v is number => v !== undefined);
+    return [label, ...statCells(stats(values))];
+  });
 }
 
 export interface Target {

@@ -147,13 +147,23 @@ export interface StepCost {
   applyMs: number;
   /** handler + frame − render − readback. */
   outsideRenderMs: number;
+  /**
+   * The main thread's CPU time from the handler to the paint, less render
+   * (with tasks traced; see cpuMsIn): what the step costs the main thread,
+   * without the time it waited for a core that SwiftShader's drawing held.
+   */
+  cpuOutsideRenderMs?: number;
 }
 
-export function stepCosts(steps: readonly StepTiming[], waits: readonly Span[]): StepCost[] {
+export function stepCosts(
+  steps: readonly StepTiming[],
+  waits: readonly Span[],
+  tasks?: readonly TaskSpan[],
+): StepCost[] {
   return steps.map((s) => {
     const frameMs = s.paintedAt - s.frameStart;
     const readbackMs = overlapMs(waits, s.frameStart, s.paintedAt);
-    return {
+    const cost: StepCost = {
       handlerMs: s.handlerMs,
       frameMs,
       renderMs: s.renderMs,
@@ -161,5 +171,12 @@ export function stepCosts(steps: readonly StepTiming[], waits: readonly Span[]):
       applyMs: s.applyMs,
       outsideRenderMs: s.handlerMs + frameMs - s.renderMs - readbackMs,
     };
+    if (tasks !== undefined) {
+      cost.cpuOutsideRenderMs = Math.max(
+        0,
+        cpuMsIn(tasks, s.handlerStart, s.paintedAt) - s.renderMs,
+      );
+    }
+    return cost;
   });
 }
