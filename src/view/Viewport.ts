@@ -89,6 +89,15 @@ export class Viewport {
   #structureDirty = true;
   #poseDirty = true;
   #selectionDirty = true;
+  /**
+   * Whether the scene's world matrices are still those of the last render:
+   * only a selection changed since (layers and the gizmo's attachment, no
+   * transform). Everything else that schedules a render (poses, structure,
+   * the camera, which the graph's camera-bound lights follow, resizes,
+   * views) clears it. Then the render skips Scene.updateMatrixWorld, a walk
+   * of every object (~3 ms at 1000 nodes).
+   */
+  #matricesCurrent = false;
   #frameAllPending = true;
   #lastScene: ReadonlyScene | null = null;
   #down: { x: number; y: number; onGizmo: boolean; id: number } | null = null;
@@ -312,6 +321,11 @@ export class Viewport {
 
   /** Schedules one render on the next animation frame (repeated calls coalesce). */
   requestRender(): void {
+    this.#matricesCurrent = false;
+    this.#scheduleRender();
+  }
+
+  #scheduleRender(): void {
     if (this.#frameHandle !== 0 || this.#disposed) return;
     this.#frameHandle = requestAnimationFrame(this.#renderFrame);
   }
@@ -345,7 +359,8 @@ export class Viewport {
     if (what === 'structure') this.#structureDirty = true;
     else if (what === 'pose') this.#poseDirty = true;
     else this.#selectionDirty = true;
-    this.requestRender();
+    if (what !== 'selection') this.#matricesCurrent = false;
+    this.#scheduleRender();
   }
 
   #onCameraMoved(byUser: boolean): void {
@@ -433,10 +448,16 @@ export class Viewport {
     if (this.#disposed) return;
     this.#sync();
     const renderer = this.#renderer;
+    // A selection-only change moves nothing: draw with the matrices as they are
+    // (ghosts and a gizmo drag may move objects outside the editor's events).
+    const reuse = this.#matricesCurrent && !this.#onionSkin.on && !this.#gizmo.engaged;
+    this.#scene.matrixWorldAutoUpdate = !reuse;
     this.#renderTiming.start();
     if (this.#quad === null) this.#draw(this.#camera, true);
     else this.#quad.render(renderer, (pane, active) => this.#draw(pane.camera, active));
     this.#renderTiming.end();
+    this.#scene.matrixWorldAutoUpdate = true;
+    this.#matricesCurrent = true;
     this.#navigator.update(this.#camera);
     this.#updateHud();
   };

@@ -113,12 +113,14 @@ export function channelSeries(node: ReadonlySceneNode, channel: Channel): Channe
   const stride = CHANNEL_COMPONENTS[channel];
   const times = new Float64Array(keys.length);
   const values = new Float64Array(keys.length * stride);
-  keys.forEach((key, k) => {
+  // Plain loops: this runs for every channel of every node a recompile touches.
+  for (let k = 0; k < keys.length; k++) {
+    const key = keys[k];
     times[k] = key.frame;
     const value = key[channel]!;
     if (typeof value === 'number') values[k] = value;
-    else values.set(value, k * stride);
-  });
+    else for (let c = 0; c < stride; c++) values[k * stride + c] = value[c];
+  }
   return { channel, keys, times, values, stride };
 }
 

@@ -49,6 +49,7 @@ export interface NodeTracks {
 
 // Scratch for one Euler → quaternion conversion; copied out at once.
 const quatScratch = new Float64Array(4);
+const eulerScratch = new Float64Array(3);
 // Scratch for a Bezier interval: both keys' handles, then the interval's (4 per component each).
 const leaving = new Float64Array(12);
 const arriving = new Float64Array(12);
@@ -122,8 +123,14 @@ function rotationTrack(node: ReadonlySceneNode): Track {
   const series = channelSeries(node, 'rotation');
   const count = series.times.length;
   const values = new Float64Array(count * 4);
+  const angles = series.values;
   for (let k = 0; k < count; k++) {
-    values.set(eulerToQuat(series.values.subarray(k * 3, k * 3 + 3), quatScratch), k * 4);
+    // Through scratch arrays: no subarray view per key (1000 nodes × 100 keys a recompile).
+    eulerScratch[0] = angles[k * 3];
+    eulerScratch[1] = angles[k * 3 + 1];
+    eulerScratch[2] = angles[k * 3 + 2];
+    eulerToQuat(eulerScratch, quatScratch);
+    for (let c = 0; c < 4; c++) values[k * 4 + c] = quatScratch[c];
   }
   const track = createTrack(series.times, alignQuatHemispheres(values), 4);
   if (node.rotationMode !== 'euler') applyCurves(node, series, track, true);

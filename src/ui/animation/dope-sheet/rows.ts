@@ -42,8 +42,15 @@ export interface NodeLines {
 
 export const SUMMARY_KEY = 'summary';
 
+/** allNodeLines' lists, per version of the tree. */
+const linesByRoot = new WeakMap<ReadonlySceneNode, readonly NodeLine[]>();
+
 /** Every node under the root, depth first, all expanded (when no outliner is wired in). */
-export function allNodeLines(root: ReadonlySceneNode): NodeLine[] {
+export function allNodeLines(root: ReadonlySceneNode): readonly NodeLine[] {
+  // The document is immutable: a root object stands for one version of the
+  // tree, so its lines are listed once (a selection change reuses them).
+  const known = linesByRoot.get(root);
+  if (known !== undefined) return known;
   const lines: NodeLine[] = [];
   const visit = (node: ReadonlySceneNode, level: number) => {
     for (const child of node.children) {
@@ -52,6 +59,7 @@ export function allNodeLines(root: ReadonlySceneNode): NodeLine[] {
     }
   };
   visit(root, 1);
+  linesByRoot.set(root, lines);
   return lines;
 }
 
