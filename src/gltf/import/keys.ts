@@ -27,6 +27,11 @@
 // the source, measured at every frame and half frame and at the source keys.
 // Runs of equal resampled values are thinned to their ends where that changes
 // nothing (linear and slerp; Catmull-Rom tangents need every key).
+// Our exporter's holds (export/keyed-curves.ts: a Constant segment among
+// others is the held value again within a float32 step before the next
+// key, flat in a CUBICSPLINE) are recognised first: that extra key is dropped
+// and the key before it becomes Constant again, so our own files come back
+// key for key rather than resampled.
 
 import {
   alignQuatHemispheres,
@@ -47,8 +52,8 @@ export interface ImportedChannel {
   readonly frames: number[];
   /** `stride` numbers per key (rotations: unit quaternions x y z w). */
   readonly values: number[];
-  /** Per key, how the segment leaving it interpolates (absent: the scene's rule, 'auto'). */
-  readonly curves?: ChannelCurve[];
+  /** Per key, how the segment leaving it interpolates (absent, or an absent entry: the scene's rule, 'auto'). */
+  readonly curves?: (ChannelCurve | undefined)[];
   readonly resampled: boolean;
   /** Source keys whose time was not a whole frame. */
   readonly offFrameKeys: number;
@@ -83,10 +88,74 @@ function directMode(sampler: GltfSampler, mode: InterpolationMode): Direct | nul
 
 /** `mode`: how our scene interpolates this channel ('auto' keys). */
 export function importChannel(
-  sampler: GltfSampler,
+  source: GltfSampler,
   fps: number,
   mode: InterpolationMode,
 ): ImportedChannel {
+  const held = withoutHoldKeys(source, fps);
+  if (held !== null) {
+    const channel = importKeys(held.sampler, fps, mode);
+    if (!channel.resampled) {
+      const curves = channel.curves ?? channel.frames.map(() => undefined);
+      // Constant leaving the key; its handles stay (the in-handle shapes the segment before it).
+      for (const k of held.holds) curves[k] = { ...curves[k], interpolation: 'constant' };
+      return { ...channel, curves };
+    }
+  }
+  return importKeys(source, fps, mode);
+}
+
+/**
+ * The sampler without our exporter's hold keys (see the header), with the
+ * indices of the keys that hold; null when it has none. A hold key: not an
+ * end key, less than FRAME_SNAP before the next key, the value of the key
+ * before it, and (CUBICSPLINE) flat from that key.
+ */
+function withoutHoldKeys(
+  sampler: GltfSampler,
+  fps: number,
+): { sampler: GltfSampler; holds: number[] } | null {
+  const { input, output, stride, interpolation } = sampler;
+  if (interpolation === 'STEP' || input.length < 3) return null;
+  const cubic = interpolation === 'CUBICSPLINE';
+  const width = cubic ? 3 * stride : stride;
+  const at = cubic ? stride : 0; // the value within a key's output
+  const drop: boolean[] = [];
+  let dropped = 0;
+  for (let k = 1; k + 1 < input.length; k++) {
+    const gap = (input[k + 1] - input[k]) * fps;
+    if (!(gap > 0 && gap < FRAME_SNAP) || drop[k - 1]) continue;
+    let hold = true;
+    for (let c = 0; c < stride && hold; c++) {
+      hold = output[k * width + at + c] === output[(k - 1) * width + at + c];
+      // Flat: the out-tangent of the key before and the hold key's in-tangent.
+      if (cubic && hold)
+        hold = output[(k - 1) * width + 2 * stride + c] === 0 && output[k * width + c] === 0;
+    }
+    if (hold) {
+      drop[k] = true;
+      dropped++;
+    }
+  }
+  if (dropped === 0) return null;
+  const keptInput: number[] = [];
+  const keptOutput: number[] = [];
+  const holds: number[] = [];
+  for (let k = 0; k < input.length; k++) {
+    if (drop[k]) {
+      holds.push(keptInput.length - 1);
+      continue;
+    }
+    keptInput.push(input[k]);
+    for (let c = 0; c < width; c++) keptOutput.push(output[k * width + c]);
+    // The key a hold jumps to: its in-tangent belongs to the dropped jump, no segment of ours.
+    if (cubic && drop[k - 1])
+      for (let c = 0; c < stride; c++) keptOutput[keptOutput.length - width + c] = 0;
+  }
+  return { sampler: { ...sampler, input: keptInput, output: keptOutput }, holds };
+}
+
+function importKeys(sampler: GltfSampler, fps: number, mode: InterpolationMode): ImportedChannel {
   const { input, stride } = sampler;
   const sourceFrames = Array.from(input, (t) => t * fps);
   const offFrameKeys = sourceFrames.filter(

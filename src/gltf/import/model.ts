@@ -296,7 +296,8 @@ function nodeKeys(
     for (let k = 0; k < frames.length; k++) {
       const key = keyAt(frames[k]);
       key[path] = value(k);
-      if (curves !== undefined) setCurve(key, path, curves[k]);
+      const curve = curves?.[k];
+      if (curve !== undefined) setCurve(key, path, curve);
     }
   }
   return [...byFrame.values()].sort((a, b) => a.frame - b.frame);
