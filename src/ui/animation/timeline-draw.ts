@@ -85,41 +85,6 @@ export interface TrackLayout {
   headerWidth: number;
 }
 
-/** What each context was last asked for and what it made of it (the font getter's normal form). */
-const fonts = new WeakMap<CanvasRenderingContext2D, { asked: string; normal: string }>();
-
-/**
- * `ctx.font = font`, skipped when the context already has it: setting a
- * font parses it and resolves its families again (measured: ~1 ms a paint
- * here, the most expensive call of a repaint). A canvas resize resets the
- * context's font, which the getter then shows.
- */
-export function useFont(ctx: CanvasRenderingContext2D, font: string): void {
-  const last = fonts.get(ctx);
-  if (last !== undefined && last.asked === font && ctx.font === last.normal) return;
-  ctx.font = font;
-  fonts.set(ctx, { asked: font, normal: ctx.font });
-}
-
-const RULER_FONT = '10px ui-monospace, monospace';
-/** Widths of the ruler's labels (frame numbers, the same ones paint after paint) in RULER_FONT. */
-const rulerLabelWidths = new Map<string, number>();
-
-/**
- * The width of ruler label `label`, measured once: measureText shapes the
- * text every time (measured: ~3 ms of a 1000-keyframe repaint for 17 labels
- * on a busy main thread).
- */
-function rulerLabelWidth(ctx: CanvasRenderingContext2D, label: string): number {
-  let width = rulerLabelWidths.get(label);
-  if (width === undefined) {
-    if (rulerLabelWidths.size >= 4096) rulerLabelWidths.clear();
-    width = ctx.measureText(label).width;
-    rulerLabelWidths.set(label, width);
-  }
-  return width;
-}
-
 /** Index of the first entry of sorted `frames` that is >= `frame`. */
 export function lowerBound(frames: readonly number[], frame: number): number {
   let lo = 0;
@@ -249,7 +214,7 @@ export function drawTrack(
   const { major, minor } = tickSteps(pxPerFrame);
   const firstTick = Math.max(0, Math.ceil(scale.start / minor) * minor);
   ctx.lineWidth = 1;
-  useFont(ctx, RULER_FONT);
+  ctx.font = '10px ui-monospace, monospace';
   ctx.textBaseline = 'middle';
   ctx.textAlign = 'left';
   const minorPath = new Path2D();
@@ -266,7 +231,7 @@ export function drawTrack(
       gridPath.lineTo(x, height);
       const label = String(Math.round(f));
       // A label that would run off the right edge is left out rather than cut.
-      if (x + 3 + rulerLabelWidth(ctx, label) <= width) {
+      if (x + 3 + ctx.measureText(label).width <= width) {
         ctx.fillStyle = c.textDim;
         ctx.fillText(label, x + 3, rulerHeight / 2 - 2);
       }

@@ -6,7 +6,7 @@
 // here is drawn from numbers the caller computed (samples.ts, view.ts); it
 // decides nothing.
 
-import { tickSteps, useFont } from '../timeline-draw.ts';
+import { tickSteps } from '../timeline-draw.ts';
 import {
   formatTick,
   frameToX,
@@ -173,7 +173,7 @@ function drawAxes(ctx: CanvasRenderingContext2D, p: GraphPaint, c: GraphColors):
   ctx.fillStyle = c.gridMajor;
   ctx.fillRect(0, r.top - 1, p.width, 1);
   ctx.fillRect(r.left - 1, 0, 1, p.height);
-  useFont(ctx, '10px ui-monospace, monospace');
+  ctx.font = '10px ui-monospace, monospace';
   ctx.textBaseline = 'middle';
   // Frame labels.
   const { major, minor } = tickSteps(1 / per.frames);
@@ -295,7 +295,7 @@ export function paintGraph(ctx: CanvasRenderingContext2D, p: GraphPaint, c: Grap
   // The playhead's frame in the ruler, as a tag.
   if (px >= r.left && px <= r.left + r.width) {
     const label = String(Math.round(p.playheadFrame));
-    useFont(ctx, '600 10px ui-monospace, monospace');
+    ctx.font = '600 10px ui-monospace, monospace';
     const tw = ctx.measureText(label).width + 8;
     ctx.fillStyle = c.playhead;
     ctx.fillRect(px - tw / 2, 2, tw, r.top - 5);
@@ -304,7 +304,7 @@ export function paintGraph(ctx: CanvasRenderingContext2D, p: GraphPaint, c: Grap
     ctx.fillText(label, px, r.top / 2 - 1);
   }
   if (p.normalized) {
-    useFont(ctx, '10px system-ui, sans-serif');
+    ctx.font = '10px system-ui, sans-serif';
     ctx.textAlign = 'left';
     ctx.fillStyle = c.textDim;
     ctx.fillText('Normalized', r.left + 6, r.top + 10);
