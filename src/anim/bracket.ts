@@ -86,9 +86,13 @@ function bucketOf(t: number, origin: number, scale: number, buckets: number): nu
 /**
  * A `KeyIndex` over strictly increasing, finite `times`, or null when there
  * are fewer than KEY_INDEX_MIN_KEYS keys or the span is too short or too long
- * for its bucket length to be a finite positive number. O(K).
+ * for its bucket length to be a finite positive number. O(K). `allocate`
+ * gives the table's zeroed Int32Array (a view of a shared buffer, say).
  */
-export function buildKeyIndex(times: Float64Array): KeyIndex | null {
+export function buildKeyIndex(
+  times: Float64Array,
+  allocate: (length: number) => Int32Array = (length) => new Int32Array(length),
+): KeyIndex | null {
   const keyCount = times.length;
   if (keyCount < KEY_INDEX_MIN_KEYS) return null;
   const last = keyCount - 1;
@@ -99,7 +103,7 @@ export function buildKeyIndex(times: Float64Array): KeyIndex | null {
   for (let j = 0; j < keyCount && even; j++)
     even = bucketOf(times[j], origin, scale, keyCount) === j;
   if (even) return { origin, scale, start: null };
-  const start = new Int32Array(keyCount + 1);
+  const start = allocate(keyCount + 1);
   // start[b] = last key whose bucket is < b; the keys' buckets never decrease.
   for (let b = 0, j = 0; b <= keyCount; b++) {
     while (j < last && bucketOf(times[j + 1], origin, scale, keyCount) < b) j++;

@@ -3,7 +3,7 @@
 // Angles are DEGREES in the Euler API and quaternions are [x, y, z, w].
 export { TrackBank } from './bank.ts';
 export { clampHandleFrame, setIntervalBezier } from './bezier.ts';
-export { bracket, type KeyIndex } from './bracket.ts';
+export { bracket, buildKeyIndex, type KeyIndex } from './bracket.ts';
 export { catmullRom } from './catmull-rom.ts';
 export {
   cubicBezierEase,
@@ -27,5 +27,5 @@ export {
   sampleTrack,
 } from './sample.ts';
 export { slerp, slerpFlat } from './slerp.ts';
-export { createTrack, type Track } from './track.ts';
+export { adoptTrack, createTrack, retimeTrack, type Track } from './track.ts';
 export type { InterpolationMode, NumberBuffer } from './types.ts';

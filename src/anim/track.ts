@@ -93,28 +93,12 @@ export function createTrack(
   if (!isArrayLike(values)) {
     throw new TypeError('createTrack: values must be an array-like of numbers');
   }
-  if (typeof stride !== 'number' || !Number.isInteger(stride) || stride < 1) {
-    throw new RangeError(`createTrack: stride must be an integer >= 1, got ${showValue(stride)}`);
-  }
-  const keyCount = times.length;
-  if (keyCount === 0) throw new RangeError('createTrack: a track needs at least one key');
-  if (values.length !== keyCount * stride) {
-    throw new RangeError(
-      `createTrack: values.length is ${values.length}, expected times.length * stride = ${keyCount} * ${stride} = ${keyCount * stride}`,
-    );
-  }
-  const timesCopy = new Float64Array(keyCount);
-  for (let i = 0; i < keyCount; i++) {
+  checkShape(times.length, values.length, stride);
+  const timesCopy = new Float64Array(times.length);
+  for (let i = 0; i < times.length; i++) {
     const time: unknown = times[i];
     if (typeof time !== 'number') {
       throw new TypeError(`createTrack: times[${i}] is not a number (${showValue(time)})`);
-    }
-    if (!Number.isFinite(time)) throw new RangeError(`createTrack: times[${i}] is ${time}`);
-    if (i > 0 && !(time > timesCopy[i - 1])) {
-      const kind = time === timesCopy[i - 1] ? 'duplicates' : 'is before';
-      throw new RangeError(
-        `createTrack: times[${i}] = ${time} ${kind} times[${i - 1}] = ${timesCopy[i - 1]}; times must be strictly increasing`,
-      );
     }
     timesCopy[i] = time;
   }
@@ -126,20 +110,97 @@ export function createTrack(
         `createTrack: ${whereValue(j, stride)} is not a number (${showValue(value)})`,
       );
     }
-    if (!Number.isFinite(value)) {
-      throw new RangeError(`createTrack: ${whereValue(j, stride)} is ${value}`);
-    }
     valuesCopy[j] = value;
   }
+  return adoptTrack(timesCopy, valuesCopy, stride);
+}
+
+/**
+ * createTrack without the copies, for code that builds the Float64Arrays
+ * itself (src/scene's compile: one allocation fewer per array, and tracks of
+ * one node may share one `times`): the track keeps `times` and `values`, so
+ * the caller must never change them afterwards. Validated as createTrack
+ * validates (same RangeErrors). `index`: the key index of these very times,
+ * when another track over the same `times` has one (else built here).
+ */
+export function adoptTrack(
+  times: Float64Array,
+  values: Float64Array,
+  stride: number,
+  index?: KeyIndex | null,
+): Track {
+  checkShape(times.length, values.length, stride);
+  checkTimes(times);
+  for (let j = 0; j < values.length; j++) {
+    if (!Number.isFinite(values[j])) {
+      throw new RangeError(`createTrack: ${whereValue(j, stride)} is ${values[j]}`);
+    }
+  }
+  return newTrack(times, values, stride, index);
+}
+
+/** A track over checked arrays, with every field set (one object shape for all tracks). */
+function newTrack(
+  times: Float64Array,
+  values: Float64Array,
+  stride: number,
+  index: KeyIndex | null | undefined,
+): Track {
   return {
-    times: timesCopy,
-    values: valuesCopy,
+    times,
+    values,
     stride,
     cursor: 0,
     intervalCache: null,
     easing: null,
     modes: null,
     bezier: null,
-    index: buildKeyIndex(timesCopy),
+    index: index === undefined ? buildKeyIndex(times) : index,
   };
+}
+
+/**
+ * `track`'s values at new `times` (same count, strictly increasing, finite:
+ * RangeError otherwise): a new track sharing `track.values`, for keys that
+ * moved in time without changing order or value (src/scene's recompile after
+ * a retime). Only for tracks without per-interval data (modes, easing,
+ * Bezier: they depend on the times), RangeError otherwise. `index` as for
+ * adoptTrack.
+ */
+export function retimeTrack(track: Track, times: Float64Array, index?: KeyIndex | null): Track {
+  if (times.length !== track.times.length) {
+    throw new RangeError(
+      `retimeTrack: ${times.length} times for a track of ${track.times.length} keys`,
+    );
+  }
+  if (track.modes || track.easing || track.bezier) {
+    throw new RangeError('retimeTrack: the track has per-interval modes, easing or Bezier data');
+  }
+  checkTimes(times);
+  return newTrack(times, track.values, track.stride, index);
+}
+
+function checkTimes(times: Float64Array): void {
+  for (let i = 0; i < times.length; i++) {
+    const time = times[i];
+    if (!Number.isFinite(time)) throw new RangeError(`createTrack: times[${i}] is ${time}`);
+    if (i > 0 && !(time > times[i - 1])) {
+      const kind = time === times[i - 1] ? 'duplicates' : 'is before';
+      throw new RangeError(
+        `createTrack: times[${i}] = ${time} ${kind} times[${i - 1}] = ${times[i - 1]}; times must be strictly increasing`,
+      );
+    }
+  }
+}
+
+function checkShape(keyCount: number, valueCount: number, stride: number): void {
+  if (typeof stride !== 'number' || !Number.isInteger(stride) || stride < 1) {
+    throw new RangeError(`createTrack: stride must be an integer >= 1, got ${showValue(stride)}`);
+  }
+  if (keyCount === 0) throw new RangeError('createTrack: a track needs at least one key');
+  if (valueCount !== keyCount * stride) {
+    throw new RangeError(
+      `createTrack: values.length is ${valueCount}, expected times.length * stride = ${keyCount} * ${stride} = ${keyCount * stride}`,
+    );
+  }
 }

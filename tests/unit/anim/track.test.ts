@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { createTrack } from '../../../src/anim/index.ts';
+import {
+  adoptTrack,
+  createTrack,
+  retimeTrack,
+  sampleTrack,
+  setIntervalMode,
+} from '../../../src/anim/index.ts';
 
 describe('createTrack', () => {
   it('copies array-likes into Float64Arrays and sets up the sampling caches', () => {
@@ -69,5 +75,53 @@ describe('createTrack', () => {
     expect(() => createTrack([0], [null] as unknown as number[], 1)).toThrow(/values\[0\]/);
     expect(() => createTrack(5 as unknown as number[], [0], 1)).toThrow(TypeError);
     expect(() => createTrack([0], undefined as unknown as number[], 1)).toThrow(TypeError);
+  });
+});
+
+describe('adoptTrack', () => {
+  it('keeps the arrays it is given (no copy) and validates them as createTrack does', () => {
+    const times = new Float64Array([0, 2, 5]);
+    const values = new Float64Array([1, 2, 3]);
+    const track = adoptTrack(times, values, 1);
+    expect(track.times).toBe(times);
+    expect(track.values).toBe(values);
+    expect(sampleTrack(track, 1, 'linear', [0])).toEqual([1.5]);
+    expect(() => adoptTrack(new Float64Array([0, 2, 2]), values, 1)).toThrow(
+      /times\[2\] = 2 duplicates/,
+    );
+    expect(() => adoptTrack(times, new Float64Array([1, Number.NaN, 3]), 1)).toThrow(
+      /values\[1\] \(key 1, component 0\) is NaN/,
+    );
+    expect(() => adoptTrack(times, new Float64Array(4), 1)).toThrow(/values.length is 4/);
+  });
+
+  it('uses a key index it is handed for the same times', () => {
+    const times = new Float64Array(Array.from({ length: 80 }, (_, i) => i * i));
+    const first = adoptTrack(times, new Float64Array(80), 1);
+    expect(first.index).not.toBeNull();
+    const second = adoptTrack(times, new Float64Array(80).fill(2), 1, first.index);
+    expect(second.index).toBe(first.index);
+    expect(sampleTrack(second, 3000.5, 'linear', [0])).toEqual([2]);
+  });
+});
+
+describe('retimeTrack', () => {
+  it('shares the values at new times', () => {
+    const track = createTrack([0, 10, 20], [0, 0, 10, 10, 20, 20], 2);
+    const moved = retimeTrack(track, new Float64Array([0, 12, 20]));
+    expect(moved.values).toBe(track.values);
+    expect(sampleTrack(moved, 6, 'linear', [0, 0])).toEqual([5, 5]);
+    // The original is untouched.
+    expect(sampleTrack(track, 6, 'linear', [0, 0])).toEqual([6, 6]);
+  });
+
+  it('refuses times of another count or order, and tracks with per-interval data', () => {
+    const track = createTrack([0, 10, 20], [0, 1, 2], 1);
+    expect(() => retimeTrack(track, new Float64Array([0, 10]))).toThrow(
+      /2 times for a track of 3 keys/,
+    );
+    expect(() => retimeTrack(track, new Float64Array([0, 30, 20]))).toThrow(/is before/);
+    setIntervalMode(track, 0, 'constant');
+    expect(() => retimeTrack(track, new Float64Array([0, 11, 20]))).toThrow(/per-interval/);
   });
 });
