@@ -4,13 +4,13 @@
 // they tell the store what kind of change happened, so the caches stay true.
 
 import {
-  buildNodeTracks,
   type CompiledScene,
   compileScene,
   keyframeList,
   type NodeTracks,
   type Scene,
   type SceneNode,
+  TrackCache,
 } from '../scene/index.ts';
 
 interface IndexEntry {
@@ -29,8 +29,13 @@ export class DocumentStore {
   #nodeIndex: Map<string, number> | null = null;
   #lightIndex: Map<string, number> | null = null;
   #keyframes: readonly number[] | null = null;
-  /** Per node, built on first use (poseOf); dropped on every change. */
-  #tracks = new Map<SceneNode, NodeTracks>();
+  /**
+   * Every node's last tracks with the key list they were built from
+   * (src/scene TrackCache), for the compiled sampler and poseOf: kept across
+   * changes (key lists are replaced, never edited in place), so a recompile
+   * rebuilds only the nodes whose keys changed, from their last build.
+   */
+  readonly #tracks = new TrackCache();
 
   constructor(scene: Scene) {
     this.#scene = scene;
@@ -58,7 +63,6 @@ export class DocumentStore {
     this.#nodeIndex = null;
     this.#lightIndex = null;
     this.#keyframes = null;
-    this.#tracks.clear();
   }
 
   node(id: string): SceneNode | undefined {
@@ -86,7 +90,7 @@ export class DocumentStore {
   }
 
   get compiled(): CompiledScene {
-    this.#compiled ??= compileScene(this.#scene);
+    this.#compiled ??= compileScene(this.#scene, this.#tracks);
     return this.#compiled;
   }
 
@@ -109,16 +113,11 @@ export class DocumentStore {
   }
 
   /**
-   * The node's interpolation tracks (buildNodeTracks), kept until the next
-   * change, so that evaluating one node repeatedly does not rebuild them.
+   * The node's interpolation tracks (buildNodeTracks), kept with its key
+   * list, so that evaluating one node repeatedly does not rebuild them.
    */
   nodeTracks(node: SceneNode): NodeTracks {
-    let tracks = this.#tracks.get(node);
-    if (tracks === undefined) {
-      tracks = buildNodeTracks(node);
-      this.#tracks.set(node, tracks);
-    }
-    return tracks;
+    return this.#tracks.tracks(node);
   }
 
   keyframes(): readonly number[] {

@@ -13,6 +13,7 @@ export {
   segmentInterpolation,
 } from './eval/curves.ts';
 export { evaluateNode, evaluateScene, stateAt } from './eval/evaluate.ts';
+export { TrackCache } from './eval/track-cache.ts';
 export { buildNodeTracks, type NodeTracks } from './eval/tracks.ts';
 export {
   parseScene,

@@ -22,6 +22,7 @@ import { createTrack, eulerToQuat, type Track, TrackBank } from '../../anim/inde
 import type { ReadonlyScene } from '../model/readonly.ts';
 import { walkNodes } from '../model/tree.ts';
 import type { Interpolation } from '../model/types.ts';
+import type { TrackCache } from './track-cache.ts';
 import { buildNodeTracks } from './tracks.ts';
 
 /** Numbers per node in sample()'s buffer: tx ty tz, qx qy qz qw, sx sy sz. */
@@ -86,7 +87,7 @@ class CompiledSceneImpl implements CompiledScene {
   #poseBuffer: Float64Array | undefined;
   #lightBuffer: Float64Array | undefined;
 
-  constructor(scene: ReadonlyScene) {
+  constructor(scene: ReadonlyScene, cache: TrackCache | undefined) {
     const nodes = walkNodes(scene);
     const indexById = new Map<string, number>();
     this.parentIndices = new Int32Array(nodes.length).fill(-1);
@@ -101,7 +102,7 @@ class CompiledSceneImpl implements CompiledScene {
     nodes.forEach((node, i) => {
       indexById.set(node.id, i);
       this.nodeIds.push(node.id);
-      const tracks = buildNodeTracks(node);
+      const tracks = cache === undefined ? buildNodeTracks(node) : cache.tracks(node);
       translation.push(tracks.translation);
       if (tracks.eulerRotation !== undefined) {
         rotation.push(EULER_PLACEHOLDER);
@@ -130,6 +131,7 @@ class CompiledSceneImpl implements CompiledScene {
       for (const child of node.children) this.parentIndices[indexById.get(child.id)!] = parent;
     }
     this.lightNodeIndices = Int32Array.from(lightIndices);
+    cache?.keepOnly(this.nodeIds);
   }
 
   sample(frame: number, interpolation: Interpolation, out?: Float64Array): Float64Array {
@@ -173,7 +175,11 @@ class CompiledSceneImpl implements CompiledScene {
   }
 }
 
-/** Compiles `scene` into a sampler (a snapshot: recompile after edits). */
-export function compileScene(scene: ReadonlyScene): CompiledScene {
-  return new CompiledSceneImpl(scene);
+/**
+ * Compiles `scene` into a sampler (a snapshot: recompile after edits).
+ * `cache`: reuse the tracks of nodes whose key lists it has seen (TrackCache;
+ * only for documents whose key lists are replaced, never edited in place).
+ */
+export function compileScene(scene: ReadonlyScene, cache?: TrackCache): CompiledScene {
+  return new CompiledSceneImpl(scene, cache);
 }

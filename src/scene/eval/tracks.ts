@@ -16,8 +16,8 @@
 // the tracks it always did.
 
 import {
+  adoptTrack,
   alignQuatHemispheres,
-  createTrack,
   eulerToQuat,
   setIntervalBezier,
   setIntervalEasing,
@@ -33,6 +33,7 @@ import {
   segmentInterpolation,
   seriesHandles,
 } from './curves.ts';
+import { plainNodeTracks } from './plain-tracks.ts';
 
 export interface NodeTracks {
   translation: Track;
@@ -114,7 +115,8 @@ function setBezier(series: ChannelSeries, track: Track, k: number): void {
 /** A per-component track (translation, scale, colour, intensity, Euler rotation) with its curves. */
 function componentTrack(node: ReadonlySceneNode, channel: Channel): Track {
   const series = channelSeries(node, channel);
-  const track = createTrack(series.times, series.values, series.stride);
+  // The series' arrays are fresh and not used after applyCurves: the track keeps them.
+  const track = adoptTrack(series.times, series.values, series.stride);
   applyCurves(node, series, track, false);
   return track;
 }
@@ -132,7 +134,7 @@ function rotationTrack(node: ReadonlySceneNode): Track {
     eulerToQuat(eulerScratch, quatScratch);
     for (let c = 0; c < 4; c++) values[k * 4 + c] = quatScratch[c];
   }
-  const track = createTrack(series.times, alignQuatHemispheres(values), 4);
+  const track = adoptTrack(series.times, alignQuatHemispheres(values), 4);
   if (node.rotationMode !== 'euler') applyCurves(node, series, track, true);
   return track;
 }
@@ -142,9 +144,11 @@ function rotationTrack(node: ReadonlySceneNode): Track {
  * only), over the keys that carry the channel; rotations as hemisphere-aligned
  * unit quaternions, plus the Euler angles in Euler rotation mode. Per-key
  * curves set their intervals' modes and easings. A snapshot of the keys:
- * rebuild after editing them.
+ * rebuild after editing them. Tracks of one node may share their `times`.
  */
 export function buildNodeTracks(node: ReadonlySceneNode): NodeTracks {
+  const plain = plainNodeTracks(node, null);
+  if (plain !== null) return plain.tracks;
   const tracks: NodeTracks = {
     translation: componentTrack(node, 'translation'),
     rotation: rotationTrack(node),
