@@ -4,8 +4,9 @@
 // carries any subset of the node's channels); refs are a view on top of them.
 //
 // KeySelection is the ephemeral set of selected refs (not undoable, like the
-// node selection): an ordered list plus a Map of string ids for O(1) tests,
-// so drawing 10 000 diamonds asks `has` 10 000 times without searching.
+// node selection): an ordered list plus a nested map (KeyRefMap) for O(1)
+// tests, so drawing 10 000 diamonds asks `has` 10 000 times without
+// searching or building an id string.
 
 import { type Channel, hasKey, nodeChannels, type SceneNode, searchKeys } from '../scene/index.ts';
 import type { DocumentStore } from './document.ts';
@@ -100,10 +101,46 @@ export function queryKeyRefs(store: DocumentStore, query: KeyQuery = {}): KeyRef
   return out;
 }
 
+/**
+ * Values by key ref, nested node id → channel → frame: no id string is built
+ * per ref (a 10 000-key move used to build and hash two strings a key).
+ */
+export class KeyRefMap<T> {
+  readonly #nodes = new Map<string, Map<Channel, Map<number, T>>>();
+  #size = 0;
+
+  get size(): number {
+    return this.#size;
+  }
+
+  get(nodeId: string, channel: Channel, frame: number): T | undefined {
+    return this.#nodes.get(nodeId)?.get(channel)?.get(frame);
+  }
+
+  has(nodeId: string, channel: Channel, frame: number): boolean {
+    return this.#nodes.get(nodeId)?.get(channel)?.has(frame) === true;
+  }
+
+  set(nodeId: string, channel: Channel, frame: number, value: T): void {
+    let channels = this.#nodes.get(nodeId);
+    if (channels === undefined) {
+      channels = new Map();
+      this.#nodes.set(nodeId, channels);
+    }
+    let frames = channels.get(channel);
+    if (frames === undefined) {
+      frames = new Map();
+      channels.set(channel, frames);
+    }
+    if (!frames.has(frame)) this.#size++;
+    frames.set(frame, value);
+  }
+}
+
 export class KeySelection {
   #refs: readonly KeyRef[] = Object.freeze([]);
-  /** keyRefId -> the frozen ref, in the order of #refs (so no gesture rebuilds the ids). */
-  #byId = new Map<string, KeyRef>();
+  /** The refs of #refs by node, channel and frame: our own frozen copies (so no gesture copies them again). */
+  #index = new KeyRefMap<KeyRef>();
 
   get refs(): readonly KeyRef[] {
     return this.#refs;
@@ -114,78 +151,69 @@ export class KeySelection {
   }
 
   has(nodeId: string, channel: Channel, frame: number): boolean {
-    return this.#byId.has(keyRefId(nodeId, channel, frame));
+    return this.#index.has(nodeId, channel, frame);
   }
 
   /** Applies a selection gesture with already-checked refs. Returns whether it changed. */
   select(refs: readonly KeyRef[], mode: SelectMode): boolean {
-    const given = new Map<string, KeyRef>();
-    for (const ref of refs) given.set(keyRefId(ref.nodeId, ref.channel, ref.frame), ref);
-    let next: Map<string, KeyRef>;
     switch (mode) {
       case 'replace':
-        next = given;
-        break;
+        return this.#set(refs);
       case 'add':
-        next = new Map(this.#byId);
-        for (const [id, ref] of given) next.set(id, ref);
-        break;
-      case 'toggle':
-        next = new Map(this.#byId);
-        for (const [id, ref] of given) {
-          if (next.has(id)) next.delete(id);
-          else next.set(id, ref);
-        }
-        break;
+        return this.#set([...this.#refs, ...refs]);
+      case 'toggle': {
+        const given = new KeyRefMap<true>();
+        for (const ref of refs) given.set(ref.nodeId, ref.channel, ref.frame, true);
+        const kept = this.#refs.filter((ref) => !given.has(ref.nodeId, ref.channel, ref.frame));
+        const added = refs.filter((ref) => !this.has(ref.nodeId, ref.channel, ref.frame));
+        return this.#set([...kept, ...added]);
+      }
       default:
         throw new TypeError(`Unknown selection mode '${String(mode satisfies never)}'`);
     }
-    return this.#set(next);
   }
 
   /** Keeps only the refs `keep` accepts. Returns whether it changed. */
   prune(keep: (ref: KeyRef) => boolean): boolean {
     // Most document changes drop nothing: check first, build only when needed.
     if (this.#refs.every(keep)) return false;
-    const next = new Map<string, KeyRef>();
-    for (const [id, ref] of this.#byId) if (keep(ref)) next.set(id, ref);
-    return this.#set(next);
+    return this.#set(this.#refs.filter(keep));
   }
 
-  /** Renames refs that moved (`moved`: old id -> new ref), keeps the rest, drops those `keep` rejects. */
-  follow(moved: ReadonlyMap<string, KeyRef>, keep: (ref: KeyRef) => boolean): boolean {
-    const next = new Map<string, KeyRef>();
-    for (const [id, ref] of this.#byId) {
-      const to = moved.get(id);
+  /** Renames refs that moved (`moved`: old place -> new ref), keeps the rest, drops those `keep` rejects. */
+  follow(moved: KeyRefMap<KeyRef>, keep: (ref: KeyRef) => boolean): boolean {
+    const next: KeyRef[] = [];
+    for (const ref of this.#refs) {
+      const to = moved.get(ref.nodeId, ref.channel, ref.frame);
       if (to === undefined) {
-        if (keep(ref)) next.set(id, ref);
-      } else if (keep(to)) next.set(keyRefId(to.nodeId, to.channel, to.frame), to);
+        if (keep(ref)) next.push(ref);
+      } else if (keep(to)) next.push(to);
     }
     return this.#set(next);
   }
 
-  #set(next: Map<string, KeyRef>): boolean {
-    const current = this.#byId;
-    if (next.size === current.size) {
-      let same = true;
-      for (const id of next.keys()) {
-        if (!current.has(id)) {
-          same = false;
-          break;
-        }
+  /** Selects `refs` (in order; a repeated ref counts once, where it first comes). */
+  #set(refs: readonly KeyRef[]): boolean {
+    const current = this.#index;
+    const index = new KeyRefMap<KeyRef>();
+    const list: KeyRef[] = [];
+    let same = true;
+    for (const ref of refs) {
+      const { nodeId, channel, frame } = ref;
+      if (index.has(nodeId, channel, frame)) continue;
+      // Refs already selected are our own frozen copies: kept, not copied again.
+      // A literal, not a spread: V8 freezes a spread copy ~10x slower.
+      let own = current.get(nodeId, channel, frame);
+      if (own === undefined) {
+        same = false;
+        own = Object.freeze({ nodeId, channel, frame });
       }
-      if (same) return false;
+      index.set(nodeId, channel, frame, own);
+      list.push(own);
     }
-    // Refs already selected are our own frozen copies: kept, not copied again.
-    // A literal, not a spread: V8 freezes a spread copy ~10x slower. Replacing
-    // the values in place keeps `next`'s order and saves building another Map.
-    for (const [id, ref] of next) {
-      if (current.get(id) !== ref) {
-        next.set(id, Object.freeze({ nodeId: ref.nodeId, channel: ref.channel, frame: ref.frame }));
-      }
-    }
-    this.#byId = next;
-    this.#refs = Object.freeze([...next.values()]);
+    if (same && list.length === this.#refs.length) return false;
+    this.#index = index;
+    this.#refs = Object.freeze(list);
     return true;
   }
 }

@@ -10,7 +10,7 @@
 // easing to the key that now leads it.
 
 import { type ChannelCurve, retimeCurves, SCENE_LIMITS } from '../../scene/index.ts';
-import { type KeyRef, keyRefId, queryKeyRefs } from '../key-refs.ts';
+import { type KeyRef, KeyRefMap, queryKeyRefs } from '../key-refs.ts';
 import type { Transaction } from './edits.ts';
 import {
   checkRefs,
@@ -28,8 +28,8 @@ import type { CommandInfo } from './types.ts';
 import { isFiniteNumber } from './validate.ts';
 
 interface RetimeResult {
-  /** Old keyRefId -> new place, for every moved key. */
-  moves: Map<string, KeyRef>;
+  /** Old place -> new place, for every moved key. */
+  moves: KeyRefMap<KeyRef>;
   /** Where the keys landed (the copies, when duplicating). */
   landed: KeyRef[];
   /** Retimed keys that landed on the same frame as another retimed key (and lost to it). */
@@ -50,7 +50,7 @@ function retime(
   factor: number,
   keepOriginals = false,
 ): RetimeResult {
-  const result: RetimeResult = { moves: new Map(), landed: [], merged: 0 };
+  const result: RetimeResult = { moves: new KeyRefMap(), landed: [], merged: 0 };
   for (const { node, refs } of groups.values()) {
     if (refs.length === 0) continue;
     const table = new NodeKeyTable(node);
@@ -77,7 +77,7 @@ function retime(
       else result.landed.push(landed);
       frames.add(to);
       table.set(ref.channel, to, value, curve ?? null);
-      if (!keepOriginals) result.moves.set(keyRefId(node.id, ref.channel, ref.frame), landed);
+      if (!keepOriginals) result.moves.set(node.id, ref.channel, ref.frame, landed);
     }
     tx.replaceKeys(node, table.toKeys());
   }

@@ -1,6 +1,6 @@
 // What a command builder returns once it has made its edits through a Transaction.
 
-import type { KeyRef } from '../key-refs.ts';
+import type { KeyRef, KeyRefMap } from '../key-refs.ts';
 
 export interface CommandInfo {
   /** The undo label, e.g. 'Move UpperArm'. */
@@ -11,8 +11,8 @@ export interface CommandInfo {
   ids?: string[];
   /** Shown to the user (level warning) after the command went through. */
   warning?: string;
-  /** Key commands: selected keys that moved, by their old keyRefId, and where they are now. */
-  keyMoves?: ReadonlyMap<string, KeyRef>;
+  /** Key commands: keys that moved, by their old place, and where they are now. */
+  keyMoves?: KeyRefMap<KeyRef>;
   /** Key commands: the keys that should be selected afterwards (pasted or duplicated ones). */
   keys?: readonly KeyRef[];
 }
