@@ -24,6 +24,8 @@ export class DocumentStore {
   sourceName: string | null = null;
   /** Bumped on every change; consumers compare it to know when to rebuild their own caches. */
   #version = 0;
+  /** No change but of key lists since the last takeKeysOnly(). */
+  #keysOnly = true;
   #index: Map<string, IndexEntry> | null = null;
   #compiled: CompiledScene | null = null;
   #nodeIndex: Map<string, number> | null = null;
@@ -49,16 +51,28 @@ export class DocumentStore {
     return this.#version;
   }
 
+  /** Whether every change since the last call replaced key lists only; starts over. */
+  takeKeysOnly(): boolean {
+    const keysOnly = this.#keysOnly;
+    this.#keysOnly = true;
+    return keysOnly;
+  }
+
   /** Swaps the whole document (New / Open and their undo). */
   replace(scene: Scene): void {
     this.#scene = scene;
-    this.changed(true);
+    this.changed('structure');
   }
 
-  /** Call after mutating the scene; `structure` when nodes were inserted, removed or moved. */
-  changed(structure: boolean): void {
+  /**
+   * Call after mutating the scene: 'keys' when only key lists were replaced,
+   * 'fields' for node or scene fields, 'structure' when nodes were inserted,
+   * removed or moved.
+   */
+  changed(what: 'keys' | 'fields' | 'structure'): void {
     this.#version++;
-    if (structure) this.#index = null;
+    if (what !== 'keys') this.#keysOnly = false;
+    if (what === 'structure') this.#index = null;
     this.#compiled = null;
     this.#nodeIndex = null;
     this.#lightIndex = null;

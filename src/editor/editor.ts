@@ -902,7 +902,7 @@ export class Editor {
     this.#frame = frame;
     if (this.playing) this.#playback.rebase(frame);
 
-    this.#emitter.emit('document', { reason });
+    this.#emitter.emit('document', { reason, keysOnly: this.#store.takeKeysOnly() });
     if (selectionChanged) this.#emitSelection();
     this.#keys.documentChanged();
     if (this.pendingIds.length !== pendingBefore) {

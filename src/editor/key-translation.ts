@@ -111,7 +111,7 @@ export class KeyTranslationEditing {
     if (preview) {
       const before = this.#preview?.before ?? node.keys;
       node.keys = result.keys;
-      this.#host.store.changed(false);
+      this.#host.store.changed('keys');
       this.#preview = { nodeId, frame, label: result.label, before };
       this.#host.changed(`Preview ${result.label}`);
       return;
@@ -121,7 +121,7 @@ export class KeyTranslationEditing {
     if (this.#preview !== null) {
       node.keys = before;
       this.#preview = null;
-      this.#host.store.changed(false);
+      this.#host.store.changed('keys');
     }
     this.#host.run((tx) => {
       if (JSON.stringify(result.keys) !== JSON.stringify(before)) tx.replaceKeys(node, result.keys);
@@ -137,7 +137,7 @@ export class KeyTranslationEditing {
     const node = this.#host.store.node(preview.nodeId);
     if (node === undefined) return;
     node.keys = preview.before;
-    this.#host.store.changed(false);
+    this.#host.store.changed('keys');
     this.#host.changed(`Cancel ${preview.label}`);
   }
 

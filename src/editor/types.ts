@@ -24,8 +24,13 @@ export const DEFAULT_PREFS: Readonly<EditorPrefs> = Object.freeze({
 export type NoticeLevel = 'info' | 'warning' | 'error';
 
 export interface EditorEvents {
-  /** The document changed (any command, undo, redo, open, new). `reason` is the command label. */
-  document: { reason: string };
+  /**
+   * The document changed (any command, undo, redo, open, new). `reason` is the
+   * command label. `keysOnly`: nothing but key lists changed (no node added,
+   * removed, moved or otherwise edited, no scene setting): panels that show
+   * the tree or node fields have nothing to rebuild.
+   */
+  document: { reason: string; keysOnly: boolean };
   /** Selection changed. */
   selection: { ids: readonly string[] };
   /** The current frame changed (scrub, playback tick, goTo). */

@@ -173,7 +173,8 @@ export class Viewport {
     canvas.addEventListener('contextmenu', (e) => e.preventDefault());
 
     const on = this.#unsubscribe;
-    on.push(editor.on('document', () => this.#invalidate('structure')));
+    // Key edits change poses only: the three.js graph (meshes, materials, lights) stays.
+    on.push(editor.on('document', (e) => this.#invalidate(e.keysOnly ? 'pose' : 'structure')));
     on.push(editor.on('selection', () => this.#invalidate('selection')));
     on.push(editor.on('frame', () => this.#invalidate('pose')));
     on.push(editor.on('pose', () => this.#invalidate('pose')));

@@ -88,15 +88,15 @@ export function applyEdit(store: DocumentStore, edit: Edit, forward: boolean): v
   switch (edit.kind) {
     case 'keys':
       requireNode(store, edit.id).keys = forward ? edit.after : edit.before;
-      store.changed(false);
+      store.changed('keys');
       return;
     case 'node':
       assignFields(requireNode(store, edit.id), forward ? edit.after : edit.before);
-      store.changed(false);
+      store.changed('fields');
       return;
     case 'scene':
       Object.assign(store.scene, forward ? edit.after : edit.before);
-      store.changed(false);
+      store.changed('fields');
       return;
     case 'insert':
     case 'remove': {
@@ -105,14 +105,14 @@ export function applyEdit(store: DocumentStore, edit: Edit, forward: boolean): v
       } else {
         removeNode(store.scene, edit.node.id);
       }
-      store.changed(true);
+      store.changed('structure');
       return;
     }
     case 'move':
       // Direct splices rather than scene.moveNode: the inverse place is
       // already known to be valid, and both directions use the same rule.
       moveTo(store, edit.id, forward ? edit.to : edit.from);
-      store.changed(true);
+      store.changed('structure');
       return;
     case 'document':
       store.sourceName = forward ? edit.sourceAfter : edit.sourceBefore;

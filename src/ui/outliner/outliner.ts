@@ -93,7 +93,8 @@ export class Outliner {
     });
 
     this.#offs.push(
-      editor.on('document', () => this.update()),
+      // Key edits leave the tree as it is: redraw the visible rows, no re-flatten.
+      editor.on('document', (e) => (e.keysOnly ? this.#render() : this.update())),
       editor.on('selection', () => this.#onSelection()),
       editor.on('pending', () => {
         this.#pending = new Set(editor.pendingIds);

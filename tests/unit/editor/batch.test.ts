@@ -19,7 +19,7 @@ describe('editor.batch', () => {
     expect(editor.node('box')?.name).toBe('Crate');
     expect(editor.undoDepth).toBe(depth + 1);
     expect(editor.undoLabel).toBe('Rename 2 nodes');
-    expect(events.of('document')).toEqual([{ reason: 'Rename 2 nodes' }]);
+    expect(events.of('document')).toEqual([{ reason: 'Rename 2 nodes', keysOnly: false }]);
     expect(events.of('history')).toEqual([{ undoLabel: 'Rename 2 nodes', redoLabel: null }]);
 
     editor.undo();

@@ -74,7 +74,7 @@ describe('openFile', () => {
     expect(editor.selection).toEqual([]);
     expect(editor.frame).toBe(0);
     expect(editor.pendingIds).toEqual([]);
-    expect(events.of('document')).toEqual([{ reason: 'Open teapots.json' }]);
+    expect(events.of('document')).toEqual([{ reason: 'Open teapots.json', keysOnly: false }]);
     expect(events.of('file')).toEqual([{ name: 'teapots.json', dirty: false }]);
     expect(events.of('notice')).toEqual([]);
 

@@ -56,7 +56,7 @@ describe('moveKeys', () => {
     expect(framesOf(editor, 'arm', 'translation')).toEqual([0, 10, 20, 30]);
     expect(keyAt(editor, 'arm', 13)).toEqual({ frame: 13, rotation: value });
     expect(editor.undoLabel).toBe('Move 1 key');
-    expect(events.of('document')).toEqual([{ reason: 'Move 1 key' }]);
+    expect(events.of('document')).toEqual([{ reason: 'Move 1 key', keysOnly: true }]);
     const after = snapshot(editor);
     editor.undo();
     expect(snapshot(editor)).toBe(before);
@@ -267,5 +267,44 @@ describe('keyRefs frame ranges', () => {
     expect(editor.keyRefs({ fromFrame: 4, toFrame: 20 })).toEqual(
       all.filter((r) => r.frame >= 4 && r.frame <= 20),
     );
+  });
+});
+
+describe("the document event's keysOnly", () => {
+  it('is true when only key lists changed (key commands, their undo and redo), false otherwise', () => {
+    const { editor, events } = makeEditor();
+    let seen = 0;
+    // The last document event's keysOnly; fails when the step emitted none.
+    const keysOnly = () => {
+      const all = events.of('document');
+      expect(all.length).toBeGreaterThan(seen);
+      seen = all.length;
+      return all.at(-1)?.keysOnly;
+    };
+    editor.moveKeys(editor.keyRefs({ nodeIds: ['arm'], fromFrame: 30, toFrame: 30 }), 2);
+    expect(keysOnly()).toBe(true);
+    editor.undo();
+    expect(keysOnly()).toBe(true);
+    editor.redo();
+    expect(keysOnly()).toBe(true);
+    editor.goToFrame(15);
+    editor.keyframeIt();
+    expect(keysOnly()).toBe(true);
+    editor.renameNode('box', 'Crate');
+    expect(keysOnly()).toBe(false);
+    editor.undo();
+    expect(keysOnly()).toBe(false);
+    editor.addNode({ type: 'group' });
+    expect(keysOnly()).toBe(false);
+    editor.setInterpolation(editor.scene.interpolation === 'linear' ? 'catmull-rom' : 'linear');
+    expect(keysOnly()).toBe(false);
+    // A batch with a key edit and a rename is not keys only.
+    editor.batch('Both', () => {
+      editor.deleteKeys(editor.keyRefs({ nodeIds: ['arm'], fromFrame: 32, toFrame: 32 }));
+      editor.renameNode('box', 'Crate');
+    });
+    expect(keysOnly()).toBe(false);
+    editor.setRotationMode('arm', 'euler');
+    expect(keysOnly()).toBe(false);
   });
 });

@@ -30,7 +30,10 @@ describe('setKeyTranslation', () => {
     expect(editor.node('arm')!.keys[1].translation).toEqual([23, 0, 0]);
     // The compiled scene follows the preview (the path is drawn from it).
     expect(editor.compiled).not.toBe(compiledBefore);
-    expect(events.of('document').at(-1)).toEqual({ reason: 'Preview Move Arm key 30' });
+    expect(events.of('document').at(-1)).toEqual({
+      reason: 'Preview Move Arm key 30',
+      keysOnly: true,
+    });
     editor.setKeyTranslation('arm', 30, [24, 0, 0]);
     expect(editor.undoDepth).toBe(1);
     expect(editor.node('arm')!.keys[1].translation).toEqual([24, 0, 0]);

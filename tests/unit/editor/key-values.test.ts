@@ -81,7 +81,7 @@ describe('previewBatch', () => {
     }
     expect(editor.undoDepth).toBe(0);
     expect(editor.previewing).toBe('Move 1 key');
-    expect(events.of('document').at(-1)).toEqual({ reason: 'Preview Move 1 key' });
+    expect(events.of('document').at(-1)).toEqual({ reason: 'Preview Move 1 key', keysOnly: true });
     expect(evaluateScene(editor.scene, 35).get('arm')!.translation).toEqual([8, 0, 0]);
     editor.commitPreview();
     expect(editor.previewing).toBeNull();
@@ -127,7 +127,7 @@ describe('previewBatch', () => {
     editor.previewBatch('Move 1 key', () => editor.moveKeys([ref], 2));
     editor.previewBatch('Move 1 key', () => {});
     expect(snapshot(editor)).toBe(before);
-    expect(events.of('document').at(-1)).toEqual({ reason: 'Cancel Move 1 key' });
+    expect(events.of('document').at(-1)).toEqual({ reason: 'Cancel Move 1 key', keysOnly: true });
     editor.commitPreview();
     expect(editor.undoDepth).toBe(0);
     editor.batch('Outer', () => {

@@ -13,7 +13,10 @@ describe('Editor.setLighting', () => {
     expect(editor.undoLabel).toBe('Set lighting to Classic');
     expect(editor.dirty).toBe(true);
     expect(serializeScene(editor.scene)).toContain('"lighting": "classic"');
-    expect(events.of('document').at(-1)).toEqual({ reason: 'Set lighting to Classic' });
+    expect(events.of('document').at(-1)).toEqual({
+      reason: 'Set lighting to Classic',
+      keysOnly: false,
+    });
     editor.undo();
     expect(editor.scene.lighting ?? 'physical').toBe('physical');
     expect(serializeScene(editor.scene)).not.toContain('lighting');
