@@ -260,6 +260,57 @@ test('a mesh shows its primitive parameters and material colour', async ({ page 
   app.expectNoErrors();
 });
 
+test('meshes of different primitives each show their own parameters, back and forth', async ({
+  page,
+}) => {
+  // The type sections of a kind are kept while another kind is shown (inspector.ts #showKind):
+  // coming back must show the node now selected, not the one they were built for.
+  const app = await openApp(page);
+  const meshes = nodesOf(sample).filter(
+    (n) => n.type === 'mesh' && n.primitive.kind !== 'placeholder' && hasUniqueName(sample, n),
+  );
+  const first = meshes[0];
+  const other = meshes.find(
+    (n) => n.type === 'mesh' && first?.type === 'mesh' && n.primitive.kind !== first.primitive.kind,
+  );
+  expect(first && other, 'the sample has meshes of two primitives').toBeTruthy();
+  if (first?.type !== 'mesh' || other?.type !== 'mesh') return;
+  const twin = meshes.find(
+    (n) => n !== first && n.type === 'mesh' && n.primitive.kind === first.primitive.kind,
+  );
+  const labels: Record<string, string> = {
+    width: 'Width',
+    height: 'Height',
+    depth: 'Depth',
+    radius: 'Radius',
+    radiusTop: 'Radius top',
+    radiusBottom: 'Radius bottom',
+    tube: 'Tube',
+    size: 'Size',
+  };
+  const expectParams = async (mesh: typeof first) => {
+    await expect(inspector(page).getByRole('combobox', { name: 'Primitive' })).toHaveValue(
+      mesh.primitive.kind,
+    );
+    for (const [key, value] of Object.entries(mesh.primitive)) {
+      if (key !== 'kind')
+        await expect(field(page, labels[key])).toHaveValue(shown(value as number));
+    }
+  };
+  for (const mesh of [first, other, first, other, ...(twin?.type === 'mesh' ? [twin] : [])]) {
+    await selectNode(page, mesh.name);
+    await expectParams(mesh);
+  }
+  // An edit after coming back goes to the node shown.
+  await selectNode(page, first.name);
+  const [key, value] = Object.entries(first.primitive).find(([k]) => k !== 'kind')!;
+  await commit(page, labels[key], String((value as number) * 3));
+  await expect(field(page, labels[key])).toHaveValue(shown((value as number) * 3));
+  await selectNode(page, other.name);
+  await expectParams(other);
+  app.expectNoErrors();
+});
+
 test('a light shows colour and intensity at the current frame', async ({ page }) => {
   const app = await openApp(page);
   const light = nodesOf(sample).find((n) => n.type === 'light' && hasUniqueName(sample, n));

@@ -65,6 +65,14 @@ export class Inspector {
   /** The header's and transform's parts, then the type sections' part (if any). */
   #parts: InspectorPart[] = [];
   #kindPart: InspectorPart | null = null;
+  /**
+   * The type sections built so far, by kindKey (null: a kind without any):
+   * a change of kind swaps them in rather than rebuilding them (ArrowDown
+   * through meshes of different primitives rebuilt the mesh sections on
+   * every step). They read the shown node when refreshed, so any node of the
+   * kind can use them; #clear drops them all.
+   */
+  readonly #kindParts = new Map<string, InspectorPart | null>();
   #iconBox: HTMLElement | null = null;
   // Header pieces (live while a node is shown).
   #nameInput: HTMLInputElement | null = null;
@@ -109,7 +117,7 @@ export class Inspector {
     const kind = kindKey(node);
     if (kind !== this.#kind) {
       this.#kind = kind;
-      this.#buildKind(node);
+      this.#showKind(node, kind);
     }
 
     if (this.#multi) {
@@ -159,8 +167,9 @@ export class Inspector {
     // invalidation apiece (measured on ArrowDown in a 1000-node outliner).
     this.#body.replaceChildren();
     for (const part of this.#parts) part.dispose();
-    this.#kindPart?.dispose();
+    for (const part of this.#kindParts.values()) part?.dispose();
     this.#parts = [];
+    this.#kindParts.clear();
     this.#kindPart = null;
     this.#kind = null;
     this.#iconBox = null;
@@ -169,7 +178,7 @@ export class Inspector {
     this.#nameShown = '';
   }
 
-  /** The header and transform (or the empty message); the type sections follow in #buildKind. */
+  /** The header and transform (or the empty message); the type sections follow in #showKind. */
   #build(node: ReadonlySceneNode | undefined): void {
     this.#clear();
     if (node === undefined) {
@@ -201,27 +210,28 @@ export class Inspector {
   }
 
   /** The sections of the shown node's type (and its icon), after a change of kind. */
-  #buildKind(node: ReadonlySceneNode): void {
-    const old = this.#kindPart;
-    if (old !== null) {
-      old.el.remove();
-      old.dispose();
+  #showKind(node: ReadonlySceneNode, kind: string): void {
+    this.#kindPart?.el.remove();
+    let part = this.#kindParts.get(kind);
+    if (part === undefined) {
+      const shown = (): string => this.#shownId;
+      part =
+        node.type === 'mesh'
+          ? node.primitive.kind === 'model'
+            ? modelMeshSection(this.#editor, shown)
+            : meshSections(this.#editor, shown)
+          : node.type === 'light'
+            ? lightSection(this.#editor, shown)
+            : null;
+      this.#kindParts.set(kind, part);
     }
-    const shown = (): string => this.#shownId;
-    this.#kindPart =
-      node.type === 'mesh'
-        ? node.primitive.kind === 'model'
-          ? modelMeshSection(this.#editor, shown)
-          : meshSections(this.#editor, shown)
-        : node.type === 'light'
-          ? lightSection(this.#editor, shown)
-          : null;
-    if (this.#kindPart !== null) this.#body.append(this.#kindPart.el);
+    this.#kindPart = part;
+    if (part !== null) this.#body.append(part.el);
     this.#iconBox?.replaceChildren(icon(nodeIcon(node)));
   }
 
   #buildHeader(node: ReadonlySceneNode): HTMLElement {
-    // Its icon is drawn by #buildKind.
+    // Its icon is drawn by #showKind.
     const iconBox = h('span', 'ins-node-icon');
     this.#iconBox = iconBox;
     const name = h('input', 'ins-name', {
