@@ -82,6 +82,11 @@ function isArrayLike(value: unknown): value is ArrayLike<unknown> {
  * keys, stride not an integer ≥ 1, values.length ≠ times.length·stride, a
  * non-finite time or value, times not strictly increasing (unsorted or
  * duplicate).
+ *
+ * Kept as its own copy-and-check loop and literal rather than a call of
+ * adoptTrack: routing it through adoptTrack measured the sequential
+ * Catmull-Rom bench 0.92 -> 1.16 × three.js, twice each (V8 compiles the
+ * samplers differently depending on where their tracks' object is made).
  */
 export function createTrack(
   times: ArrayLike<number>,
@@ -93,12 +98,28 @@ export function createTrack(
   if (!isArrayLike(values)) {
     throw new TypeError('createTrack: values must be an array-like of numbers');
   }
-  checkShape(times.length, values.length, stride);
-  const timesCopy = new Float64Array(times.length);
-  for (let i = 0; i < times.length; i++) {
+  if (typeof stride !== 'number' || !Number.isInteger(stride) || stride < 1) {
+    throw new RangeError(`createTrack: stride must be an integer >= 1, got ${showValue(stride)}`);
+  }
+  const keyCount = times.length;
+  if (keyCount === 0) throw new RangeError('createTrack: a track needs at least one key');
+  if (values.length !== keyCount * stride) {
+    throw new RangeError(
+      `createTrack: values.length is ${values.length}, expected times.length * stride = ${keyCount} * ${stride} = ${keyCount * stride}`,
+    );
+  }
+  const timesCopy = new Float64Array(keyCount);
+  for (let i = 0; i < keyCount; i++) {
     const time: unknown = times[i];
     if (typeof time !== 'number') {
       throw new TypeError(`createTrack: times[${i}] is not a number (${showValue(time)})`);
+    }
+    if (!Number.isFinite(time)) throw new RangeError(`createTrack: times[${i}] is ${time}`);
+    if (i > 0 && !(time > timesCopy[i - 1])) {
+      const kind = time === timesCopy[i - 1] ? 'duplicates' : 'is before';
+      throw new RangeError(
+        `createTrack: times[${i}] = ${time} ${kind} times[${i - 1}] = ${timesCopy[i - 1]}; times must be strictly increasing`,
+      );
     }
     timesCopy[i] = time;
   }
@@ -110,9 +131,22 @@ export function createTrack(
         `createTrack: ${whereValue(j, stride)} is not a number (${showValue(value)})`,
       );
     }
+    if (!Number.isFinite(value)) {
+      throw new RangeError(`createTrack: ${whereValue(j, stride)} is ${value}`);
+    }
     valuesCopy[j] = value;
   }
-  return adoptTrack(timesCopy, valuesCopy, stride);
+  return {
+    times: timesCopy,
+    values: valuesCopy,
+    stride,
+    cursor: 0,
+    intervalCache: null,
+    easing: null,
+    modes: null,
+    bezier: null,
+    index: buildKeyIndex(timesCopy),
+  };
 }
 
 /**
