@@ -26,6 +26,18 @@ const keyframeSet = new Set(nodesOf(sample).flatMap((n) => n.keys.map((k) => k.f
 /** Off-key frames to edit at: not keyframes of the sample. */
 const offKey = [between, between + 1, between + 2].filter((f) => !keyframeSet.has(f));
 
+/** The Inspector's field label of each primitive parameter. */
+const PARAM_FIELDS: Record<string, string> = {
+  width: 'Width',
+  height: 'Height',
+  depth: 'Depth',
+  radius: 'Radius',
+  radiusTop: 'Radius top',
+  radiusBottom: 'Radius bottom',
+  tube: 'Tube',
+  size: 'Size',
+};
+
 function inspector(page: Page): Locator {
   return page.getByRole('complementary', { name: 'Inspector' });
 }
@@ -232,19 +244,9 @@ test('a mesh shows its primitive parameters and material colour', async ({ page 
   expect(mesh, 'the sample has a mesh').toBeDefined();
   if (mesh?.type !== 'mesh' || mesh.primitive.kind === 'placeholder') return;
   await selectNode(page, mesh.name);
-  const labels: Record<string, string> = {
-    width: 'Width',
-    height: 'Height',
-    depth: 'Depth',
-    radius: 'Radius',
-    radiusTop: 'Radius top',
-    radiusBottom: 'Radius bottom',
-    tube: 'Tube',
-    size: 'Size',
-  };
   const params = Object.entries(mesh.primitive).filter(([k]) => k !== 'kind');
   for (const [key, value] of params) {
-    await expect(field(page, labels[key])).toHaveValue(shown(value as number));
+    await expect(field(page, PARAM_FIELDS[key])).toHaveValue(shown(value as number));
   }
   await expect(inspector(page).getByLabel('Color', { exact: true })).toHaveAttribute(
     'type',
@@ -252,11 +254,11 @@ test('a mesh shows its primitive parameters and material colour', async ({ page 
   );
   // Editing a parameter changes it (one command), and undo restores it.
   const [key, value] = params[0];
-  await commit(page, labels[key], String((value as number) * 2));
-  await expect(field(page, labels[key])).toHaveValue(shown((value as number) * 2));
+  await commit(page, PARAM_FIELDS[key], String((value as number) * 2));
+  await expect(field(page, PARAM_FIELDS[key])).toHaveValue(shown((value as number) * 2));
   await page.getByRole('slider', { name: 'Frame' }).focus();
   await page.keyboard.press('Control+z');
-  await expect(field(page, labels[key])).toHaveValue(shown(value as number));
+  await expect(field(page, PARAM_FIELDS[key])).toHaveValue(shown(value as number));
   app.expectNoErrors();
 });
 
@@ -278,23 +280,13 @@ test('meshes of different primitives each show their own parameters, back and fo
   const twin = meshes.find(
     (n) => n !== first && n.type === 'mesh' && n.primitive.kind === first.primitive.kind,
   );
-  const labels: Record<string, string> = {
-    width: 'Width',
-    height: 'Height',
-    depth: 'Depth',
-    radius: 'Radius',
-    radiusTop: 'Radius top',
-    radiusBottom: 'Radius bottom',
-    tube: 'Tube',
-    size: 'Size',
-  };
   const expectParams = async (mesh: typeof first) => {
     await expect(inspector(page).getByRole('combobox', { name: 'Primitive' })).toHaveValue(
       mesh.primitive.kind,
     );
     for (const [key, value] of Object.entries(mesh.primitive)) {
       if (key !== 'kind')
-        await expect(field(page, labels[key])).toHaveValue(shown(value as number));
+        await expect(field(page, PARAM_FIELDS[key])).toHaveValue(shown(value as number));
     }
   };
   for (const mesh of [first, other, first, other, ...(twin?.type === 'mesh' ? [twin] : [])]) {
@@ -304,8 +296,8 @@ test('meshes of different primitives each show their own parameters, back and fo
   // An edit after coming back goes to the node shown.
   await selectNode(page, first.name);
   const [key, value] = Object.entries(first.primitive).find(([k]) => k !== 'kind')!;
-  await commit(page, labels[key], String((value as number) * 3));
-  await expect(field(page, labels[key])).toHaveValue(shown((value as number) * 3));
+  await commit(page, PARAM_FIELDS[key], String((value as number) * 3));
+  await expect(field(page, PARAM_FIELDS[key])).toHaveValue(shown((value as number) * 3));
   await selectNode(page, other.name);
   await expectParams(other);
   app.expectNoErrors();
