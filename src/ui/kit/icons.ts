@@ -76,22 +76,31 @@ export function icon(name: IconName, size = 16): SVGSVGElement {
   return svg;
 }
 
+/** One parsed SVG per markup, size and stroke: icons are cloned from it (parsing markup costs ~0.3 ms). */
+const prototypes = new Map<string, SVGSVGElement>();
+
 /**
  * An aria-hidden SVG on a 16×16 viewBox, stroked and filled in currentColor;
- * `markup` must be static, trusted path markup (it is set as innerHTML).
+ * `markup` must be static, trusted path markup (parsed once as innerHTML,
+ * then cloned).
  */
 export function svgIcon(markup: string, size: number, strokeWidth: number): SVGSVGElement {
-  const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
-  svg.setAttribute('viewBox', '0 0 16 16');
-  svg.setAttribute('width', String(size));
-  svg.setAttribute('height', String(size));
-  svg.setAttribute('fill', 'none');
-  svg.setAttribute('stroke', 'currentColor');
-  svg.setAttribute('stroke-width', String(strokeWidth));
-  svg.setAttribute('stroke-linecap', 'round');
-  svg.setAttribute('stroke-linejoin', 'round');
-  svg.setAttribute('aria-hidden', 'true');
-  svg.setAttribute('focusable', 'false');
-  svg.innerHTML = markup;
-  return svg;
+  const key = `${size} ${strokeWidth} ${markup}`;
+  let proto = prototypes.get(key);
+  if (proto === undefined) {
+    proto = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+    proto.setAttribute('viewBox', '0 0 16 16');
+    proto.setAttribute('width', String(size));
+    proto.setAttribute('height', String(size));
+    proto.setAttribute('fill', 'none');
+    proto.setAttribute('stroke', 'currentColor');
+    proto.setAttribute('stroke-width', String(strokeWidth));
+    proto.setAttribute('stroke-linecap', 'round');
+    proto.setAttribute('stroke-linejoin', 'round');
+    proto.setAttribute('aria-hidden', 'true');
+    proto.setAttribute('focusable', 'false');
+    proto.innerHTML = markup;
+    prototypes.set(key, proto);
+  }
+  return proto.cloneNode(true) as SVGSVGElement;
 }
