@@ -5,6 +5,8 @@
 // evaluateScene on the sample file, run here in Node.
 
 import { expect, type Locator, type Page, test } from '@playwright/test';
+import { addNode, createMesh, createScene, ROOT_ID } from '../../src/scene/index.ts';
+import { openScene } from './app.ts';
 import {
   animatedNode,
   expectTransform,
@@ -265,8 +267,9 @@ test('a mesh shows its primitive parameters and material colour', async ({ page 
 test('meshes of different primitives each show their own parameters, back and forth', async ({
   page,
 }) => {
-  // The type sections of a kind are kept while another kind is shown (inspector.ts #showKind):
-  // coming back must show the node now selected, not the one they were built for.
+  // One Mesh part serves every primitive and keeps each kind's parameter rows while another
+  // kind is shown (object.ts meshSections): coming back must show the node now selected,
+  // not the one the rows were built for, and never another kind's rows.
   const app = await openApp(page);
   const meshes = nodesOf(sample).filter(
     (n) => n.type === 'mesh' && n.primitive.kind !== 'placeholder' && hasUniqueName(sample, n),
@@ -288,6 +291,10 @@ test('meshes of different primitives each show their own parameters, back and fo
       if (key !== 'kind')
         await expect(field(page, PARAM_FIELDS[key])).toHaveValue(shown(value as number));
     }
+    // Only this primitive's parameters: the other kind's rows are gone.
+    for (const [key, label] of Object.entries(PARAM_FIELDS)) {
+      if (!(key in mesh.primitive)) await expect(field(page, label)).toHaveCount(0);
+    }
   };
   for (const mesh of [first, other, first, other, ...(twin?.type === 'mesh' ? [twin] : [])]) {
     await selectNode(page, mesh.name);
@@ -300,6 +307,39 @@ test('meshes of different primitives each show their own parameters, back and fo
   await expect(field(page, PARAM_FIELDS[key])).toHaveValue(shown((value as number) * 3));
   await selectNode(page, other.name);
   await expectParams(other);
+  app.expectNoErrors();
+});
+
+test('a mesh the editor cannot build shows a note and "Unsupported" instead of parameters', async ({
+  page,
+}) => {
+  const app = await openApp(page);
+  const scene = createScene({ name: 'Unsupported' });
+  const spline = createMesh(scene, 'box', 'Spline');
+  spline.primitive = { kind: 'placeholder', sourceType: 'Spline' };
+  addNode(scene, ROOT_ID, spline);
+  addNode(scene, ROOT_ID, createMesh(scene, 'box', 'Crate'));
+  await openScene(page, scene);
+  const primitive = inspector(page).getByRole('combobox', { name: 'Primitive' });
+  const note = inspector(page).getByText('"Spline" meshes cannot be built here');
+  const unsupported = primitive.getByRole('option', { name: 'Unsupported' });
+  for (let round = 0; round < 2; round++) {
+    await selectNode(page, 'Spline');
+    await expect(note).toBeVisible();
+    await expect(primitive).toHaveValue('placeholder');
+    await expect(unsupported).toBeDisabled();
+    await expect(field(page, 'Width')).toHaveCount(0);
+    await selectNode(page, 'Crate');
+    await expect(field(page, 'Width')).toHaveValue(shown(1));
+    await expect(note).toHaveCount(0);
+    await expect(unsupported).toHaveCount(0);
+  }
+  // Choosing a primitive builds it: the note gives way to its parameters.
+  await selectNode(page, 'Spline');
+  await primitive.selectOption('sphere');
+  await expect(field(page, 'Radius')).toBeVisible();
+  await expect(note).toHaveCount(0);
+  await expect(unsupported).toHaveCount(0);
   app.expectNoErrors();
 });
 

@@ -13,7 +13,7 @@
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
 import type { ReadonlySceneNode } from '../../scene/index.ts';
-import { h, icon, nodeIcon } from '../kit/index.ts';
+import { h, type IconName, icon, nodeIcon } from '../kit/index.ts';
 import './inspector.css';
 import { type InspectorPart, vectorRow } from './channels.ts';
 import { modelMeshSection } from './model-mesh.ts';
@@ -37,18 +37,15 @@ function typeCaption(node: ReadonlySceneNode): string {
 }
 
 /**
- * Which type-specific sections a node needs: a change here means rebuilding
- * them (the header and the transform serve every node). Not the node's id:
- * another node of the same kind is shown in the same elements.
+ * Which type-specific sections a node needs: a change here swaps them (the
+ * header and the transform serve every node). Not the node's id: another node
+ * of the same kind is shown in the same elements. Every mesh but a model
+ * shares one part, which swaps its own parameter rows (meshSections).
  */
 function kindKey(node: ReadonlySceneNode): string {
   if (node.type === 'group') return 'group';
   if (node.type === 'light') return `light|${node.light.kind}`;
-  const primitive = node.primitive;
-  // A placeholder's note names its source type.
-  return primitive.kind === 'placeholder'
-    ? `mesh|placeholder|${primitive.sourceType}`
-    : `mesh|${primitive.kind}`;
+  return node.primitive.kind === 'model' ? 'mesh|model' : 'mesh';
 }
 
 export class Inspector {
@@ -74,6 +71,8 @@ export class Inspector {
    */
   readonly #kindParts = new Map<string, InspectorPart | null>();
   #iconBox: HTMLElement | null = null;
+  /** The icon #iconBox shows. */
+  #iconName: IconName | null = null;
   // Header pieces (live while a node is shown).
   #nameInput: HTMLInputElement | null = null;
   #caption: HTMLElement | null = null;
@@ -118,6 +117,11 @@ export class Inspector {
     if (kind !== this.#kind) {
       this.#kind = kind;
       this.#showKind(node, kind);
+    }
+    const iconName = nodeIcon(node);
+    if (iconName !== this.#iconName) {
+      this.#iconName = iconName;
+      this.#iconBox?.replaceChildren(icon(iconName));
     }
 
     if (this.#multi) {
@@ -173,6 +177,7 @@ export class Inspector {
     this.#kindPart = null;
     this.#kind = null;
     this.#iconBox = null;
+    this.#iconName = null;
     this.#nameInput = this.#caption = this.#badge = this.#multi = null;
     this.#headerTarget = null;
     this.#nameShown = '';
@@ -227,11 +232,10 @@ export class Inspector {
     }
     this.#kindPart = part;
     if (part !== null) this.#body.append(part.el);
-    this.#iconBox?.replaceChildren(icon(nodeIcon(node)));
   }
 
   #buildHeader(node: ReadonlySceneNode): HTMLElement {
-    // Its icon is drawn by #showKind.
+    // Its icon is drawn by update.
     const iconBox = h('span', 'ins-node-icon');
     this.#iconBox = iconBox;
     const name = h('input', 'ins-name', {

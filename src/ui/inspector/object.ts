@@ -104,48 +104,85 @@ function paramRow(
   return { el: row(label, [field.dom], { labelEl }), field };
 }
 
+/**
+ * The Mesh and Material sections of every mesh that is not a model: one part
+ * for all primitives. A change of primitive (another node, or the Primitive
+ * select) swaps only the parameter rows (kept per primitive kind), so moving
+ * between a box and a sphere does not rebuild the sections (issue 9 §4).
+ */
 export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
   const mesh = (): DeepReadonly<MeshNode> | undefined => {
     const node = editor.node(shown());
     return node?.type === 'mesh' ? node : undefined;
   };
-  const initial = mesh()!;
-  const kind = initial.primitive.kind;
   const fields: NumberField[] = [];
 
   const shape = select('Primitive', PRIMITIVE_KINDS, (value) => {
     if (mesh()?.primitive.kind !== value) editor.setPrimitive(shown(), { kind: value });
   });
-  if (kind === 'placeholder') {
-    shape.prepend(h('option', '', { value: 'placeholder', disabled: true }, ['Unsupported']));
+  /** The option a placeholder mesh shows in the select; in it only while one is shown. */
+  const unsupported = h('option', '', { value: 'placeholder', disabled: true }, ['Unsupported']);
+  const shapeRow = row('Primitive', [shape]);
+
+  interface ParamRows {
+    readonly els: readonly HTMLElement[];
+    readonly params: readonly { key: string; field: NumberField }[];
   }
-  const meshRows: HTMLElement[] = [row('Primitive', [shape])];
-  const params: { key: string; field: NumberField }[] = [];
-  if (initial.primitive.kind === 'placeholder') {
-    meshRows.push(
-      h('p', 'ins-note', {}, [
-        `"${initial.primitive.sourceType}" meshes cannot be built here; it is drawn as a wire box.`,
-      ]),
-    );
-  } else {
-    for (const key of Object.keys(initial.primitive)) {
-      if (key === 'kind') continue;
-      const label = PARAM_LABELS[key] ?? key;
-      // One cylinder radius may be 0 (a cone-like cylinder); every other size is > 0.
-      const range =
-        key.startsWith('radius') && kind === 'cylinder'
-          ? VALUE_LIMITS.sizeOrZero
-          : VALUE_LIMITS.size;
-      const r = paramRow(label, { step: 0.01, range }, (value) => {
-        const p = mesh()?.primitive;
-        if (p === undefined || (p as unknown as Record<string, number>)[key] === value) return;
-        editor.setPrimitive(shown(), { ...p, [key]: value } as Primitive);
-      });
-      params.push({ key, field: r.field });
-      fields.push(r.field);
-      meshRows.push(r.el);
+  /** Parameter rows per primitive kind (a placeholder's note per source type), built when first shown. */
+  const paramRows = new Map<string, ParamRows>();
+  const rowsFor = (primitive: DeepReadonly<Primitive>): ParamRows => {
+    const key =
+      primitive.kind === 'placeholder' ? `placeholder|${primitive.sourceType}` : primitive.kind;
+    let rows = paramRows.get(key);
+    if (rows !== undefined) return rows;
+    if (primitive.kind === 'placeholder') {
+      rows = {
+        els: [
+          h('p', 'ins-note', {}, [
+            `"${primitive.sourceType}" meshes cannot be built here; it is drawn as a wire box.`,
+          ]),
+        ],
+        params: [],
+      };
+    } else {
+      const kind = primitive.kind;
+      const els: HTMLElement[] = [];
+      const params: { key: string; field: NumberField }[] = [];
+      for (const param of Object.keys(primitive)) {
+        if (param === 'kind') continue;
+        const label = PARAM_LABELS[param] ?? param;
+        // One cylinder radius may be 0 (a cone-like cylinder); every other size is > 0.
+        const range =
+          param.startsWith('radius') && kind === 'cylinder'
+            ? VALUE_LIMITS.sizeOrZero
+            : VALUE_LIMITS.size;
+        const r = paramRow(label, { step: 0.01, range }, (value) => {
+          const p = mesh()?.primitive;
+          if (p === undefined || p.kind !== kind) return;
+          if ((p as unknown as Record<string, number>)[param] === value) return;
+          editor.setPrimitive(shown(), { ...p, [param]: value } as Primitive);
+        });
+        params.push({ key: param, field: r.field });
+        fields.push(r.field);
+        els.push(r.el);
+      }
+      rows = { els, params };
     }
-  }
+    paramRows.set(key, rows);
+    return rows;
+  };
+  let current: ParamRows | null = null;
+  const showRows = (primitive: DeepReadonly<Primitive>): ParamRows => {
+    const rows = rowsFor(primitive);
+    if (rows !== current) {
+      for (const el of current?.els ?? []) el.remove();
+      shapeRow.after(...rows.els);
+      current = rows;
+      if (primitive.kind === 'placeholder') shape.prepend(unsupported);
+      else unsupported.remove();
+    }
+    return rows;
+  };
 
   const setMaterial = (patch: Partial<Material>): void => editor.setMaterial(shown(), patch);
   const color = colorInput('Color', (c) => setMaterial({ color: c }));
@@ -160,7 +197,7 @@ export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
   fields.push(shininess.field, opacity.field);
 
   const el = h('div', 'ins-part', {}, [
-    section('Mesh', meshRows),
+    section('Mesh', [shapeRow]),
     section('Material', [
       row('Color', [color.el]),
       row('Specular', [specular.el]),
@@ -170,20 +207,22 @@ export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
     ]),
   ]);
 
+  const refresh = (): void => {
+    const node = mesh();
+    if (node === undefined) return;
+    const { params } = showRows(node.primitive);
+    if (shape.value !== node.primitive.kind) shape.value = node.primitive.kind;
+    const p = node.primitive as unknown as Record<string, number>;
+    for (const { key, field } of params) field.setValue(p[key]);
+    color.set(node.material.color);
+    specular.set(node.material.specular);
+    ambient.set(node.material.ambient);
+    shininess.field.setValue(node.material.shininess);
+    opacity.field.setValue(node.material.opacity);
+  };
   return {
     el,
-    refresh() {
-      const node = mesh();
-      if (node === undefined) return;
-      if (shape.value !== node.primitive.kind) shape.value = node.primitive.kind;
-      const p = node.primitive as unknown as Record<string, number>;
-      for (const { key, field } of params) field.setValue(p[key]);
-      color.set(node.material.color);
-      specular.set(node.material.specular);
-      ambient.set(node.material.ambient);
-      shininess.field.setValue(node.material.shininess);
-      opacity.field.setValue(node.material.opacity);
-    },
+    refresh,
     dispose() {
       for (const f of fields) f.dispose();
     },
