@@ -86,6 +86,8 @@ export class Viewport {
   #lightBuffer: Float64Array = new Float64Array(0);
   #view: CameraView = 'perspective';
   #frameHandle = 0;
+  /** True while #renderFrame brings the three.js scene up to date (before it draws). */
+  #syncing = false;
   #structureDirty = true;
   #poseDirty = true;
   #selectionDirty = true;
@@ -156,7 +158,11 @@ export class Viewport {
       this.#orbit.enabled = !dragging;
       this.#quad?.setDragging(dragging);
     });
-    this.#gizmo.controls.addEventListener('change', () => this.requestRender());
+    // Attaching the gizmo in #sync changes its object, which it reports as a
+    // change: that frame is drawn right after, so it must not ask for another.
+    this.#gizmo.controls.addEventListener('change', () => {
+      if (!this.#syncing) this.requestRender();
+    });
     this.#overlay.add(this.#gizmo.helper);
 
     this.#orbit = new OrbitControls(this.#camera, canvas);
@@ -447,7 +453,12 @@ export class Viewport {
   readonly #renderFrame = (): void => {
     this.#frameHandle = 0;
     if (this.#disposed) return;
-    this.#sync();
+    this.#syncing = true;
+    try {
+      this.#sync();
+    } finally {
+      this.#syncing = false;
+    }
     const renderer = this.#renderer;
     // A selection-only change moves nothing: draw with the matrices as they are
     // (ghosts and a gizmo drag may move objects outside the editor's events).

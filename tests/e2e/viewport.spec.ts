@@ -212,6 +212,36 @@ async function dragAlong(page: Page, from: Point, along: Point, distance: number
   }
 }
 
+test('a selection change draws the viewport once, gizmo and outline included', async ({ page }) => {
+  const { canvas, errors } = await openApp(page);
+  // Every drawn frame leaves one 'viewport-render' measure (src/view/perf.ts RENDER_MEASURE).
+  await page.evaluate(() => {
+    const w = window as unknown as { drawn: number };
+    w.drawn = 0;
+    new PerformanceObserver((list) => {
+      w.drawn += list.getEntriesByName('viewport-render').length;
+    }).observe({ type: 'measure' });
+  });
+  const drawnAfter = async (action: () => Promise<void>): Promise<number> => {
+    await page.evaluate(() => {
+      (window as unknown as { drawn: number }).drawn = 0;
+    });
+    await action();
+    // Ten frames later nothing is still on its way.
+    await page.evaluate(async () => {
+      for (let i = 0; i < 10; i++) await new Promise((r) => requestAnimationFrame(r));
+    });
+    return page.evaluate(() => (window as unknown as { drawn: number }).drawn);
+  };
+  const other = tree(page).getByRole('treeitem').nth(2);
+  for (const item of [treeItem(page, BALL), other, treeItem(page, BALL)]) {
+    expect(await drawnAfter(() => item.click())).toBe(1);
+    await expect(item).toHaveAttribute('aria-selected', 'true');
+  }
+  await expect(canvas).toBeVisible();
+  expect(errors).toEqual([]);
+});
+
 test('dragging the gizmo X arrow moves the node along X in one undo step', async ({ page }) => {
   const { canvas, errors } = await openApp(page);
   const { grab, along } = await xHandle(page, canvas, BALL);
