@@ -230,6 +230,10 @@ test('a 1000-node tree renders only the visible rows and stays navigable', async
     el.scrollTop = 0;
   });
   await expect(treeItem(page, 'Box 0')).toBeVisible();
+  // The rows scrolled back in reuse the elements of rows that left: a click selects the row's own node.
+  await treeItem(page, 'Box 20').click();
+  await expect(treeItem(page, 'Box 20')).toHaveAttribute('aria-selected', 'true');
+  await expect(page.getByRole('textbox', { name: 'Name' })).toHaveValue('Box 20');
   // Collapsing a group hides its 99 children.
   await treeItem(page, 'Group 0').click({ position: { x: 12, y: 11 } });
   await expect(treeItem(page, 'Group 1')).toBeInViewport();

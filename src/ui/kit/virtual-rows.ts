@@ -41,6 +41,14 @@ export interface VirtualRowsSource<K> {
   update?(el: HTMLElement, index: number): void;
   /** Rows to keep in the DOM even when scrolled out (the focused row, a row being renamed…). */
   pinned?(): readonly (number | undefined)[];
+  /**
+   * Given, a row that leaves gives its element to a row that comes, instead
+   * of a new one: `recycle` re-keys it for row `index` (what `create` puts
+   * on it for that row alone, such as an id), and `update` must then write
+   * everything else. A row replaced in place (the dope sheet's node row when
+   * the selection moves on) is then only updated: no new elements to style.
+   */
+  recycle?(el: HTMLElement, index: number): void;
 }
 
 export interface VirtualRowsOptions {
@@ -168,6 +176,7 @@ export class VirtualRows<K> {
     if (pinnedCount > 0) wanted.sort((a, b) => a - b);
 
     const active = document.activeElement;
+    const free = source.recycle === undefined ? [] : this.#leaving(wanted, active);
     const keep = new Set<K>();
     let previous: Element | null = this.#after;
     for (const i of wanted) {
@@ -176,7 +185,9 @@ export class VirtualRows<K> {
       keep.add(key);
       let el = this.#rendered.get(key);
       if (el === undefined) {
-        el = source.create(i);
+        el = free.pop();
+        if (el === undefined) el = source.create(i);
+        else source.recycle?.(el, i);
         this.#rendered.set(key, el);
       }
       const offset = i * ROW_HEIGHT_PX;
@@ -200,10 +211,31 @@ export class VirtualRows<K> {
         this.#offsets.delete(el);
       }
     }
+    for (const el of free) {
+      el.remove();
+      this.#offsets.delete(el);
+    }
     // Moving an element in the DOM drops its focus: give it back.
     if (active instanceof HTMLElement && active !== document.activeElement && active.isConnected) {
       active.focus({ preventScroll: true });
     }
+  }
+
+  /**
+   * Takes the elements of the rendered rows that are not `wanted` out of
+   * #rendered, for rows that come to reuse. Not the focused one: it is
+   * removed as before, and focus leaves with it.
+   */
+  #leaving(wanted: readonly number[], active: Element | null): HTMLElement[] {
+    const wantedKeys = new Set<K>();
+    for (const i of wanted) wantedKeys.add(this.#source.key(i));
+    const free: HTMLElement[] = [];
+    for (const [key, el] of this.#rendered) {
+      if (wantedKeys.has(key) || el.contains(active)) continue;
+      this.#rendered.delete(key);
+      free.push(el);
+    }
+    return free;
   }
 
   /** Scrolls to `top` (CSS px): remembered now, written to the viewport in the next animation frame. */

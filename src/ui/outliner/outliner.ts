@@ -75,6 +75,9 @@ export class Outliner {
         count: () => this.#rows.length,
         key: (i) => this.#rows[i].id,
         create: (i) => createRowElement(this.#rows[i].id),
+        recycle: (el, i) => {
+          el.dataset.id = this.#rows[i].id;
+        },
         update: (el, i) => this.#updateRow(el, this.#rows[i]),
         pinned: () => [
           this.#indexOfOrUndefined(this.#focusId),

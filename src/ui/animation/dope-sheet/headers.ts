@@ -70,6 +70,8 @@ export class RowHeaders {
       count: () => this.#rows.length,
       key: (i) => this.#rows[i].key,
       create: () => createHeader(),
+      // A header is the same for every row until #update writes it: nothing to re-key.
+      recycle: () => {},
       update: (el, i) => this.#update(el, this.#rows[i]),
       pinned: () => [this.#focusKey === null ? undefined : this.#indexOf.get(this.#focusKey)],
     });
