@@ -213,6 +213,45 @@ test('a row shows that its node has unkeyed edits', async ({ page }) => {
   await expect(treeItem(page, 'Crate')).not.toHaveAccessibleDescription('edited, not keyed');
 });
 
+test('scrolling the 1000-node tree by a row adds one row and takes one away; the rest stay put', async ({
+  page,
+}) => {
+  await openScene(page, bigScene(1000));
+  await expect(treeItem(page, 'Group 0')).toBeVisible();
+  const changes = await tree(page).evaluate(async (el) => {
+    const frame = () => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+    // Well below the top, so that every row scrolled brings one in and takes one out.
+    el.scrollTop = 40 * 22;
+    await frame();
+    await frame();
+    const counts: { added: number; removed: number }[] = [];
+    for (let step = 0; step < 3; step++) {
+      const count = { added: 0, removed: 0 };
+      const tally = (records: MutationRecord[]) => {
+        for (const r of records) {
+          for (const n of r.addedNodes) if ((n as Element).role === 'treeitem') count.added++;
+          for (const n of r.removedNodes) if ((n as Element).role === 'treeitem') count.removed++;
+        }
+      };
+      const observer = new MutationObserver(tally);
+      observer.observe(el, { childList: true, subtree: true });
+      el.scrollTop += 22;
+      await frame();
+      await frame();
+      tally(observer.takeRecords());
+      observer.disconnect();
+      counts.push(count);
+    }
+    return counts;
+  });
+  // A row element put back in the list counts as removed and added: one each way per row scrolled.
+  for (const { added, removed } of changes) {
+    expect(added).toBe(1);
+    expect(removed).toBe(1);
+  }
+  expect(await tree(page).getByRole('treeitem').count()).toBeLessThan(100);
+});
+
 test('a 1000-node tree renders only the visible rows and stays navigable', async ({ page }) => {
   await openScene(page, bigScene(1000));
   await expect(treeItem(page, 'Group 0')).toBeVisible();

@@ -176,7 +176,18 @@ export class VirtualRows<K> {
     if (pinnedCount > 0) wanted.sort((a, b) => a - b);
 
     const active = document.activeElement;
-    const free = source.recycle === undefined ? [] : this.#leaving(wanted, active);
+    // The rows that leave: their elements go to rows that come (recycle) or out of the DOM.
+    const wantedKeys = new Set<K>();
+    for (const i of wanted) wantedKeys.add(source.key(i));
+    const leaving = new Set<HTMLElement>();
+    for (const [key, el] of this.#rendered) {
+      if (wantedKeys.has(key)) continue;
+      this.#rendered.delete(key);
+      leaving.add(el);
+    }
+    // Not the focused one: it is removed, and focus leaves with it.
+    const free =
+      source.recycle === undefined ? [] : [...leaving].filter((el) => !el.contains(active));
     const keep = new Set<K>();
     let previous: Element | null = this.#after;
     for (const i of wanted) {
@@ -186,8 +197,12 @@ export class VirtualRows<K> {
       let el = this.#rendered.get(key);
       if (el === undefined) {
         el = free.pop();
-        if (el === undefined) el = source.create(i);
-        else source.recycle?.(el, i);
+        if (el === undefined) {
+          el = source.create(i);
+        } else {
+          leaving.delete(el);
+          source.recycle?.(el, i);
+        }
         this.#rendered.set(key, el);
       }
       const offset = i * ROW_HEIGHT_PX;
@@ -196,22 +211,23 @@ export class VirtualRows<K> {
         el.style.transform = `translateY(${offset}px)`;
       }
       source.update?.(el, i);
-      // Move an element only when it is out of place (a move drops its focus).
-      const next = previous === null ? this.#spacer.firstElementChild : previous.nextElementSibling;
+      // Move an element only when it is out of place: a move drops its focus,
+      // and the browser builds its boxes again. A leaving row in the way is
+      // taken out first (one scrolled off the top would otherwise put every
+      // row after it out of place); a recycled one comes back at its new row.
+      let next = previous === null ? this.#spacer.firstElementChild : previous.nextElementSibling;
+      while (next !== null && next !== el && leaving.has(next as HTMLElement)) {
+        const after = next.nextElementSibling;
+        next.remove();
+        next = after;
+      }
       if (next !== el) {
         if (previous === null) this.#spacer.prepend(el);
         else previous.after(el);
       }
       previous = el;
     }
-    for (const [key, el] of this.#rendered) {
-      if (!keep.has(key)) {
-        el.remove();
-        this.#rendered.delete(key);
-        this.#offsets.delete(el);
-      }
-    }
-    for (const el of free) {
+    for (const el of leaving) {
       el.remove();
       this.#offsets.delete(el);
     }
@@ -219,23 +235,6 @@ export class VirtualRows<K> {
     if (active instanceof HTMLElement && active !== document.activeElement && active.isConnected) {
       active.focus({ preventScroll: true });
     }
-  }
-
-  /**
-   * Takes the elements of the rendered rows that are not `wanted` out of
-   * #rendered, for rows that come to reuse. Not the focused one: it is
-   * removed as before, and focus leaves with it.
-   */
-  #leaving(wanted: readonly number[], active: Element | null): HTMLElement[] {
-    const wantedKeys = new Set<K>();
-    for (const i of wanted) wantedKeys.add(this.#source.key(i));
-    const free: HTMLElement[] = [];
-    for (const [key, el] of this.#rendered) {
-      if (wantedKeys.has(key) || el.contains(active)) continue;
-      this.#rendered.delete(key);
-      free.push(el);
-    }
-    return free;
   }
 
   /** Scrolls to `top` (CSS px): remembered now, written to the viewport in the next animation frame. */
