@@ -357,13 +357,18 @@ export class Outliner {
   #go(to: number, extend: boolean): void {
     const next = this.#rows[Math.max(0, Math.min(this.#rows.length - 1, to))];
     if (next === undefined) return;
-    // Focus first, while only this tree has changed: focusing after the
-    // selection change would make the browser recompute the styles of what
-    // the other panels rebuilt for it, in the middle of this key press. The
-    // list scrolls to the row in the next frame, so focus must not scroll.
+    // Focus first, before anything changes: focus() brings the page's style
+    // (and, once rows were added, its layout) up to date, which costs nothing
+    // only while nothing is dirty; after the selection change it would style
+    // what the other panels rebuilt for it, in the middle of this key press.
+    // A row not rendered yet (a jump with End or PageDown) is focused once
+    // revealed. The list scrolls to the row in the next frame, so focus must
+    // not scroll. (focusin sets the roving tabindex.)
+    const el = this.#list.element(next.id);
+    el?.focus({ preventScroll: true });
     this.#setFocusId(next.id);
     this.#reveal(next.id);
-    this.#list.element(next.id)?.focus({ preventScroll: true });
+    if (el === undefined) this.#list.element(next.id)?.focus({ preventScroll: true });
     if (extend && this.#anchorId !== null && this.#indexOf.has(this.#anchorId)) {
       this.#selectRange(this.#anchorId, next.id, false);
     } else {
