@@ -526,6 +526,33 @@ test('Animation ▸ Change frame rate… (keep timing or frames), Scale time…,
   expect(await undoLabel(page)).toBe('Reverse 2 keys');
 });
 
+test('a repaint for another selection keeps the ruler and looks exactly like a whole new paint', async ({
+  page,
+}) => {
+  await openDopeScene(page);
+  const track = slider(page);
+  const settle = () =>
+    page.evaluate(
+      () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(null)))),
+    );
+  await treeItem(page, 'Arm').click();
+  await expect(header(page, 'Arm')).toBeVisible();
+  // A new end frame rescales the ruler; the selection change after it repaints only the rows.
+  await page.evaluate(() => window.keyframeEditor.setEndFrame(80));
+  await settle();
+  await treeItem(page, 'Crate').click();
+  await expect(header(page, 'Crate')).toBeVisible();
+  await settle();
+  const afterSelection = await track.screenshot();
+  // A resize clears the canvas: everything is painted again.
+  const size = page.viewportSize()!;
+  await page.setViewportSize({ width: size.width + 40, height: size.height });
+  await settle();
+  await page.setViewportSize(size);
+  await settle();
+  expect((await track.screenshot()).equals(afterSelection)).toBe(true);
+});
+
 test('screenshot: the dope sheet expanded to channel rows with some keys selected', async ({
   page,
 }) => {

@@ -8,6 +8,25 @@
 // reason (a node selected, rows scrolled) replays them instead of tracing
 // 1000 diamonds again.
 
+/** The ruler's labels; as the canvas reads it back (ctx.font), so an unchanged font is not set again. */
+const RULER_FONT = '10px ui-monospace, monospace';
+
+/**
+ * Widths of ruler labels in RULER_FONT, CSS px. measureText makes the
+ * browser bring the page's style and layout up to date first, in the middle
+ * of the frame; the labels are a few dozen frame numbers.
+ */
+const labelWidths = new Map<string, number>();
+
+function labelWidth(ctx: CanvasRenderingContext2D, label: string): number {
+  let width = labelWidths.get(label);
+  if (width === undefined) {
+    width = ctx.measureText(label).width;
+    labelWidths.set(label, width);
+  }
+  return width;
+}
+
 /** Horizontal mapping between frames and CSS pixels for the visible frame range. */
 export interface FrameScale {
   /** First / last visible frame (may be fractional when zoomed). */
@@ -176,7 +195,13 @@ export class DiamondPaths {
   }
 }
 
-/** Paints the whole track but the current frame's rims (drawCurrentKeys). */
+/**
+ * Paints the whole track but the current frame's rims (drawCurrentKeys).
+ * With `ruler` false it leaves the ruler strip (y < rulerHeight) as it is and
+ * paints only below it: for a canvas whose ruler was painted with the same
+ * layout and scale (its labels are most of a paint's cost), when the
+ * strip's edge falls on a device pixel edge.
+ */
 export function drawTrack(
   ctx: CanvasRenderingContext2D,
   layout: TrackLayout,
@@ -184,15 +209,20 @@ export function drawTrack(
   view: TrackRows,
   c: TrackColors,
   paths: DiamondPaths = new DiamondPaths(),
+  ruler = true,
 ): void {
   const { width, height, rulerHeight, rowHeight, headerWidth } = layout;
   const { rows } = view;
   const rowTop = (r: number): number => rulerHeight + view.topPx + r * rowHeight;
-  ctx.clearRect(0, 0, width, height);
+  /** Where this paint starts: the top, or below the ruler strip kept. */
+  const top = ruler ? 0 : rulerHeight;
+  ctx.clearRect(0, top, width, height - top);
   ctx.fillStyle = c.track;
-  ctx.fillRect(0, 0, width, height);
-  ctx.fillStyle = c.ruler;
-  ctx.fillRect(0, 0, width, rulerHeight);
+  ctx.fillRect(0, top, width, height - top);
+  if (ruler) {
+    ctx.fillStyle = c.ruler;
+    ctx.fillRect(0, 0, width, rulerHeight);
+  }
 
   // Alternate row shading.
   ctx.save();
@@ -214,7 +244,9 @@ export function drawTrack(
   const { major, minor } = tickSteps(pxPerFrame);
   const firstTick = Math.max(0, Math.ceil(scale.start / minor) * minor);
   ctx.lineWidth = 1;
-  ctx.font = '10px ui-monospace, monospace';
+  // Set only when it differs: setting it makes the browser bring the page's
+  // style and layout up to date first, in the middle of the frame.
+  if (ruler && ctx.font !== RULER_FONT) ctx.font = RULER_FONT;
   ctx.textBaseline = 'middle';
   ctx.textAlign = 'left';
   const minorPath = new Path2D();
@@ -225,28 +257,31 @@ export function drawTrack(
     if (x < headerWidth) continue;
     const isMajor = Math.abs(f / major - Math.round(f / major)) < 1e-9;
     if (isMajor) {
-      majorPath.moveTo(x, rulerHeight - 8);
-      majorPath.lineTo(x, rulerHeight);
       gridPath.moveTo(x, rulerHeight);
       gridPath.lineTo(x, height);
+      if (!ruler) continue;
+      majorPath.moveTo(x, rulerHeight - 8);
+      majorPath.lineTo(x, rulerHeight);
       const label = String(Math.round(f));
       // A label that would run off the right edge is left out rather than cut.
-      if (x + 3 + ctx.measureText(label).width <= width) {
+      if (x + 3 + labelWidth(ctx, label) <= width) {
         ctx.fillStyle = c.textDim;
         ctx.fillText(label, x + 3, rulerHeight / 2 - 2);
       }
-    } else {
+    } else if (ruler) {
       minorPath.moveTo(x, rulerHeight - 4);
       minorPath.lineTo(x, rulerHeight);
     }
   }
   ctx.strokeStyle = c.grid;
-  ctx.stroke(minorPath);
+  if (ruler) ctx.stroke(minorPath);
   ctx.stroke(gridPath);
-  ctx.strokeStyle = c.gridMajor;
-  ctx.stroke(majorPath);
-  ctx.fillStyle = c.gridMajor;
-  ctx.fillRect(0, rulerHeight - 1, width, 1);
+  if (ruler) {
+    ctx.strokeStyle = c.gridMajor;
+    ctx.stroke(majorPath);
+    ctx.fillStyle = c.gridMajor;
+    ctx.fillRect(0, rulerHeight - 1, width, 1);
+  }
 
   // Keyframe rows.
   ctx.save();
@@ -279,7 +314,7 @@ export function drawTrack(
     ctx.fillStyle = c.ruler;
     ctx.fillRect(0, rulerHeight, headerWidth, height - rulerHeight);
     ctx.fillStyle = c.gridMajor;
-    ctx.fillRect(headerWidth - 1, 0, 1, height);
+    ctx.fillRect(headerWidth - 1, top, 1, height - top);
   }
 }
 

@@ -105,6 +105,8 @@ export class Timeline {
   readonly #layer = document.createElement('canvas');
   /** Whether the track must be painted again: rows, zoom, size… changed (see #requestPaint). */
   #layerStale = true;
+  /** The layout and scale the canvas's ruler strip was painted with (see #paint); null: nothing there. */
+  #rulerShown: string | null = null;
   /** Whether the layer holds the last full repaint (it is drawn when first copied). */
   #layerDrawn = false;
   /** The rows of the last full repaint: the rims go on the same rows. */
@@ -145,6 +147,11 @@ export class Timeline {
     this.dom.addEventListener('dblclick', this.#onDoubleClick);
     this.dom.addEventListener('contextmenu', this.#onContextMenu);
 
+    // A lost and restored context comes back blank: the next paint paints the ruler too.
+    this.#canvas.addEventListener('contextrestored', () => {
+      this.#rulerShown = null;
+      this.#requestPaint();
+    });
     this.#resizeObserver = new ResizeObserver(() => this.#measure());
     this.#resizeObserver.observe(this.dom);
 
@@ -244,6 +251,8 @@ export class Timeline {
     this.#width = width;
     this.#height = height;
     const dpr = window.devicePixelRatio || 1;
+    // Resizing clears the canvas: the next paint paints the ruler too.
+    this.#rulerShown = null;
     this.#canvas.width = Math.max(1, Math.round(width * dpr));
     this.#canvas.height = Math.max(1, Math.round(height * dpr));
     this.#canvas.style.width = `${width}px`;
@@ -298,13 +307,18 @@ export class Timeline {
       headerWidth: HEADER_WIDTH,
     };
     const scale = this.#scale();
+    // What the ruler strip shows; a repaint with the same keeps it (drawTrack's `ruler`).
+    const rulerKey = `${this.#width} ${this.#height} ${dpr} ${scale.start} ${scale.end} ${scale.x0} ${scale.x1}`;
     if (this.#layerStale) {
       // Everything changed: paint the track here. The layer is painted only
       // when a frame change needs it (below): copying a canvas into another
       // waits for the GPU process, which here is busy drawing the viewport.
       this.#layerRows = this.#host.trackRows(this.#height);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      this.#drawTrack(ctx, layout, scale);
+      // Rows changed but not the ruler (a node selected, keys moved): paint below it only.
+      const ruler = rulerKey !== this.#rulerShown || !Number.isInteger(RULER_HEIGHT * dpr);
+      this.#drawTrack(ctx, layout, scale, ruler);
+      this.#rulerShown = rulerKey;
       this.#layerStale = false;
       this.#layerDrawn = false;
     } else {
@@ -323,6 +337,8 @@ export class Timeline {
       ctx.clearRect(0, 0, this.#canvas.width, this.#canvas.height);
       ctx.drawImage(layer, 0, 0);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      // The layer is painted whole, with the scale of the last full repaint: this one.
+      this.#rulerShown = rulerKey;
     }
     const current = this.#host.playheadFrame() ?? this.#editor.displayFrame;
     drawCurrentKeys(ctx, layout, scale, this.#layerRows, current, this.#colors);
@@ -330,9 +346,14 @@ export class Timeline {
   }
 
   /** The whole track but the rims, with the rows of the last full repaint (User Timing TRACK_PAINT_MEASURE). */
-  #drawTrack(ctx: CanvasRenderingContext2D, layout: TrackLayout, scale: FrameScale): void {
+  #drawTrack(
+    ctx: CanvasRenderingContext2D,
+    layout: TrackLayout,
+    scale: FrameScale,
+    ruler = true,
+  ): void {
     const startedAt = performance.now();
-    drawTrack(ctx, layout, scale, this.#layerRows, this.#colors!, this.#diamondPaths);
+    drawTrack(ctx, layout, scale, this.#layerRows, this.#colors!, this.#diamondPaths, ruler);
     performance.measure(TRACK_PAINT_MEASURE, { start: startedAt });
   }
 
