@@ -273,6 +273,14 @@ test('a 1000-node tree renders only the visible rows and stays navigable', async
   await treeItem(page, 'Box 20').click();
   await expect(treeItem(page, 'Box 20')).toHaveAttribute('aria-selected', 'true');
   await expect(page.getByRole('textbox', { name: 'Name' })).toHaveValue('Box 20');
+  // Arrow keys past the bottom edge scroll the tree along: the focused, selected row stays in view.
+  for (let i = 0; i < 40; i++) await page.keyboard.press('ArrowDown');
+  const focused = tree(page).locator('[role="treeitem"]:focus');
+  await expect(focused).toBeInViewport();
+  await expect(focused).toHaveAttribute('aria-selected', 'true');
+  await tree(page).evaluate((el) => {
+    el.scrollTop = 0;
+  });
   // Collapsing a group hides its 99 children.
   await treeItem(page, 'Group 0').click({ position: { x: 12, y: 11 } });
   await expect(treeItem(page, 'Group 1')).toBeInViewport();

@@ -35,6 +35,8 @@ export class Outliner {
   #pending = new Set<string>();
   /** The row with tabindex=0 (roving tabindex). */
   #focusId: string | null = null;
+  /** Selection events seen: lets a keyboard move tell whether its selection change revealed the row. */
+  #selectionsSeen = 0;
   /** Where Shift-click / Shift-arrow ranges start. */
   #anchorId: string | null = null;
   readonly #offs: Unsubscribe[] = [];
@@ -214,6 +216,7 @@ export class Outliner {
   }
 
   #onSelection(): void {
+    this.#selectionsSeen++;
     this.#selected = new Set(this.#editor.selection);
     const primary = this.#editor.selection.at(-1);
     if (primary !== undefined) {
@@ -367,13 +370,18 @@ export class Outliner {
     const el = this.#list.element(next.id);
     el?.focus({ preventScroll: true });
     this.#setFocusId(next.id);
-    this.#reveal(next.id);
-    if (el === undefined) this.#list.element(next.id)?.focus({ preventScroll: true });
+    if (el === undefined) {
+      this.#reveal(next.id);
+      this.#list.element(next.id)?.focus({ preventScroll: true });
+    }
+    const seen = this.#selectionsSeen;
     if (extend && this.#anchorId !== null && this.#indexOf.has(this.#anchorId)) {
       this.#selectRange(this.#anchorId, next.id, false);
     } else {
       this.#anchorId = next.id;
       this.#editor.select(next.id, 'replace');
     }
+    // The selection change reveals its primary row (#onSelection); without one, reveal here.
+    if (this.#selectionsSeen === seen) this.#reveal(next.id);
   }
 }
