@@ -24,6 +24,9 @@
 // repaint paints the track straight onto the visible canvas, and the layer is
 // painted only at the first frame change after it: a canvas-to-canvas copy
 // waits for the GPU process, which on an edit is busy drawing the viewport.
+// A full repaint for the rows alone (a node selected, keys moved) keeps the
+// ruler strip the canvas already shows and paints below it: the ruler's
+// labels were most of the cost of a selection change's repaint.
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
 import {
