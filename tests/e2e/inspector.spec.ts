@@ -374,3 +374,34 @@ test('sections collapse from their header and stay closed for the next node', as
   await expect(field(page, 'Translation X')).toBeVisible();
   app.expectNoErrors();
 });
+
+test('a frame change writes nothing into the Inspector of a node that does not move', async ({
+  page,
+}) => {
+  // The Inspector refreshes on every frame change and playback tick; a value that did not
+  // change must not be written again (even the same `hidden` or text invalidates style).
+  const app = await openApp(page);
+  const scene = createScene({ name: 'Still' });
+  addNode(scene, ROOT_ID, createMesh(scene, 'box', 'Crate'));
+  scene.endFrame = 30;
+  await openScene(page, scene);
+  await selectNode(page, 'Crate');
+  await goToFrame(page, 2);
+  await inspector(page).evaluate((el) => {
+    const seen: string[] = [];
+    const observer = new MutationObserver((list) => {
+      for (const r of list) seen.push(`${r.type} ${(r.target as Element).className ?? ''}`);
+    });
+    observer.observe(el, { subtree: true, childList: true, attributes: true, characterData: true });
+    (window as unknown as { stopInspectorTally: () => string[] }).stopInspectorTally = () => {
+      observer.disconnect();
+      return seen;
+    };
+  });
+  for (const frame of [3, 7, 12]) await goToFrame(page, frame);
+  const seen = await page.evaluate(() =>
+    (window as unknown as { stopInspectorTally: () => string[] }).stopInspectorTally(),
+  );
+  expect(seen).toEqual([]);
+  app.expectNoErrors();
+});

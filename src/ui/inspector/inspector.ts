@@ -124,10 +124,14 @@ export class Inspector {
       this.#iconBox?.replaceChildren(icon(iconName));
     }
 
+    // Written only when they change: assigning `hidden` or text, even the
+    // same, invalidates style (this runs on every selection change and
+    // playback tick).
     if (this.#multi) {
       const more = selection.length - 1;
-      this.#multi.hidden = more <= 0;
-      this.#multi.textContent = more > 0 ? `+${more} more selected` : '';
+      const text = more > 0 ? `+${more} more selected` : '';
+      if (this.#multi.hidden !== more <= 0) this.#multi.hidden = more <= 0;
+      if (this.#multi.textContent !== text) this.#multi.textContent = text;
     }
     if (this.#nameInput && document.activeElement !== this.#nameInput) {
       if (this.#nameShown !== node.name) {
@@ -139,7 +143,10 @@ export class Inspector {
       const caption = typeCaption(node);
       if (this.#caption.textContent !== caption) this.#caption.textContent = caption;
     }
-    if (this.#badge) this.#badge.hidden = !editor.pendingIds.includes(node.id);
+    if (this.#badge) {
+      const hidden = !editor.pendingIds.includes(node.id);
+      if (this.#badge.hidden !== hidden) this.#badge.hidden = hidden;
+    }
     const pose = editor.poseOf(node.id);
     for (const part of this.#parts) part.refresh(pose);
     this.#kindPart?.refresh(pose);
