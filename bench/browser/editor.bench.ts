@@ -61,6 +61,7 @@ const STEP_PARTS: [keyof StepCost, string][] = [
 const KEY_STEP_PARTS: [keyof StepCost, string][] = [
   ...STEP_PARTS,
   ['cpuOutsideRenderMs', 'main-thread CPU time of it (Chrome trace, thread time)'],
+  ['readbackCpuMs', '  of which inside the readback (GLES2::ReadPixels)'],
 ];
 /** A discrete action (a click) should not be a long task. */
 const CLICK_BUDGET_MS = 50;

@@ -41,7 +41,8 @@ export interface TaskSpan extends Span {
 
 /** What a trace gives back: the readback waits and, if asked for, the main thread's tasks. */
 export interface TraceResult {
-  waits: Span[];
+  /** The readbacks (GLES2::ReadPixels on the main thread), with the CPU time each took. */
+  waits: TaskSpan[];
   tasks: TaskSpan[];
 }
 
@@ -69,7 +70,7 @@ export class GpuTrace {
   }
 
   /** Ends the trace; returns the renderer main thread's readback waits in page time. */
-  async stop(page: Page): Promise<Span[]> {
+  async stop(page: Page): Promise<TaskSpan[]> {
     return (await this.stopWithTasks(page)).waits;
   }
 
@@ -102,11 +103,15 @@ export class GpuTrace {
       const start = e.ts / 1000 - offsetMs;
       return { start, end: start + (e.dur ?? 0) / 1000 };
     };
+    const task = (e: TraceEvent): TaskSpan => ({
+      ...span(e),
+      cpuMs: (e.tdur ?? e.dur ?? 0) / 1000,
+    });
     return {
-      waits: events.filter((e) => e.name === 'GLES2::ReadPixels' && onMain(e)).map(span),
+      waits: events.filter((e) => e.name === 'GLES2::ReadPixels' && onMain(e)).map(task),
       tasks: events
         .filter((e) => e.cat === 'toplevel' && e.name.endsWith('RunTask') && onMain(e))
-        .map((e) => ({ ...span(e), cpuMs: (e.tdur ?? e.dur ?? 0) / 1000 })),
+        .map(task),
     };
   }
 }
@@ -153,11 +158,16 @@ export interface StepCost {
    * without the time it waited for a core that SwiftShader's drawing held.
    */
   cpuOutsideRenderMs?: number;
+  /**
+   * The part of cpuOutsideRenderMs spent inside the readbacks (with tasks
+   * traced): the CPU the wait itself costs, which a GPU compositor would not.
+   */
+  readbackCpuMs?: number;
 }
 
 export function stepCosts(
   steps: readonly StepTiming[],
-  waits: readonly Span[],
+  waits: readonly TaskSpan[],
   tasks?: readonly TaskSpan[],
 ): StepCost[] {
   return steps.map((s) => {
@@ -172,6 +182,7 @@ export function stepCosts(
       outsideRenderMs: s.handlerMs + frameMs - s.renderMs - readbackMs,
     };
     if (tasks !== undefined) {
+      cost.readbackCpuMs = cpuMsIn(waits, s.frameStart, s.paintedAt);
       cost.cpuOutsideRenderMs = Math.max(
         0,
         cpuMsIn(tasks, s.handlerStart, s.paintedAt) - s.renderMs,
