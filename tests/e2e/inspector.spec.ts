@@ -343,6 +343,48 @@ test('a mesh the editor cannot build shows a note and "Unsupported" instead of p
   app.expectNoErrors();
 });
 
+test('the parameter fields follow the primitive shown: names, ranges and Tab order', async ({
+  page,
+}) => {
+  // One set of parameter rows serves every primitive (object.ts meshSections): the rows a
+  // primitive does not use are parked, so they must neither answer to a name nor take focus,
+  // and each parameter keeps its own range (a cylinder radius may be 0, a box width not).
+  const app = await openApp(page);
+  const scene = createScene({ name: 'Shapes' });
+  for (const [kind, name] of [
+    ['box', 'Crate'],
+    ['cylinder', 'Pipe'],
+    ['sphere', 'Ball'],
+  ] as const) {
+    addNode(scene, ROOT_ID, createMesh(scene, kind, name));
+  }
+  await openScene(page, scene);
+  await selectNode(page, 'Pipe');
+  await commit(page, 'Radius top', '0');
+  await expect(field(page, 'Radius top')).toHaveValue(shown(0));
+  await selectNode(page, 'Crate');
+  for (const label of ['Width', 'Height', 'Depth']) {
+    await expect(field(page, label)).toHaveValue(shown(1));
+  }
+  await selectNode(page, 'Ball');
+  await expect(inspector(page).getByRole('spinbutton', { name: 'Radius' })).toHaveValue(shown(0.5));
+  // Not merely hidden: no element in the Inspector carries another primitive's name.
+  for (const label of ['Width', 'Height', 'Depth', 'Radius top', 'Radius bottom']) {
+    await expect(inspector(page).locator(`[aria-label="${label}"]`)).toHaveCount(0);
+  }
+  // The sphere's one field is followed in Tab order by the Material section, not a parked row.
+  await field(page, 'Radius').focus();
+  await page.keyboard.press('Tab');
+  await expect(inspector(page).getByRole('button', { name: 'Material' })).toBeFocused();
+  // Back to the box: its three fields again, with the box's range (a width of 0 is refused).
+  await selectNode(page, 'Crate');
+  await expect(field(page, 'Radius')).toHaveCount(0);
+  await commit(page, 'Width', '0');
+  await expect(field(page, 'Width')).toHaveValue(shown(1));
+  await expect(field(page, 'Width')).toHaveAttribute('aria-invalid', 'true');
+  app.expectNoErrors();
+});
+
 test('a light shows colour and intensity at the current frame', async ({ page }) => {
   const app = await openApp(page);
   const light = nodesOf(sample).find((n) => n.type === 'light' && hasUniqueName(sample, n));

@@ -101,14 +101,17 @@ function paramRow(
   const field = new NumberField({ label, ...options, onCommit });
   const labelEl = h('span', '', {}, [label]);
   field.addScrubHandle(labelEl);
-  return { el: row(label, [field.dom], { labelEl }), field };
+  return { el: row(label, [field.dom], { labelEl }), field, labelEl };
 }
 
 /**
  * The Mesh and Material sections of every mesh that is not a model: one part
- * for all primitives. A change of primitive (another node, or the Primitive
- * select) swaps only the parameter rows (kept per primitive kind), so moving
- * between a box and a sphere does not rebuild the sections (issue 9 §4).
+ * for all primitives. The parameters are rows that each primitive relabels
+ * (a box's Width is a sphere's Radius), as many as the most any primitive
+ * shown so far has had; the ones the shown primitive does not use are
+ * parked, out of the layout and without a name, but keep their style and
+ * layout, so moving between a box and a sphere changes labels and values
+ * instead of rows (issue 9 §4).
  */
 export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
   const mesh = (): DeepReadonly<MeshNode> | undefined => {
@@ -124,64 +127,72 @@ export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
   const unsupported = h('option', '', { value: 'placeholder', disabled: true }, ['Unsupported']);
   const shapeRow = row('Primitive', [shape]);
 
-  interface ParamRows {
-    readonly els: readonly HTMLElement[];
-    readonly params: readonly { key: string; field: NumberField }[];
+  interface ParamSlot {
+    readonly el: HTMLElement;
+    readonly labelEl: HTMLElement;
+    readonly field: NumberField;
+    /** The primitive parameter it shows, or null while parked. */
+    key: string | null;
   }
-  /** Parameter rows per primitive kind (a placeholder's note per source type), built when first shown. */
-  const paramRows = new Map<string, ParamRows>();
-  const rowsFor = (primitive: DeepReadonly<Primitive>): ParamRows => {
+  const slots: ParamSlot[] = [];
+  const params = h('div', 'ins-params');
+  /** The i-th parameter row, built (parked) when a primitive first needs it. */
+  const slotAt = (i: number): ParamSlot => {
+    while (slots.length <= i) {
+      const r = paramRow('', { step: 0.01, range: VALUE_LIMITS.size }, (value) => {
+        const p = mesh()?.primitive as unknown as Record<string, number> | undefined;
+        const key = slot.key;
+        if (p === undefined || key === null || !(key in p) || p[key] === value) return;
+        editor.setPrimitive(shown(), { ...p, [key]: value } as unknown as Primitive);
+      });
+      const slot: ParamSlot = { el: r.el, labelEl: r.labelEl, field: r.field, key: null };
+      r.el.classList.add('ins-param', 'is-parked');
+      params.append(r.el);
+      slots.push(slot);
+      fields.push(r.field);
+    }
+    return slots[i];
+  };
+  /** A placeholder's note (per source type), shown instead of the parameters. */
+  let note: HTMLElement | null = null;
+  let shownKey = '';
+  const showParams = (primitive: DeepReadonly<Primitive>): void => {
     const key =
       primitive.kind === 'placeholder' ? `placeholder|${primitive.sourceType}` : primitive.kind;
-    let rows = paramRows.get(key);
-    if (rows !== undefined) return rows;
-    if (primitive.kind === 'placeholder') {
-      rows = {
-        els: [
-          h('p', 'ins-note', {}, [
-            `"${primitive.sourceType}" meshes cannot be built here; it is drawn as a wire box.`,
-          ]),
-        ],
-        params: [],
-      };
+    if (key === shownKey) return;
+    shownKey = key;
+    const placeholder = primitive.kind === 'placeholder';
+    if (placeholder) {
+      const text = `"${primitive.sourceType}" meshes cannot be built here; it is drawn as a wire box.`;
+      note ??= h('p', 'ins-note');
+      note.textContent = text;
+      if (!note.isConnected) shapeRow.after(note);
+      shape.prepend(unsupported);
     } else {
-      const kind = primitive.kind;
-      const els: HTMLElement[] = [];
-      const params: { key: string; field: NumberField }[] = [];
-      for (const param of Object.keys(primitive)) {
-        if (param === 'kind') continue;
-        const label = PARAM_LABELS[param] ?? param;
-        // One cylinder radius may be 0 (a cone-like cylinder); every other size is > 0.
-        const range =
-          param.startsWith('radius') && kind === 'cylinder'
-            ? VALUE_LIMITS.sizeOrZero
-            : VALUE_LIMITS.size;
-        const r = paramRow(label, { step: 0.01, range }, (value) => {
-          const p = mesh()?.primitive;
-          if (p === undefined || p.kind !== kind) return;
-          if ((p as unknown as Record<string, number>)[param] === value) return;
-          editor.setPrimitive(shown(), { ...p, [param]: value } as Primitive);
-        });
-        params.push({ key: param, field: r.field });
-        fields.push(r.field);
-        els.push(r.el);
+      note?.remove();
+      unsupported.remove();
+    }
+    params.hidden = placeholder;
+    const keys = placeholder ? [] : Object.keys(primitive).filter((k) => k !== 'kind');
+    for (let i = 0; i < keys.length; i++) slotAt(i);
+    slots.forEach((slot, i) => {
+      const param = keys[i] ?? null;
+      slot.key = param;
+      slot.el.classList.toggle('is-parked', param === null);
+      if (param === null) {
+        slot.labelEl.textContent = '';
+        slot.field.relabel('');
+        return;
       }
-      rows = { els, params };
-    }
-    paramRows.set(key, rows);
-    return rows;
-  };
-  let current: ParamRows | null = null;
-  const showRows = (primitive: DeepReadonly<Primitive>): ParamRows => {
-    const rows = rowsFor(primitive);
-    if (rows !== current) {
-      for (const el of current?.els ?? []) el.remove();
-      shapeRow.after(...rows.els);
-      current = rows;
-      if (primitive.kind === 'placeholder') shape.prepend(unsupported);
-      else unsupported.remove();
-    }
-    return rows;
+      const label = PARAM_LABELS[param] ?? param;
+      // One cylinder radius may be 0 (a cone-like cylinder); every other size is > 0.
+      const range =
+        param.startsWith('radius') && primitive.kind === 'cylinder'
+          ? VALUE_LIMITS.sizeOrZero
+          : VALUE_LIMITS.size;
+      if (slot.labelEl.textContent !== label) slot.labelEl.textContent = label;
+      slot.field.relabel(label, range);
+    });
   };
 
   const setMaterial = (patch: Partial<Material>): void => editor.setMaterial(shown(), patch);
@@ -197,7 +208,7 @@ export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
   fields.push(shininess.field, opacity.field);
 
   const el = h('div', 'ins-part', {}, [
-    section('Mesh', [shapeRow]),
+    section('Mesh', [shapeRow, params]),
     section('Material', [
       row('Color', [color.el]),
       row('Specular', [specular.el]),
@@ -210,10 +221,10 @@ export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
   const refresh = (): void => {
     const node = mesh();
     if (node === undefined) return;
-    const { params } = showRows(node.primitive);
+    showParams(node.primitive);
     if (shape.value !== node.primitive.kind) shape.value = node.primitive.kind;
     const p = node.primitive as unknown as Record<string, number>;
-    for (const { key, field } of params) field.setValue(p[key]);
+    for (const { key, field } of slots) if (key !== null) field.setValue(p[key]);
     color.set(node.material.color);
     specular.set(node.material.specular);
     ambient.set(node.material.ambient);

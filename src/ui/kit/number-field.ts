@@ -159,6 +159,32 @@ export class NumberField {
     this.input.setAttribute('aria-valuemax', String(max));
   }
 
+  /**
+   * Gives the field another accessible name and range, for a field that
+   * serves several values in turn (the inspector's primitive parameters);
+   * an empty label leaves it without a name, for a field not shown. What
+   * was about the old value goes: a refusal message, and with a new name
+   * also a scrub in progress (cancelled) and half-typed text (reverted).
+   */
+  relabel(label: string, range?: ValueRange): void {
+    const options = this.#options;
+    if (label !== options.label) {
+      this.#scrub?.cancel();
+      if (this.#dirty) this.#revert();
+      options.label = label;
+      if (label === '') this.input.removeAttribute('aria-label');
+      else this.input.setAttribute('aria-label', label);
+    }
+    if (range !== undefined && range !== options.range) {
+      options.range = range;
+      options.min = range.min;
+      options.max = range.max;
+      this.input.setAttribute('aria-valuemin', String(range.min));
+      this.input.setAttribute('aria-valuemax', String(range.max));
+    }
+    this.#hideMessage();
+  }
+
   setDisabled(disabled: boolean): void {
     if (disabled === this.#disabled) return;
     this.#disabled = disabled;
