@@ -5,7 +5,14 @@
 // evaluateScene on the sample file, run here in Node.
 
 import { expect, type Locator, type Page, test } from '@playwright/test';
-import { addNode, createMesh, createScene, ROOT_ID } from '../../src/scene/index.ts';
+import {
+  addNode,
+  createMesh,
+  createScene,
+  type PrimitiveKind,
+  ROOT_ID,
+  type Scene,
+} from '../../src/scene/index.ts';
 import { openScene } from './app.ts';
 import {
   animatedNode,
@@ -48,6 +55,13 @@ function option(page: Page, frame: number): Locator {
   return page
     .getByRole('listbox', { name: 'Keyframes' })
     .getByRole('option', { name: `Frame ${frame}`, exact: true });
+}
+
+/** A scene of primitive meshes under the root, one per [kind, name]. */
+function meshScene(name: string, meshes: readonly (readonly [PrimitiveKind, string])[]): Scene {
+  const scene = createScene({ name });
+  for (const [kind, mesh] of meshes) addNode(scene, ROOT_ID, createMesh(scene, kind, mesh));
+  return scene;
 }
 
 async function commit(page: Page, name: string, text: string): Promise<void> {
@@ -350,14 +364,11 @@ test('the parameter fields follow the primitive shown: names, ranges and Tab ord
   // primitive does not use are parked, so they must neither answer to a name nor take focus,
   // and each parameter keeps its own range (a cylinder radius may be 0, a box width not).
   const app = await openApp(page);
-  const scene = createScene({ name: 'Shapes' });
-  for (const [kind, name] of [
+  const scene = meshScene('Shapes', [
     ['box', 'Crate'],
     ['cylinder', 'Pipe'],
     ['sphere', 'Ball'],
-  ] as const) {
-    addNode(scene, ROOT_ID, createMesh(scene, kind, name));
-  }
+  ]);
   await openScene(page, scene);
   await selectNode(page, 'Pipe');
   await commit(page, 'Radius top', '0');
@@ -423,8 +434,7 @@ test('a frame change writes nothing into the Inspector of a node that does not m
   // The Inspector refreshes on every frame change and playback tick; a value that did not
   // change must not be written again (even the same `hidden` or text invalidates style).
   const app = await openApp(page);
-  const scene = createScene({ name: 'Still' });
-  addNode(scene, ROOT_ID, createMesh(scene, 'box', 'Crate'));
+  const scene = meshScene('Still', [['box', 'Crate']]);
   scene.endFrame = 30;
   await openScene(page, scene);
   await selectNode(page, 'Crate');

@@ -136,9 +136,9 @@ export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
   }
   const slots: ParamSlot[] = [];
   const params = h('div', 'ins-params');
-  /** The i-th parameter row, built (parked) when a primitive first needs it. */
-  const slotAt = (i: number): ParamSlot => {
-    while (slots.length <= i) {
+  /** Builds parked parameter rows until there are `count`: a primitive with more than any before. */
+  const ensureSlots = (count: number): void => {
+    while (slots.length < count) {
       const r = paramRow('', { step: 0.01, range: VALUE_LIMITS.size }, (value) => {
         const p = mesh()?.primitive as unknown as Record<string, number> | undefined;
         const key = slot.key;
@@ -151,7 +151,6 @@ export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
       slots.push(slot);
       fields.push(r.field);
     }
-    return slots[i];
   };
   /** A placeholder's note (per source type), shown instead of the parameters. */
   let note: HTMLElement | null = null;
@@ -174,7 +173,7 @@ export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
     }
     params.hidden = placeholder;
     const keys = placeholder ? [] : Object.keys(primitive).filter((k) => k !== 'kind');
-    for (let i = 0; i < keys.length; i++) slotAt(i);
+    ensureSlots(keys.length);
     slots.forEach((slot, i) => {
       const param = keys[i] ?? null;
       slot.key = param;

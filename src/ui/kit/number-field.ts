@@ -112,7 +112,8 @@ export class NumberField {
     this.input.spellcheck = false;
     this.input.className = 'nf-input';
     this.input.setAttribute('role', 'spinbutton');
-    this.input.setAttribute('aria-label', options.label);
+    // An empty label: a field without a name until relabel gives it one.
+    if (options.label !== '') this.input.setAttribute('aria-label', options.label);
     if (options.min !== undefined) this.input.setAttribute('aria-valuemin', String(options.min));
     if (options.max !== undefined) this.input.setAttribute('aria-valuemax', String(options.max));
     this.dom.append(this.input);
