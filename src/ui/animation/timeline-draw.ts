@@ -2,11 +2,13 @@
 // sheet's rows (Summary, nodes, channels: their names are DOM row headers
 // drawn over the header column, dope-sheet/headers.ts) with a diamond at
 // every key. All the diamonds of a row are one path (two when some are
-// selected), filled once, so 1000 keyframes cost one fill call rather than
-// 1000 DOM nodes. The paths are kept (DiamondPaths) while a row's frames,
-// selection and the frame scale stay the same, so a repaint for another
-// reason (a node selected, rows scrolled) replays them instead of tracing
-// 1000 diamonds again.
+// selected), filled once and outlined once, so 1000 keyframes cost two
+// draw calls rather than 1000 DOM nodes. The fill traces the area the
+// diamonds cover, not each diamond (diamondsAreaPath): the same pixels, but
+// far fewer edges for a software rasteriser where keys crowd. The paths are
+// kept (DiamondPaths) while a row's frames, selection and the frame scale
+// stay the same, so a repaint for another reason (a node selected, rows
+// scrolled) replays them instead of tracing 1000 diamonds again.
 
 /** The ruler's labels; as the canvas reads it back (ctx.font), so an unchanged font is not set again. */
 const RULER_FONT = '10px ui-monospace, monospace';
@@ -116,25 +118,31 @@ export function lowerBound(frames: readonly number[], frame: number): number {
   return lo;
 }
 
-/** Traces the visible diamonds of `frames` centred on height `cy` into `path` (a Path2D or a context's current path). */
-function diamondsPath(
-  path: CanvasPath,
+/** The x of each visible diamond of `frames` (half-diagonal r), left to right; keys closer than half a pixel share one. */
+function diamondXs(
   scale: FrameScale,
   frames: readonly number[],
-  cy: number,
   r: number,
   include?: (frame: number) => boolean,
-): void {
+): number[] {
   // Only the visible ones; a diamond within r of the edge still shows partly.
   const first = lowerBound(frames, scale.start - 1);
+  const xs: number[] = [];
   let lastX = Number.NEGATIVE_INFINITY;
   for (let i = first; i < frames.length; i++) {
     const x = Math.round(frameToX(scale, frames[i])) + 0.5;
     if (x - r > scale.x1 + r) break;
     if (include !== undefined && !include(frames[i])) continue;
-    // Keys closer than half a pixel draw as one.
     if (x - lastX < 0.5) continue;
     lastX = x;
+    xs.push(x);
+  }
+  return xs;
+}
+
+/** Traces a diamond (half-diagonal r) at each of `xs`, centred on height `cy`, into `path` (a Path2D or a context's current path). */
+export function diamondsPath(path: CanvasPath, xs: readonly number[], cy: number, r: number): void {
+  for (const x of xs) {
     path.moveTo(x, cy - r);
     path.lineTo(x + r, cy);
     path.lineTo(x, cy + r);
@@ -143,10 +151,64 @@ function diamondsPath(
   }
 }
 
-/** A row's diamonds traced at height 0: the unselected ones, and the selected ones (null: none). */
+/**
+ * Traces the area the diamonds of diamondsPath cover, as one outline per run
+ * of overlapping diamonds: the same region, but a scanline crosses two edges
+ * of a run (a few more at its teeth) instead of two per diamond. Filling
+ * overlapping diamonds costs the rasteriser in proportion to their edges:
+ * the Summary of a scene keyed on every frame stacks ~10 diamonds on each
+ * pixel, and filling it was most of a software-rastered repaint.
+ */
+export function diamondsAreaPath(
+  path: CanvasPath,
+  xs: readonly number[],
+  cy: number,
+  r: number,
+): void {
+  let start = 0;
+  while (start < xs.length) {
+    // A run: each diamond overlaps the next (closer than a full diagonal).
+    let end = start + 1;
+    while (end < xs.length && xs[end] - xs[end - 1] < 2 * r) end++;
+    // The top edge left to right: peaks at the keys, valleys halfway between.
+    path.moveTo(xs[start] - r, cy);
+    path.lineTo(xs[start], cy - r);
+    for (let i = start + 1; i < end; i++) {
+      const half = (xs[i] - xs[i - 1]) / 2;
+      path.lineTo(xs[i - 1] + half, cy - r + half);
+      path.lineTo(xs[i], cy - r);
+    }
+    // The bottom edge right to left.
+    path.lineTo(xs[end - 1] + r, cy);
+    path.lineTo(xs[end - 1], cy + r);
+    for (let i = end - 1; i > start; i--) {
+      const half = (xs[i] - xs[i - 1]) / 2;
+      path.lineTo(xs[i] - half, cy + r - half);
+      path.lineTo(xs[i - 1], cy + r);
+    }
+    path.closePath();
+    start = end;
+  }
+}
+
+/** One kind of a row's diamonds traced at height 0: the area to fill and the outlines to stroke. */
+interface DiamondsPaths {
+  readonly area: Path2D;
+  readonly outlines: Path2D;
+}
+
+function diamondsPaths(xs: readonly number[], r: number): DiamondsPaths {
+  const area = new Path2D();
+  diamondsAreaPath(area, xs, 0, r);
+  const outlines = new Path2D();
+  diamondsPath(outlines, xs, 0, r);
+  return { area, outlines };
+}
+
+/** A row's diamonds: the unselected ones, and the selected ones (null: none). */
 interface RowPaths {
-  readonly plain: Path2D;
-  readonly picked: Path2D | null;
+  readonly plain: DiamondsPaths;
+  readonly picked: DiamondsPaths | null;
 }
 
 interface RowPathsEntry extends RowPaths {
@@ -182,13 +244,16 @@ export class DiamondPaths {
       return entry;
     }
     const some = selected !== undefined && selected.size > 0;
-    const plain = new Path2D();
-    diamondsPath(plain, scale, frames, 0, size, some ? (f) => !selected.has(f) : undefined);
-    let picked: Path2D | null = null;
-    if (some) {
-      picked = new Path2D();
-      diamondsPath(picked, scale, frames, 0, size + 0.5, (f) => selected.has(f));
-    }
+    const plain = diamondsPaths(
+      diamondXs(scale, frames, size, some ? (f) => !selected.has(f) : undefined),
+      size,
+    );
+    const picked = some
+      ? diamondsPaths(
+          diamondXs(scale, frames, size + 0.5, (f) => selected.has(f)),
+          size + 0.5,
+        )
+      : null;
     const { start, end, x0, x1 } = scale;
     this.#entries.set(frames, { plain, picked, selected, size, start, end, x0, x1 });
     return { plain, picked };
@@ -296,14 +361,14 @@ export function drawTrack(
     const { plain, picked } = paths.of(scale, row);
     ctx.translate(0, cy);
     ctx.fillStyle = row.summary ? c.accent : c.accentDim;
-    ctx.fill(plain);
+    ctx.fill(plain.area);
     ctx.strokeStyle = c.outline;
-    ctx.stroke(plain);
+    ctx.stroke(plain.outlines);
     if (picked !== null) {
       ctx.fillStyle = c.selected;
-      ctx.fill(picked);
+      ctx.fill(picked.area);
       ctx.strokeStyle = c.selectedRim;
-      ctx.stroke(picked);
+      ctx.stroke(picked.outlines);
     }
     ctx.translate(0, -cy);
   }
@@ -346,7 +411,7 @@ export function drawCurrentKeys(
     const i = lowerBound(row.frames, current);
     if (row.frames[i] !== current) continue;
     ctx.beginPath();
-    diamondsPath(ctx, scale, [current], cy, row.size + 1);
+    diamondsPath(ctx, diamondXs(scale, [current], row.size + 1), cy, row.size + 1);
     ctx.stroke();
   }
   ctx.restore();
