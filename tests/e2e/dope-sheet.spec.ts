@@ -526,31 +526,71 @@ test('Animation ▸ Change frame rate… (keep timing or frames), Scale time…,
   expect(await undoLabel(page)).toBe('Reverse 2 keys');
 });
 
+/** Two animation frames: what a change asked to paint is on the canvas. */
+function settle(page: Page): Promise<unknown> {
+  return page.evaluate(
+    () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(null)))),
+  );
+}
+
+/** A resize clears the track's canvas: everything is painted again, at the size put back. */
+async function repaintAll(page: Page): Promise<void> {
+  const size = page.viewportSize()!;
+  await page.setViewportSize({ width: size.width + 40, height: size.height });
+  await settle(page);
+  await page.setViewportSize(size);
+  await settle(page);
+}
+
 test('a repaint for another selection keeps the ruler and looks exactly like a whole new paint', async ({
   page,
 }) => {
   await openDopeScene(page);
   const track = slider(page);
-  const settle = () =>
-    page.evaluate(
-      () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(null)))),
-    );
   await treeItem(page, 'Arm').click();
   await expect(header(page, 'Arm')).toBeVisible();
   // A new end frame rescales the ruler; the selection change after it repaints only the rows.
   await page.evaluate(() => window.keyframeEditor.setEndFrame(80));
-  await settle();
+  await settle(page);
   await treeItem(page, 'Crate').click();
   await expect(header(page, 'Crate')).toBeVisible();
-  await settle();
+  await settle(page);
   const afterSelection = await track.screenshot();
-  // A resize clears the canvas: everything is painted again.
-  const size = page.viewportSize()!;
-  await page.setViewportSize({ width: size.width + 40, height: size.height });
-  await settle();
-  await page.setViewportSize(size);
-  await settle();
+  await repaintAll(page);
   expect((await track.screenshot()).equals(afterSelection)).toBe(true);
+});
+
+test('a repaint for another selection keeps the Summary row, its rim at the playhead too, and looks exactly like a whole new paint', async ({
+  page,
+}) => {
+  await openDopeScene(page);
+  const track = slider(page);
+  // Frame 10 is a key of the Summary, Arm and Crate: each row rims its diamond there.
+  await page.evaluate(() => window.keyframeEditor.goToFrame(10));
+  await treeItem(page, 'Arm').click();
+  await expect(header(page, 'Arm')).toBeVisible();
+  await settle(page);
+  const withArm = await track.screenshot();
+  // Only the node row changes: the Summary above it is what the canvas already shows.
+  await treeItem(page, 'Crate').click();
+  await expect(header(page, 'Crate')).toBeVisible();
+  await settle(page);
+  const afterSelection = await track.screenshot();
+  expect(afterSelection.equals(withArm)).toBe(false);
+  await repaintAll(page);
+  expect((await track.screenshot()).equals(afterSelection)).toBe(true);
+  // Crate added and taken away again: Summary and Arm (a shaded row) are kept, the row below is cleared.
+  await treeItem(page, 'Arm').click();
+  await treeItem(page, 'Crate').click({ modifiers: ['ControlOrMeta'] });
+  await expect(header(page, 'Arm')).toBeVisible();
+  await expect(header(page, 'Crate')).toBeVisible();
+  await settle(page);
+  await treeItem(page, 'Crate').click({ modifiers: ['ControlOrMeta'] });
+  await expect(header(page, 'Crate')).toBeHidden();
+  await settle(page);
+  const armAgain = await track.screenshot();
+  await repaintAll(page);
+  expect((await track.screenshot()).equals(armAgain)).toBe(true);
 });
 
 test('screenshot: the dope sheet expanded to channel rows with some keys selected', async ({

@@ -261,11 +261,50 @@ export class DiamondPaths {
 }
 
 /**
- * Paints the whole track but the current frame's rims (drawCurrentKeys).
- * With `ruler` false it leaves the ruler strip (y < rulerHeight) as it is and
- * paints only below it: for a canvas whose ruler was painted with the same
- * layout and scale (its labels are most of a paint's cost), when the
- * strip's edge falls on a device pixel edge.
+ * What a repaint leaves as the canvas shows it: the ruler strip (y <
+ * rulerHeight) if `ruler`, and then the first `rows` rows in view too. Only
+ * for a canvas painted with the same layout and scale (and those rows, with
+ * their rims at the same frame), when the kept strip ends on a device pixel
+ * edge.
+ */
+export interface KeptStrip {
+  ruler: boolean;
+  rows: number;
+}
+
+const NOTHING_KEPT: KeptStrip = { ruler: false, rows: 0 };
+
+/**
+ * How many rows at the top of `after` draw exactly as those of `before` (the
+ * rows a canvas shows): the same place in the list and on the canvas, the
+ * same frames and selection objects, size and kind. A selection change with
+ * only the selected nodes listed keeps the Summary row; with every node
+ * listed, it keeps them all.
+ */
+export function unchangedRows(before: TrackRows, after: TrackRows): number {
+  if (before.first !== after.first || before.topPx !== after.topPx) return 0;
+  const n = Math.min(before.rows.length, after.rows.length);
+  let same = 0;
+  while (same < n) {
+    const a = before.rows[same];
+    const b = after.rows[same];
+    if (
+      a.frames !== b.frames ||
+      a.selected !== b.selected ||
+      a.size !== b.size ||
+      a.summary !== b.summary
+    ) {
+      break;
+    }
+    same++;
+  }
+  return same;
+}
+
+/**
+ * Paints the whole track but the current frame's rims (drawCurrentKeys), or
+ * only what is below the strip `kept` leaves: the ruler's labels are most of
+ * a paint's cost, and a Summary of 1000 keys most of the rest.
  */
 export function drawTrack(
   ctx: CanvasRenderingContext2D,
@@ -274,13 +313,17 @@ export function drawTrack(
   view: TrackRows,
   c: TrackColors,
   paths: DiamondPaths = new DiamondPaths(),
-  ruler = true,
+  kept: KeptStrip = NOTHING_KEPT,
 ): void {
   const { width, height, rulerHeight, rowHeight, headerWidth } = layout;
   const { rows } = view;
   const rowTop = (r: number): number => rulerHeight + view.topPx + r * rowHeight;
-  /** Where this paint starts: the top, or below the ruler strip kept. */
-  const top = ruler ? 0 : rulerHeight;
+  const ruler = !kept.ruler;
+  /** Where this paint starts: the top, below the ruler strip, or below the rows kept too. */
+  const top = ruler ? 0 : kept.rows === 0 ? rulerHeight : Math.max(rulerHeight, rowTop(kept.rows));
+  if (top >= height) return;
+  /** Where the rows' part of this paint starts. */
+  const rowsTop = Math.max(rulerHeight, top);
   ctx.clearRect(0, top, width, height - top);
   ctx.fillStyle = c.track;
   ctx.fillRect(0, top, width, height - top);
@@ -292,9 +335,9 @@ export function drawTrack(
   // Alternate row shading.
   ctx.save();
   ctx.beginPath();
-  ctx.rect(0, rulerHeight, width, height - rulerHeight);
+  ctx.rect(0, rowsTop, width, height - rowsTop);
   ctx.clip();
-  for (let r = 0; r < rows.length; r++) {
+  for (let r = kept.rows; r < rows.length; r++) {
     const y = rowTop(r);
     if (y >= height) break;
     if ((view.first + r) % 2 === 1) {
@@ -322,7 +365,7 @@ export function drawTrack(
     if (x < headerWidth) continue;
     const isMajor = Math.abs(f / major - Math.round(f / major)) < 1e-9;
     if (isMajor) {
-      gridPath.moveTo(x, rulerHeight);
+      gridPath.moveTo(x, rowsTop);
       gridPath.lineTo(x, height);
       if (!ruler) continue;
       majorPath.moveTo(x, rulerHeight - 8);
@@ -351,9 +394,9 @@ export function drawTrack(
   // Keyframe rows.
   ctx.save();
   ctx.beginPath();
-  ctx.rect(headerWidth, rulerHeight, width - headerWidth, height - rulerHeight);
+  ctx.rect(headerWidth, rowsTop, width - headerWidth, height - rowsTop);
   ctx.clip();
-  for (let r = 0; r < rows.length; r++) {
+  for (let r = kept.rows; r < rows.length; r++) {
     const row = rows[r];
     const cy = Math.round(rowTop(r) + rowHeight / 2) + 0.5;
     if (cy > height + row.size) break;
@@ -377,7 +420,7 @@ export function drawTrack(
   // The header column's background: the row names are DOM row headers on top.
   if (headerWidth > 0) {
     ctx.fillStyle = c.ruler;
-    ctx.fillRect(0, rulerHeight, headerWidth, height - rulerHeight);
+    ctx.fillRect(0, rowsTop, headerWidth, height - rowsTop);
     ctx.fillStyle = c.gridMajor;
     ctx.fillRect(headerWidth - 1, top, 1, height - top);
   }
@@ -385,7 +428,8 @@ export function drawTrack(
 
 /**
  * Rims the keys at frame `current` (a light outline, like a selected key), on
- * top of a drawTrack painting with the same layout, scale and rows. Apart from
+ * top of a drawTrack painting with the same layout, scale and rows, but for
+ * the first `keptRows` (those it kept, rims and all). Apart from
  * drawTrack so that a frame change repaints only these (see Timeline).
  */
 export function drawCurrentKeys(
@@ -395,6 +439,7 @@ export function drawCurrentKeys(
   view: TrackRows,
   current: number,
   c: TrackColors,
+  keptRows = 0,
 ): void {
   const { width, height, rulerHeight, rowHeight, headerWidth } = layout;
   const { rows } = view;
@@ -404,7 +449,8 @@ export function drawCurrentKeys(
   ctx.clip();
   ctx.strokeStyle = c.text;
   ctx.lineWidth = 1.5;
-  for (let r = 0; r < rows.length; r++) {
+  // Rows a drawTrack kept still show their rims: a second stroke would darken their edges.
+  for (let r = keptRows; r < rows.length; r++) {
     const row = rows[r];
     const cy = Math.round(rulerHeight + view.topPx + r * rowHeight + rowHeight / 2) + 0.5;
     if (cy > height + row.size) break;

@@ -26,7 +26,10 @@
 // waits for the GPU process, which on an edit is busy drawing the viewport.
 // A full repaint for the rows alone (a node selected, keys moved) keeps the
 // ruler strip the canvas already shows and paints below it: the ruler's
-// labels were most of the cost of a selection change's repaint.
+// labels were most of the cost of a selection change's repaint. It keeps the
+// rows at the top that draw as before too (unchangedRows: the Summary, when
+// another node is selected and only selected nodes are listed), rims and
+// all, so it rasterises only the rows that changed.
 
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
 import {
@@ -42,9 +45,11 @@ import {
   drawTrack,
   type FrameScale,
   frameToX,
+  type KeptStrip,
   type TrackColors,
   type TrackLayout,
   type TrackRows,
+  unchangedRows,
   xToFrame,
 } from './timeline-draw.ts';
 import {
@@ -114,6 +119,8 @@ export class Timeline {
   #layerDrawn = false;
   /** The rows of the last full repaint: the rims go on the same rows. */
   #layerRows: TrackRows = NO_HOST.trackRows(0);
+  /** The frame whose rims the canvas shows on #layerRows (null: none or unknown). */
+  #rimsAt: number | null = null;
   readonly #diamondPaths = new DiamondPaths();
   #painted = { frame: -1, endFrame: -1 };
   /** The scrub being followed. */
@@ -256,6 +263,7 @@ export class Timeline {
     const dpr = window.devicePixelRatio || 1;
     // Resizing clears the canvas: the next paint paints the ruler too.
     this.#rulerShown = null;
+    this.#rimsAt = null;
     this.#canvas.width = Math.max(1, Math.round(width * dpr));
     this.#canvas.height = Math.max(1, Math.round(height * dpr));
     this.#canvas.style.width = `${width}px`;
@@ -310,17 +318,28 @@ export class Timeline {
       headerWidth: HEADER_WIDTH,
     };
     const scale = this.#scale();
-    // What the ruler strip shows; a repaint with the same keeps it (drawTrack's `ruler`).
+    const current = this.#host.playheadFrame() ?? this.#editor.displayFrame;
+    // What the ruler strip shows; a repaint with the same keeps it (drawTrack's `kept`).
     const rulerKey = `${this.#width} ${this.#height} ${dpr} ${scale.start} ${scale.end} ${scale.x0} ${scale.x1}`;
+    let keptRows = 0;
     if (this.#layerStale) {
       // Everything changed: paint the track here. The layer is painted only
       // when a frame change needs it (below): copying a canvas into another
       // waits for the GPU process, which here is busy drawing the viewport.
-      this.#layerRows = this.#host.trackRows(this.#height);
+      const rows = this.#host.trackRows(this.#height);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      // Rows changed but not the ruler (a node selected, keys moved): paint below it only.
-      const ruler = rulerKey !== this.#rulerShown || !Number.isInteger(RULER_HEIGHT * dpr);
-      this.#drawTrack(ctx, layout, scale, ruler);
+      // Rows changed but not the ruler (a node selected, keys moved): paint
+      // below it only, and below the rows at the top that are drawn as the
+      // canvas shows them, rims at this frame included (the Summary, when a
+      // node is selected), if the strip kept ends on a device pixel edge.
+      const keepRuler = rulerKey === this.#rulerShown && Number.isInteger(RULER_HEIGHT * dpr);
+      if (keepRuler && this.#rimsAt === current) {
+        keptRows = unchangedRows(this.#layerRows, rows);
+        const keptEnd = RULER_HEIGHT + rows.topPx + keptRows * ROW_HEIGHT_PX;
+        if (!Number.isInteger(keptEnd * dpr)) keptRows = 0;
+      }
+      this.#layerRows = rows;
+      this.#drawTrack(ctx, layout, scale, { ruler: keepRuler, rows: keptRows });
       this.#rulerShown = rulerKey;
       this.#layerStale = false;
       this.#layerDrawn = false;
@@ -343,8 +362,8 @@ export class Timeline {
       // The layer is painted whole, with the scale of the last full repaint: this one.
       this.#rulerShown = rulerKey;
     }
-    const current = this.#host.playheadFrame() ?? this.#editor.displayFrame;
-    drawCurrentKeys(ctx, layout, scale, this.#layerRows, current, this.#colors);
+    drawCurrentKeys(ctx, layout, scale, this.#layerRows, current, this.#colors, keptRows);
+    this.#rimsAt = current;
     this.#painted = { frame: this.#editor.displayFrame, endFrame: this.#editor.scene.endFrame };
   }
 
@@ -353,10 +372,10 @@ export class Timeline {
     ctx: CanvasRenderingContext2D,
     layout: TrackLayout,
     scale: FrameScale,
-    ruler = true,
+    kept?: KeptStrip,
   ): void {
     const startedAt = performance.now();
-    drawTrack(ctx, layout, scale, this.#layerRows, this.#colors!, this.#diamondPaths, ruler);
+    drawTrack(ctx, layout, scale, this.#layerRows, this.#colors!, this.#diamondPaths, kept);
     performance.measure(TRACK_PAINT_MEASURE, { start: startedAt });
   }
 

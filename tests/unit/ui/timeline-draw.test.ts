@@ -1,7 +1,11 @@
-// The dope sheet's key diamonds as paths (src/ui/animation/timeline-draw.ts), headless.
+// The dope sheet's key diamonds as paths, and which rows a repaint keeps (src/ui/animation/timeline-draw.ts), headless.
 
 import { describe, expect, it } from 'vitest';
-import { diamondsAreaPath, diamondsPath } from '../../../src/ui/animation/timeline-draw.ts';
+import {
+  diamondsAreaPath,
+  diamondsPath,
+  unchangedRows,
+} from '../../../src/ui/animation/timeline-draw.ts';
 
 type Point = [number, number];
 
@@ -77,5 +81,37 @@ describe('key diamonds', () => {
     expect(inside).toBeGreaterThan(1000);
     // One contour for the run 3.5 … 12.5, one for 24.5 … 35.5, one for 48.5.
     expect(area).toHaveLength(3);
+  });
+});
+
+describe('rows a repaint keeps', () => {
+  const summary = { frames: [0, 10, 20], size: 5, summary: true };
+  const arm = { frames: [10], size: 4, summary: false };
+  const crate = { frames: [0, 20], size: 4, summary: false };
+
+  it('counts the rows at the top that draw as before, by the same objects in the same place', () => {
+    const before = { rows: [summary, arm], first: 0, topPx: 0 };
+    expect(unchangedRows(before, { rows: [summary, crate], first: 0, topPx: 0 })).toBe(1);
+    expect(unchangedRows(before, { rows: [summary, arm, crate], first: 0, topPx: 0 })).toBe(2);
+    expect(unchangedRows(before, { rows: [summary], first: 0, topPx: 0 })).toBe(1);
+    expect(unchangedRows(before, { rows: [summary, arm], first: 0, topPx: 0 })).toBe(2);
+  });
+
+  it('keeps nothing once the rows moved or a row draws otherwise', () => {
+    const before = { rows: [summary, arm], first: 0, topPx: 0 };
+    expect(unchangedRows(before, { rows: [summary, arm], first: 0, topPx: -3 })).toBe(0);
+    expect(unchangedRows(before, { rows: [arm], first: 1, topPx: 0 })).toBe(0);
+    // Equal frames in a new array: the row was rebuilt, it is painted again.
+    expect(
+      unchangedRows(before, { rows: [{ ...summary, frames: [0, 10, 20] }], first: 0, topPx: 0 }),
+    ).toBe(0);
+    expect(
+      unchangedRows(before, {
+        rows: [{ ...summary, selected: new Set([10]) }],
+        first: 0,
+        topPx: 0,
+      }),
+    ).toBe(0);
+    expect(unchangedRows(before, { rows: [{ ...summary, size: 6 }], first: 0, topPx: 0 })).toBe(0);
   });
 });

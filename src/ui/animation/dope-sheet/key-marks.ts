@@ -72,6 +72,8 @@ function channelCount(key: ReadonlyKey): number {
 class SelectionIndex {
   readonly frames = new Set<number>();
   readonly #byNode = new Map<string, KeyRef[]>();
+  /** Each row's set, made once: the same object for as long as this selection stands. */
+  readonly #ofRow = new Map<string, ReadonlySet<number>>();
 
   constructor(refs: readonly KeyRef[]) {
     for (const ref of refs) {
@@ -87,9 +89,14 @@ class SelectionIndex {
     if (row.kind === 'summary') return this.frames;
     const refs = this.#byNode.get(row.nodeId);
     if (refs === undefined) return NONE;
-    const frames = new Set<number>();
-    for (const ref of refs)
-      if (row.channel === null || ref.channel === row.channel) frames.add(ref.frame);
+    let frames = this.#ofRow.get(row.key);
+    if (frames === undefined) {
+      const set = new Set<number>();
+      for (const ref of refs)
+        if (row.channel === null || ref.channel === row.channel) set.add(ref.frame);
+      frames = set;
+      this.#ofRow.set(row.key, frames);
+    }
     return frames;
   }
 }
@@ -101,6 +108,13 @@ export class KeyMarks {
   #preview: { preview: KeyPreview; from: FrameIndex; to: FrameIndex } | null = null;
   /** Keys per frame over the whole scene (for the Summary row during a drag), built on demand. */
   #totals: Map<number, number> | null = null;
+  /**
+   * Each row's frames (rowFrames), per row key, until the document changes:
+   * the same array while the row's keys stay, so a repaint for anything else
+   * (another node selected) finds the row unchanged and keeps it as drawn
+   * (timeline-draw.ts unchangedRows, DiamondPaths).
+   */
+  readonly #frames = new Map<string, readonly number[]>();
 
   constructor(editor: Editor) {
     this.#editor = editor;
@@ -109,6 +123,7 @@ export class KeyMarks {
   /** Call after a document change. */
   documentChanged(): void {
     this.#totals = null;
+    this.#frames.clear();
   }
 
   /** Draws keys where a drag or scale would put them (null: as they are). */
@@ -137,12 +152,12 @@ export class KeyMarks {
     }
     const preview = this.#preview;
     if (preview === null)
-      return { frames: rowFrames(editor, row), selected: this.#selected.of(row) };
+      return { frames: this.#rowFrames(row), selected: this.#selected.of(row) };
     return this.#previewed(row, preview.preview.duplicate, preview.from, preview.to);
   }
 
   #previewed(row: DopeRow, duplicate: boolean, from: FrameIndex, to: FrameIndex): RowMarks {
-    const frames = rowFrames(this.#editor, row);
+    const frames = this.#rowFrames(row);
     const leaving = from.get(row.key);
     const arriving = to.get(row.key);
     if (leaving === undefined && arriving === undefined) {
@@ -159,6 +174,15 @@ export class KeyMarks {
       if (kept[i] !== frame) kept.splice(i, 0, frame);
     }
     return { frames: kept, selected };
+  }
+
+  #rowFrames(row: DopeRow): readonly number[] {
+    let frames = this.#frames.get(row.key);
+    if (frames === undefined) {
+      frames = rowFrames(this.#editor, row);
+      this.#frames.set(row.key, frames);
+    }
+    return frames;
   }
 
   /** How many keys the row's diamond at `frame` stands for. */
