@@ -119,6 +119,21 @@ test('Up / Down move the selection through the visible rows, Home / End to the e
   await expect(page.getByRole('slider', { name: 'Frame' })).toHaveAttribute('aria-valuenow', '0');
 });
 
+test('the tree is one Tab stop: Tab leaves it, Shift+Tab comes back to the row last focused', async ({
+  page,
+}) => {
+  await treeItem(page, 'Base').click();
+  await page.keyboard.press('ArrowDown');
+  await page.keyboard.press('ArrowDown');
+  await expect(treeItem(page, 'Hand')).toBeFocused();
+  await page.keyboard.press('Tab');
+  await expect(tree(page).getByRole('treeitem').and(page.locator(':focus'))).toHaveCount(0);
+  await page.keyboard.press('Shift+Tab');
+  await expect(treeItem(page, 'Hand')).toBeFocused();
+  await page.keyboard.press('Shift+Tab');
+  await expect(tree(page).getByRole('treeitem').and(page.locator(':focus'))).toHaveCount(0);
+});
+
 test('rename by double-click: Enter commits, Escape cancels', async ({ page }) => {
   await treeItem(page, 'Crate').dblclick();
   const input = tree(page).getByRole('textbox', { name: 'Rename' });

@@ -211,8 +211,13 @@ export class Outliner {
 
   #setFocusId(id: string): void {
     if (this.#focusId === id) return;
+    // Roving tabindex (#updateRow): only the row that had it and the one that gets it change.
+    const previous = this.#focusId ?? this.#rows[0]?.id;
     this.#focusId = id;
-    for (const [rid, el] of this.#list.rendered) el.tabIndex = rid === id ? 0 : -1;
+    const old = previous === undefined ? undefined : this.#list.element(previous);
+    if (old !== undefined && old.tabIndex !== -1) old.tabIndex = -1;
+    const el = this.#list.element(id);
+    if (el !== undefined && el.tabIndex !== 0) el.tabIndex = 0;
   }
 
   #onSelection(): void {
