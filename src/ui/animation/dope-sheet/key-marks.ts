@@ -151,8 +151,7 @@ export class KeyMarks {
       this.#selected = new SelectionIndex(refs);
     }
     const preview = this.#preview;
-    if (preview === null)
-      return { frames: this.#rowFrames(row), selected: this.#selected.of(row) };
+    if (preview === null) return { frames: this.#rowFrames(row), selected: this.#selected.of(row) };
     return this.#previewed(row, preview.preview.duplicate, preview.from, preview.to);
   }
 
