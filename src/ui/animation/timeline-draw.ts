@@ -318,16 +318,21 @@ export function drawTrack(
   const { width, height, rulerHeight, rowHeight, headerWidth } = layout;
   const { rows } = view;
   const rowTop = (r: number): number => rulerHeight + view.topPx + r * rowHeight;
-  const ruler = !kept.ruler;
+  /** Whether this paint paints the ruler strip too. */
+  const paintRuler = !kept.ruler;
   /** Where this paint starts: the top, below the ruler strip, or below the rows kept too. */
-  const top = ruler ? 0 : kept.rows === 0 ? rulerHeight : Math.max(rulerHeight, rowTop(kept.rows));
+  const top = paintRuler
+    ? 0
+    : kept.rows === 0
+      ? rulerHeight
+      : Math.max(rulerHeight, rowTop(kept.rows));
   if (top >= height) return;
   /** Where the rows' part of this paint starts. */
   const rowsTop = Math.max(rulerHeight, top);
   ctx.clearRect(0, top, width, height - top);
   ctx.fillStyle = c.track;
   ctx.fillRect(0, top, width, height - top);
-  if (ruler) {
+  if (paintRuler) {
     ctx.fillStyle = c.ruler;
     ctx.fillRect(0, 0, width, rulerHeight);
   }
@@ -354,7 +359,7 @@ export function drawTrack(
   ctx.lineWidth = 1;
   // Set only when it differs: setting it makes the browser bring the page's
   // style and layout up to date first, in the middle of the frame.
-  if (ruler && ctx.font !== RULER_FONT) ctx.font = RULER_FONT;
+  if (paintRuler && ctx.font !== RULER_FONT) ctx.font = RULER_FONT;
   ctx.textBaseline = 'middle';
   ctx.textAlign = 'left';
   const minorPath = new Path2D();
@@ -367,7 +372,7 @@ export function drawTrack(
     if (isMajor) {
       gridPath.moveTo(x, rowsTop);
       gridPath.lineTo(x, height);
-      if (!ruler) continue;
+      if (!paintRuler) continue;
       majorPath.moveTo(x, rulerHeight - 8);
       majorPath.lineTo(x, rulerHeight);
       const label = String(Math.round(f));
@@ -376,15 +381,15 @@ export function drawTrack(
         ctx.fillStyle = c.textDim;
         ctx.fillText(label, x + 3, rulerHeight / 2 - 2);
       }
-    } else if (ruler) {
+    } else if (paintRuler) {
       minorPath.moveTo(x, rulerHeight - 4);
       minorPath.lineTo(x, rulerHeight);
     }
   }
   ctx.strokeStyle = c.grid;
-  if (ruler) ctx.stroke(minorPath);
+  if (paintRuler) ctx.stroke(minorPath);
   ctx.stroke(gridPath);
-  if (ruler) {
+  if (paintRuler) {
     ctx.strokeStyle = c.gridMajor;
     ctx.stroke(majorPath);
     ctx.fillStyle = c.gridMajor;
