@@ -320,15 +320,11 @@ export function drawTrack(
   const rowTop = (r: number): number => rulerHeight + view.topPx + r * rowHeight;
   /** Whether this paint paints the ruler strip too. */
   const paintRuler = !kept.ruler;
-  /** Where this paint starts: the top, below the ruler strip, or below the rows kept too. */
-  const top = paintRuler
-    ? 0
-    : kept.rows === 0
-      ? rulerHeight
-      : Math.max(rulerHeight, rowTop(kept.rows));
+  /** Where the rows' part of this paint starts: below the ruler strip and the rows kept. */
+  const rowsTop = Math.max(rulerHeight, rowTop(kept.rows));
+  /** Where this paint starts: the top, or where the rows' part does. */
+  const top = paintRuler ? 0 : rowsTop;
   if (top >= height) return;
-  /** Where the rows' part of this paint starts. */
-  const rowsTop = Math.max(rulerHeight, top);
   ctx.clearRect(0, top, width, height - top);
   ctx.fillStyle = c.track;
   ctx.fillRect(0, top, width, height - top);

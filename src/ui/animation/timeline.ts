@@ -335,7 +335,7 @@ export class Timeline {
       const keepRuler = rulerKey === this.#rulerShown && Number.isInteger(RULER_HEIGHT * dpr);
       if (keepRuler && this.#rimsAt === current) {
         keptRows = unchangedRows(this.#layerRows, rows);
-        const keptEnd = RULER_HEIGHT + rows.topPx + keptRows * ROW_HEIGHT_PX;
+        const keptEnd = layout.rulerHeight + rows.topPx + keptRows * layout.rowHeight;
         if (!Number.isInteger(keptEnd * dpr)) keptRows = 0;
       }
       this.#layerRows = rows;
