@@ -412,6 +412,41 @@ test('a light shows colour and intensity at the current frame', async ({ page })
   app.expectNoErrors();
 });
 
+test('the selects set from the document each sit in a form of their own that never submits', async ({
+  page,
+}) => {
+  // Chrome's autofill reads the form of a select whose option changes (by script too, while
+  // the page has user activation): a form of one control instead of all the page's (dom.ts
+  // inOwnForm). Submitting it must not reload the page and lose the scene.
+  const app = await openApp(page);
+  const mesh = nodesOf(sample).find((n) => n.type === 'mesh' && hasUniqueName(sample, n));
+  const light = nodesOf(sample).find((n) => n.type === 'light' && hasUniqueName(sample, n));
+  expect(mesh && light, 'the sample has a mesh and a light').toBeTruthy();
+  if (mesh === undefined || light === undefined) return;
+  const controlsInForm = (select: Locator) =>
+    select.evaluate((el: HTMLSelectElement) => el.form?.elements.length ?? 0);
+  await page.evaluate(() => {
+    (window as { stayed?: boolean }).stayed = true;
+  });
+  await selectNode(page, mesh.name);
+  const primitive = inspector(page).getByRole('combobox', { name: 'Primitive' });
+  expect(await controlsInForm(primitive)).toBe(1);
+  await primitive.evaluate((el: HTMLSelectElement) => el.form?.requestSubmit());
+  await selectNode(page, light.name);
+  expect(await controlsInForm(inspector(page).getByRole('combobox', { name: 'Light type' }))).toBe(
+    1,
+  );
+  const lighting = page.getByRole('combobox', { name: 'Lighting' });
+  expect(await controlsInForm(lighting)).toBe(1);
+  await lighting.evaluate((el: HTMLSelectElement) => el.form?.requestSubmit());
+  expect(await page.evaluate(() => (window as { stayed?: boolean }).stayed)).toBe(true);
+  await expect(page.getByRole('treeitem', { name: light.name, exact: true })).toHaveAttribute(
+    'aria-selected',
+    'true',
+  );
+  app.expectNoErrors();
+});
+
 test('sections collapse from their header and stay closed for the next node', async ({ page }) => {
   const app = await openApp(page);
   const others = nodesOf(sample).filter((n) => n !== animated && hasUniqueName(sample, n));

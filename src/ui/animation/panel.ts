@@ -9,7 +9,7 @@
 import type { Editor, Unsubscribe } from '../../editor/index.ts';
 import { VALUE_LIMITS } from '../../scene/index.ts';
 import './panel.css';
-import { formatFixed, formatTrimmed, h, NumberField } from '../kit/index.ts';
+import { formatFixed, formatTrimmed, h, inOwnForm, NumberField } from '../kit/index.ts';
 import { DopeSheet, type DopeSheetOptions } from './dope-sheet/dope-sheet.ts';
 import { AreaSwitch, GraphEditor, type TimelineMode } from './graph/index.ts';
 import { KeyframeList } from './keyframe-list.ts';
@@ -219,7 +219,7 @@ export class AnimationPanel {
       this.#autoKey.el,
     ]);
     const settings = h('div', 'ap-group ap-settings', {}, [
-      this.#lighting,
+      inOwnForm(this.#lighting),
       fpsLabel,
       this.#fpsField.dom,
       endLabel,

@@ -18,7 +18,7 @@ import {
   VALUE_LIMITS,
   type ValueRange,
 } from '../../scene/index.ts';
-import { h, hexToLinear, linearToHex, NumberField } from '../kit/index.ts';
+import { h, hexToLinear, inOwnForm, linearToHex, NumberField } from '../kit/index.ts';
 import {
   channelKeyButton,
   channelKeyState,
@@ -125,7 +125,7 @@ export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
   });
   /** The option a placeholder mesh shows in the select; in it only while one is shown. */
   const unsupported = h('option', '', { value: 'placeholder', disabled: true }, ['Unsupported']);
-  const shapeRow = row('Primitive', [shape]);
+  const shapeRow = row('Primitive', [inOwnForm(shape)]);
 
   interface ParamSlot {
     readonly el: HTMLElement;
@@ -258,7 +258,7 @@ export function lightSection(editor: Editor, shown: ShownNode): InspectorPart {
   );
   const intensity = intensityRow(editor, shown);
   const rows: HTMLElement[] = [
-    row('Type', [type]),
+    row('Type', [inOwnForm(type)]),
     row('Color', [color.el], { diamond: colorDiamond }),
     intensity.el,
   ];

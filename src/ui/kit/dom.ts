@@ -22,6 +22,20 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   return el;
 }
 
+/**
+ * `control` (a select the UI sets from the document) in a `<form>` of its own,
+ * which never submits and takes no box (`.ke-own-form`: display: contents).
+ * Chrome's autofill reads the form of a select whose option changes, by script
+ * too while the page has user activation (after any key press or click). A
+ * control in no form makes it read every control in no form on the page,
+ * ~2 ms with the inspector's fields; a form of one control, ~0.3 ms.
+ */
+export function inOwnForm(control: HTMLElement): HTMLFormElement {
+  const form = h('form', 'ke-own-form', {}, [control]);
+  form.addEventListener('submit', (e) => e.preventDefault());
+  return form;
+}
+
 /** True when keyboard input at `target` belongs to a text field (typing must not trigger shortcuts). */
 export function isTextEntry(target: EventTarget | null): boolean {
   if (!(target instanceof HTMLElement)) return false;

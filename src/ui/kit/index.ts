@@ -10,7 +10,7 @@ export {
   promptDialog,
   showDialog,
 } from './dialog.ts';
-export { h, hasCommandModifier, isTextEntry } from './dom.ts';
+export { h, hasCommandModifier, inOwnForm, isTextEntry } from './dom.ts';
 export { type IconName, icon, nodeIcon, svgIcon } from './icons.ts';
 export { ROW_HEIGHT_PX } from './metrics.ts';
 export { NumberField, type NumberFieldOptions, type ScrubHandlers } from './number-field.ts';
