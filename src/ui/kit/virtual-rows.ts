@@ -92,7 +92,10 @@ export class VirtualRows<K> {
       'scroll',
       () => {
         if (this.#scrollHandle !== 0) return; // our own write is on its way
-        this.#scrollTop = viewport.scrollTop;
+        const top = viewport.scrollTop;
+        // Our own write arrives here in a later frame, when it is long rendered.
+        if (top === this.#scrollTop) return;
+        this.#scrollTop = top;
         this.render();
       },
       { passive: true },
