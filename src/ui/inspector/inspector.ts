@@ -73,6 +73,8 @@ export class Inspector {
   #iconBox: HTMLElement | null = null;
   /** The icon #iconBox shows. */
   #iconName: IconName | null = null;
+  /** Each icon the header has shown, kept to be put back (a box and a sphere swap them on every step). */
+  readonly #icons = new Map<IconName, SVGSVGElement>();
   // Header pieces (live while a node is shown).
   #nameInput: HTMLInputElement | null = null;
   #caption: HTMLElement | null = null;
@@ -121,7 +123,12 @@ export class Inspector {
     const iconName = nodeIcon(node);
     if (iconName !== this.#iconName) {
       this.#iconName = iconName;
-      this.#iconBox?.replaceChildren(icon(iconName));
+      let svg = this.#icons.get(iconName);
+      if (svg === undefined) {
+        svg = icon(iconName);
+        this.#icons.set(iconName, svg);
+      }
+      this.#iconBox?.replaceChildren(svg);
     }
 
     // Written only when they change: assigning `hidden` or text, even the
