@@ -11,6 +11,7 @@ import {
   type NodePose,
   type NodeState,
   type ReadonlySceneNode,
+  searchKeys,
   VALUE_LIMITS,
   type Vec3,
 } from '../../scene/index.ts';
@@ -45,13 +46,13 @@ export function channelKeyState(
   channel: AnimatedChannel,
   frame: number,
 ): KeyState {
+  const keys = node.keys;
+  const at = searchKeys(keys, frame);
+  if (at >= 0 && keys[at][channel] !== undefined) return 'keyed';
+  // Animated from its second key on: a look at the first keys, not at all of them.
   let count = 0;
-  for (const key of node.keys) {
-    if (key[channel] === undefined) continue;
-    if (key.frame === frame) return 'keyed';
-    count++;
-  }
-  return count > 1 ? 'animated' : 'static';
+  for (const key of keys) if (key[channel] !== undefined && ++count > 1) return 'animated';
+  return 'static';
 }
 
 /**
