@@ -49,7 +49,7 @@ export function channelKeyState(
   const keys = node.keys;
   const at = searchKeys(keys, frame);
   if (at >= 0 && keys[at][channel] !== undefined) return 'keyed';
-  // Animated from its second key on: a look at the first keys, not at all of them.
+  // Animated once the channel has a second key: the loop stops there.
   let count = 0;
   for (const key of keys) if (key[channel] !== undefined && ++count > 1) return 'animated';
   return 'static';
