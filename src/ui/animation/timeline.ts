@@ -35,6 +35,7 @@ import type { Editor, Unsubscribe } from '../../editor/index.ts';
 import {
   beginPointerDrag,
   h,
+  measureSince,
   type PointerDrag,
   type PointerDragHandlers,
   ROW_HEIGHT_PX,
@@ -376,7 +377,7 @@ export class Timeline {
   ): void {
     const startedAt = performance.now();
     drawTrack(ctx, layout, scale, this.#layerRows, this.#colors!, this.#diamondPaths, kept);
-    performance.measure(TRACK_PAINT_MEASURE, { start: startedAt });
+    measureSince(TRACK_PAINT_MEASURE, startedAt);
   }
 
   readonly #onPointerDown = (e: PointerEvent): void => {
