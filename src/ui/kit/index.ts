@@ -22,7 +22,7 @@ export {
   type PointerDragHandlers,
   type PointerDragOptions,
 } from './pointer-drag.ts';
-export { MAX_MEASURES, measureSince } from './user-timing.ts';
+export { measureSince } from './user-timing.ts';
 export {
   VirtualRows,
   type VirtualRowsOptions,
