@@ -412,7 +412,7 @@ test('a light shows colour and intensity at the current frame', async ({ page })
   app.expectNoErrors();
 });
 
-test('the selects set from the document each sit in a form of their own that never submits', async ({
+test('the selects set from the document each sit in a form of their own that never submits, as wide as the fields', async ({
   page,
 }) => {
   // Chrome's autofill reads the form of a select whose option changes (by script too, while
@@ -425,17 +425,28 @@ test('the selects set from the document each sit in a form of their own that nev
   if (mesh === undefined || light === undefined) return;
   const controlsInForm = (select: Locator) =>
     select.evaluate((el: HTMLSelectElement) => el.form?.elements.length ?? 0);
+  // The form takes the select's place in the row: the select spans the column the fields do.
+  const expectFieldColumn = async (select: Locator, fieldName: string) => {
+    const a = (await select.boundingBox())!;
+    const b = (await field(page, fieldName).boundingBox())!;
+    expect(Math.abs(a.x - b.x), `${fieldName}: left edge`).toBeLessThanOrEqual(2);
+    expect(
+      Math.abs(a.x + a.width - (b.x + b.width)),
+      `${fieldName}: right edge`,
+    ).toBeLessThanOrEqual(2);
+  };
   await page.evaluate(() => {
     (window as { stayed?: boolean }).stayed = true;
   });
   await selectNode(page, mesh.name);
   const primitive = inspector(page).getByRole('combobox', { name: 'Primitive' });
   expect(await controlsInForm(primitive)).toBe(1);
+  await expectFieldColumn(primitive, 'Opacity');
   await primitive.evaluate((el: HTMLSelectElement) => el.form?.requestSubmit());
   await selectNode(page, light.name);
-  expect(await controlsInForm(inspector(page).getByRole('combobox', { name: 'Light type' }))).toBe(
-    1,
-  );
+  const lightType = inspector(page).getByRole('combobox', { name: 'Light type' });
+  expect(await controlsInForm(lightType)).toBe(1);
+  await expectFieldColumn(lightType, 'Intensity');
   const lighting = page.getByRole('combobox', { name: 'Lighting' });
   expect(await controlsInForm(lighting)).toBe(1);
   await lighting.evaluate((el: HTMLSelectElement) => el.form?.requestSubmit());

@@ -24,7 +24,7 @@ export function h<K extends keyof HTMLElementTagNameMap>(
 
 /**
  * `control` (a select the UI sets from the document) in a `<form>` of its own,
- * which never submits and takes no box (`.ke-own-form`: display: contents).
+ * which never submits and hands its control the place it takes (`.ke-own-form`).
  * Chrome's autofill reads the form of a select whose option changes, by script
  * too while the page has user activation (after any key press or click). A
  * control in no form makes it read every control in no form on the page,
