@@ -503,3 +503,53 @@ test('a frame change writes nothing into the Inspector of a node that does not m
   expect(seen).toEqual([]);
   app.expectNoErrors();
 });
+
+test('moving between a group, a mesh and a light takes no form control out of the page', async ({
+  page,
+}) => {
+  // Each kind's sections are built once and then only hidden and shown: a
+  // form control taken out of the document and put back makes Chrome's
+  // autofill scan every control on the page again (a task of 2–3 ms).
+  const app = await openApp(page);
+  const order = ['Base', 'Upper Arm', 'Fill', 'Base', 'Carried Ball', 'Fill', 'Upper Arm'];
+  for (const name of order.slice(0, 3)) await selectNode(page, name);
+  await inspector(page).evaluate((el) => {
+    const moved: string[] = [];
+    const controls = 'input, select, textarea, button';
+    const note = (nodes: NodeList, how: string) => {
+      for (const n of nodes) {
+        if (!(n instanceof Element)) continue;
+        for (const c of [n, ...n.querySelectorAll(controls)]) {
+          if (c.matches(controls))
+            moved.push(`${how} ${c.getAttribute('aria-label') ?? c.localName}`);
+        }
+      }
+    };
+    const observer = new MutationObserver((list) => {
+      for (const r of list) {
+        note(r.addedNodes, 'added');
+        note(r.removedNodes, 'removed');
+      }
+    });
+    observer.observe(el, { subtree: true, childList: true });
+    (window as unknown as { stopControlTally: () => string[] }).stopControlTally = () => {
+      observer.disconnect();
+      return moved;
+    };
+  });
+  const light = inspector(page).getByRole('region', { name: 'Light' });
+  const primitive = inspector(page).getByRole('combobox', { name: 'Primitive' });
+  for (const name of order.slice(3)) {
+    await selectNode(page, name);
+    const kind = name === 'Fill' ? 'light' : name === 'Base' ? 'group' : 'mesh';
+    await expect(light).toBeVisible({ visible: kind === 'light' });
+    await expect(primitive).toBeVisible({ visible: kind === 'mesh' });
+    await expect(inspector(page).getByRole('textbox', { name: 'Name' })).toHaveValue(name);
+  }
+  await expect(primitive).toHaveValue('box');
+  const moved = await page.evaluate(() =>
+    (window as unknown as { stopControlTally: () => string[] }).stopControlTally(),
+  );
+  expect(moved).toEqual([]);
+  app.expectNoErrors();
+});

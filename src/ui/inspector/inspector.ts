@@ -175,7 +175,9 @@ export class Inspector {
     const body = this.#body;
     return (
       body.contains(document.activeElement) ||
-      body.querySelector('.nf-invalid, [aria-invalid="true"]') !== null
+      // Not in a hidden part: the sections of a kind shown before stay in the DOM (#showKind).
+      body.querySelector('.nf-invalid:not([hidden] *), [aria-invalid="true"]:not([hidden] *)') !==
+        null
     );
   }
 
@@ -228,9 +230,15 @@ export class Inspector {
     );
   }
 
-  /** The sections of the shown node's type (and its icon), after a change of kind. */
+  /**
+   * The sections of the shown node's type, after a change of kind. The
+   * sections of the kind shown before stay in the DOM, hidden: taking form
+   * controls out of the document and putting them back makes Chrome's
+   * autofill scan every form control on the page again, a 2–3 ms task on
+   * each step between a group and a mesh (issue 9, ArrowDown).
+   */
   #showKind(node: ReadonlySceneNode, kind: string): void {
-    this.#kindPart?.el.remove();
+    if (this.#kindPart !== null) this.#kindPart.el.hidden = true;
     let part = this.#kindParts.get(kind);
     if (part === undefined) {
       const shown = (): string => this.#shownId;
@@ -245,7 +253,9 @@ export class Inspector {
       this.#kindParts.set(kind, part);
     }
     this.#kindPart = part;
-    if (part !== null) this.#body.append(part.el);
+    if (part === null) return;
+    part.el.hidden = false;
+    if (part.el.parentNode !== this.#body) this.#body.append(part.el);
   }
 
   #buildHeader(node: ReadonlySceneNode): HTMLElement {
