@@ -48,6 +48,9 @@ function kindKey(node: ReadonlySceneNode): string {
   return node.primitive.kind === 'model' ? 'mesh|model' : 'mesh';
 }
 
+/** A field with refused or half-typed text, outside the hidden kinds' sections (direct children of the body). */
+const UNSETTLED_FIELD = ':is(.nf-invalid, [aria-invalid="true"]):not(.ins-body > [hidden] *)';
+
 export class Inspector {
   readonly dom: HTMLElement;
   readonly #editor: Editor;
@@ -175,9 +178,8 @@ export class Inspector {
     const body = this.#body;
     return (
       body.contains(document.activeElement) ||
-      // Not in a hidden part: the sections of a kind shown before stay in the DOM (#showKind).
-      body.querySelector('.nf-invalid:not([hidden] *), [aria-invalid="true"]:not([hidden] *)') !==
-        null
+      // Not in the hidden sections of a kind shown before, which stay in the DOM (#showKind).
+      body.querySelector(UNSETTLED_FIELD) !== null
     );
   }
 
