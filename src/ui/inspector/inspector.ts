@@ -253,11 +253,11 @@ export class Inspector {
             ? lightSection(this.#editor, shown)
             : null;
       this.#kindParts.set(kind, part);
+      // Every part in #kindParts is in the body: #clear empties both.
+      if (part !== null) this.#body.append(part.el);
     }
     this.#kindPart = part;
-    if (part === null) return;
-    part.el.hidden = false;
-    if (part.el.parentNode !== this.#body) this.#body.append(part.el);
+    if (part !== null) part.el.hidden = false;
   }
 
   #buildHeader(node: ReadonlySceneNode): HTMLElement {
