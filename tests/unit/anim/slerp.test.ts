@@ -8,6 +8,18 @@ const RUNS = { numRuns: 1000 };
 const comp = fc.double({ min: -2, max: 2, noNaN: true });
 const anyQuat = fc.tuple(comp, comp, comp, comp).filter((q) => Math.hypot(...q) > 1e-3);
 const unitT = fc.double({ min: 0, max: 1, noNaN: true });
+/**
+ * Two quaternions whose shorter arc is one arc. Rotations half a turn apart
+ * (â · b̂ = 0) have two shortest arcs, to b and to −b, and which one a slerp
+ * takes follows the sign of the dot product's rounding (subnormal inputs
+ * such as 1e-323 decide it): both are right, they differ by 2 sin(tθ). That
+ * case has its own tests below (θ = 180°, a = −b).
+ */
+const onePair = fc.tuple(anyQuat, anyQuat).filter(([a, b]) => {
+  const ua = normalizeQuat(a);
+  const ub = normalizeQuat(b);
+  return Math.abs(ua[0] * ub[0] + ua[1] * ub[1] + ua[2] * ub[2] + ua[3] * ub[3]) > 1e-9;
+});
 
 function norm(q: ArrayLike<number>): number {
   return Math.hypot(q[0], q[1], q[2], q[3]);
@@ -31,7 +43,7 @@ const nearPair = fc
 describe('slerp', () => {
   it('agrees with an axis-angle reference on random pairs (any length, any t)', () => {
     fc.assert(
-      fc.property(anyQuat, anyQuat, fc.double({ min: -1, max: 2, noNaN: true }), (a, b, t) => {
+      fc.property(onePair, fc.double({ min: -1, max: 2, noNaN: true }), ([a, b], t) => {
         const q = slerp(a, b, t);
         expect(maxAbsDiff(q, referenceSlerp(a, b, t))).toBeLessThan(2e-15);
         expect(Math.abs(norm(q) - 1)).toBeLessThan(2e-15);
@@ -53,7 +65,7 @@ describe('slerp', () => {
 
   it('is within three.js accuracy of three.js Quaternion.slerp (a coarse check)', () => {
     fc.assert(
-      fc.property(anyQuat, anyQuat, unitT, (a, b, t) => {
+      fc.property(onePair, unitT, ([a, b], t) => {
         const ua = normalizeQuat(a);
         const ub = normalizeQuat(b);
         const ref = new Quaternion(ua[0], ua[1], ua[2], ua[3]).slerp(
@@ -121,6 +133,22 @@ describe('slerp', () => {
     expect(maxAbsDiff(quarter, [Math.sin(Math.PI / 8), 0, 0, Math.cos(Math.PI / 8)])).toBeLessThan(
       2e-16,
     );
+  });
+
+  it('takes one of the two shortest arcs when a rounding-sized dot decides (subnormal inputs)', () => {
+    // Found by the three.js comparison: a and b half a turn apart, the sign
+    // of a · b set by 1e-323-sized components.
+    const a = [-0.9, 0, -1e-323, 0];
+    const b = [2.5e-323, 0, -2, 0];
+    const t = 3.1830988618511703e-6;
+    const q = slerp(a, b, t);
+    const toB = referenceSlerp(a, b, t);
+    const toMinusB = referenceSlerp(
+      a,
+      b.map((v) => -v),
+      t,
+    );
+    expect(Math.min(maxAbsDiff(q, toB), maxAbsDiff(q, toMinusB))).toBeLessThan(2e-16);
   });
 
   it('handles a and b 1e-12 apart without NaN, on the great circle', () => {
