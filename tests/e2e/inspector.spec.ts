@@ -278,6 +278,22 @@ test('a mesh shows its primitive parameters and material colour', async ({ page 
   app.expectNoErrors();
 });
 
+type SampleMesh = Extract<ReturnType<typeof nodesOf>[number], { type: 'mesh' }>;
+
+/** The sample's buildable meshes with unique names, the first of them and the first of another primitive. */
+function meshesOfTwoPrimitives(): { meshes: SampleMesh[]; first: SampleMesh; other: SampleMesh } {
+  const meshes = nodesOf(sample).filter(
+    (n): n is SampleMesh =>
+      n.type === 'mesh' && n.primitive.kind !== 'placeholder' && hasUniqueName(sample, n),
+  );
+  const first = meshes[0];
+  const other = meshes.find((n) => n.primitive.kind !== first?.primitive.kind);
+  if (first === undefined || other === undefined) {
+    throw new Error('the sample has no meshes of two primitives');
+  }
+  return { meshes, first, other };
+}
+
 test('meshes of different primitives each show their own parameters, back and forth', async ({
   page,
 }) => {
@@ -285,15 +301,7 @@ test('meshes of different primitives each show their own parameters, back and fo
   // kind is shown (object.ts meshSections): coming back must show the node now selected,
   // not the one the rows were built for, and never another kind's rows.
   const app = await openApp(page);
-  const meshes = nodesOf(sample).filter(
-    (n) => n.type === 'mesh' && n.primitive.kind !== 'placeholder' && hasUniqueName(sample, n),
-  );
-  const first = meshes[0];
-  const other = meshes.find(
-    (n) => n.type === 'mesh' && first?.type === 'mesh' && n.primitive.kind !== first.primitive.kind,
-  );
-  expect(first && other, 'the sample has meshes of two primitives').toBeTruthy();
-  if (first?.type !== 'mesh' || other?.type !== 'mesh') return;
+  const { meshes, first, other } = meshesOfTwoPrimitives();
   const twin = meshes.find(
     (n) => n !== first && n.type === 'mesh' && n.primitive.kind === first.primitive.kind,
   );
@@ -501,6 +509,46 @@ test('a frame change writes nothing into the Inspector of a node that does not m
     (window as unknown as { stopInspectorTally: () => string[] }).stopInspectorTally(),
   );
   expect(seen).toEqual([]);
+  app.expectNoErrors();
+});
+
+test("moving between meshes of two primitives changes no select's option; the keyboard stays on Primitive", async ({
+  page,
+}) => {
+  // Chrome's autofill handles a select whose option changes, by script too
+  // while the page has user activation, in a task that forces a style and
+  // layout. Each primitive has a select of its own showing it, and only the
+  // shown primitive's is visible and named (object.ts selectPerValue).
+  const app = await openApp(page);
+  const { first, other } = meshesOfTwoPrimitives();
+  const primitive = inspector(page).getByRole('combobox', { name: 'Primitive' });
+  const options = () =>
+    inspector(page).evaluate((el) => [...el.querySelectorAll('select')].map((s) => s.value));
+  await selectNode(page, first.name);
+  await expect(primitive).toHaveValue(first.primitive.kind);
+  const before = await options();
+  for (const mesh of [other, first, other]) {
+    await selectNode(page, mesh.name);
+    await expect(primitive).toHaveValue(mesh.primitive.kind);
+    expect(await options()).toEqual(before);
+  }
+
+  // Arrow keys on the focused select change the primitive; the select of the
+  // new one takes the focus, and the one left shows its own primitive again.
+  const next = await primitive.evaluate(
+    (s: HTMLSelectElement) => s.options[s.selectedIndex + 1].value,
+  );
+  await primitive.focus();
+  await page.keyboard.press('ArrowDown');
+  await expect(primitive).toHaveValue(next);
+  await expect(primitive).toBeFocused();
+  await expect(primitive).toHaveCount(1);
+  expect(await options()).toEqual(before);
+  // One undo step (from outside the select, which takes the keys it is given).
+  await page.getByRole('slider', { name: 'Frame' }).focus();
+  await page.keyboard.press('Control+z');
+  await expect(primitive).toHaveValue(other.primitive.kind);
+  expect(await options()).toEqual(before);
   app.expectNoErrors();
 });
 

@@ -68,6 +68,68 @@ function select<T extends string>(
   return el;
 }
 
+/**
+ * A select per value, each showing its own value; only the shown value's is
+ * visible and named `label` (the others are hidden and nameless, like
+ * parked parameter rows). Moving between nodes of different values then
+ * changes which select is shown instead of a select's option: Chrome's
+ * autofill handles a select whose option changes, by script too while the
+ * page has user activation, in a task of its own that forces a style and
+ * layout (~2.5 ms on each ArrowDown between a box and a sphere; issue 9).
+ * `extra` options (such as a disabled "Unsupported") are listed first in
+ * their own select only.
+ */
+function selectPerValue<T extends string>(
+  label: string,
+  options: readonly { kind: T; label: string }[],
+  onChange: (value: T) => void,
+  extra: readonly { kind: string; label: string }[] = [],
+): { el: HTMLElement; show(value: string): void } {
+  const forms = new Map<string, { form: HTMLFormElement; select: HTMLSelectElement }>();
+  const el = h('div', 'ins-select-per-value');
+  for (const own of [...options, ...extra]) {
+    const choices = options.some((o) => o.kind === own.kind) ? options : [own, ...options];
+    const control = h('select', 'ins-select');
+    for (const o of choices) {
+      const option = h('option', '', { value: o.kind }, [o.label]);
+      if (!options.includes(o as { kind: T; label: string })) option.disabled = true;
+      control.append(option);
+    }
+    control.value = own.kind;
+    control.addEventListener('change', () => onChange(control.value as T));
+    const form = inOwnForm(control);
+    form.hidden = true;
+    forms.set(own.kind, { form, select: control });
+    el.append(form);
+  }
+  let shown: { form: HTMLFormElement; select: HTMLSelectElement } | undefined;
+  return {
+    el,
+    show(value) {
+      const next = forms.get(value);
+      if (next === shown) {
+        // A change the core refused leaves the node as it was: show its value again.
+        if (next !== undefined && next.select.value !== value) next.select.value = value;
+        return;
+      }
+      const focused = shown?.select === document.activeElement;
+      if (shown !== undefined) {
+        shown.form.hidden = true;
+        shown.select.removeAttribute('aria-label');
+        // The user's pick moved the node to another value: this select shows its own again.
+        for (const [own, entry] of forms) {
+          if (entry === shown && entry.select.value !== own) entry.select.value = own;
+        }
+      }
+      shown = next;
+      if (next === undefined) return;
+      next.select.setAttribute('aria-label', label);
+      next.form.hidden = false;
+      if (focused) next.select.focus();
+    },
+  };
+}
+
 /** A colour swatch; `onPick` gets the picked linear colour when it differs from the shown one. */
 function colorInput(label: string, onPick: (color: Color) => void) {
   const input = h('input', 'ins-color', { type: 'color', 'aria-label': label });
@@ -120,12 +182,16 @@ export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
   };
   const fields: NumberField[] = [];
 
-  const shape = select('Primitive', PRIMITIVE_KINDS, (value) => {
-    if (mesh()?.primitive.kind !== value) editor.setPrimitive(shown(), { kind: value });
-  });
-  /** The option a placeholder mesh shows in the select; in it only while one is shown. */
-  const unsupported = h('option', '', { value: 'placeholder', disabled: true }, ['Unsupported']);
-  const shapeRow = row('Primitive', [inOwnForm(shape)]);
+  // A placeholder mesh's select shows a disabled "Unsupported" first.
+  const shape = selectPerValue(
+    'Primitive',
+    PRIMITIVE_KINDS,
+    (value) => {
+      if (mesh()?.primitive.kind !== value) editor.setPrimitive(shown(), { kind: value });
+    },
+    [{ kind: 'placeholder', label: 'Unsupported' }],
+  );
+  const shapeRow = row('Primitive', [shape.el]);
 
   interface ParamSlot {
     readonly el: HTMLElement;
@@ -166,10 +232,8 @@ export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
       note ??= h('p', 'ins-note');
       note.textContent = text;
       if (!note.isConnected) shapeRow.after(note);
-      shape.prepend(unsupported);
     } else {
       note?.remove();
-      unsupported.remove();
     }
     params.hidden = placeholder;
     const keys = placeholder ? [] : Object.keys(primitive).filter((k) => k !== 'kind');
@@ -221,7 +285,7 @@ export function meshSections(editor: Editor, shown: ShownNode): InspectorPart {
     const node = mesh();
     if (node === undefined) return;
     showParams(node.primitive);
-    if (shape.value !== node.primitive.kind) shape.value = node.primitive.kind;
+    shape.show(node.primitive.kind);
     const p = node.primitive as unknown as Record<string, number>;
     for (const { key, field } of slots) if (key !== null) field.setValue(p[key]);
     color.set(node.material.color);
