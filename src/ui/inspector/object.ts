@@ -85,47 +85,52 @@ function selectPerValue<T extends string>(
   onChange: (value: T) => void,
   extra: readonly { kind: string; label: string }[] = [],
 ): { el: HTMLElement; show(value: string): void } {
-  const forms = new Map<string, { form: HTMLFormElement; select: HTMLSelectElement }>();
+  interface Entry {
+    readonly own: string;
+    readonly form: HTMLFormElement;
+    readonly select: HTMLSelectElement;
+  }
+  const entries = new Map<string, Entry>();
   const el = h('div', 'ins-select-per-value');
   for (const own of [...options, ...extra]) {
-    const choices = options.some((o) => o.kind === own.kind) ? options : [own, ...options];
-    const control = h('select', 'ins-select');
-    for (const o of choices) {
+    const isExtra = !options.includes(own as { kind: T; label: string });
+    const select = h('select', 'ins-select');
+    for (const o of isExtra ? [own, ...options] : options) {
       const option = h('option', '', { value: o.kind }, [o.label]);
-      if (!options.includes(o as { kind: T; label: string })) option.disabled = true;
-      control.append(option);
+      option.disabled = isExtra && o === own;
+      select.append(option);
     }
-    control.value = own.kind;
-    control.addEventListener('change', () => onChange(control.value as T));
-    const form = inOwnForm(control);
+    select.value = own.kind;
+    select.addEventListener('change', () => onChange(select.value as T));
+    const form = inOwnForm(select);
     form.hidden = true;
-    forms.set(own.kind, { form, select: control });
+    entries.set(own.kind, { own: own.kind, form, select });
     el.append(form);
   }
-  let shown: { form: HTMLFormElement; select: HTMLSelectElement } | undefined;
+  /** After a pick (taken, or refused by the core), a select shows its own value again. */
+  const reset = (entry: Entry): void => {
+    if (entry.select.value !== entry.own) entry.select.value = entry.own;
+  };
+  let shown: Entry | undefined;
   return {
     el,
     show(value) {
-      const next = forms.get(value);
-      if (next === shown) {
-        // A change the core refused leaves the node as it was: show its value again.
-        if (next !== undefined && next.select.value !== value) next.select.value = value;
-        return;
-      }
-      const focused = shown?.select === document.activeElement;
-      if (shown !== undefined) {
-        shown.form.hidden = true;
-        shown.select.removeAttribute('aria-label');
-        // The user's pick moved the node to another value: this select shows its own again.
-        for (const [own, entry] of forms) {
-          if (entry === shown && entry.select.value !== own) entry.select.value = own;
+      const next = entries.get(value);
+      if (next !== shown) {
+        const focused = shown !== undefined && shown.select === document.activeElement;
+        if (shown !== undefined) {
+          shown.form.hidden = true;
+          shown.select.removeAttribute('aria-label');
+          reset(shown);
+        }
+        shown = next;
+        if (next !== undefined) {
+          next.select.setAttribute('aria-label', label);
+          next.form.hidden = false;
+          if (focused) next.select.focus();
         }
       }
-      shown = next;
-      if (next === undefined) return;
-      next.select.setAttribute('aria-label', label);
-      next.form.hidden = false;
-      if (focused) next.select.focus();
+      if (next !== undefined) reset(next);
     },
   };
 }
