@@ -94,17 +94,18 @@ function selectPerValue<T extends string>(
   const el = h('div', 'ins-select-per-value');
   for (const own of [...options, ...extra]) {
     const isExtra = !options.includes(own as { kind: T; label: string });
-    const select = h('select', 'ins-select');
-    for (const o of isExtra ? [own, ...options] : options) {
-      const option = h('option', '', { value: o.kind }, [o.label]);
-      option.disabled = isExtra && o === own;
-      select.append(option);
-    }
-    select.value = own.kind;
-    select.addEventListener('change', () => onChange(select.value as T));
-    const form = inOwnForm(select);
+    // An extra value's own option comes first, disabled: the user cannot pick it.
+    const control = select(
+      label,
+      isExtra ? [own as { kind: T; label: string }, ...options] : options,
+      onChange,
+    );
+    control.options[0].disabled = isExtra;
+    control.removeAttribute('aria-label'); // named while shown
+    control.value = own.kind;
+    const form = inOwnForm(control);
     form.hidden = true;
-    entries.set(own.kind, { own: own.kind, form, select });
+    entries.set(own.kind, { own: own.kind, form, select: control });
     el.append(form);
   }
   /** After a pick (taken, or refused by the core), a select shows its own value again. */
