@@ -32,6 +32,7 @@ import { OnionSkin } from './onion-skin.ts';
 import { APPLY_MEASURE, MATRICES_MEASURE, MeasureTiming, RENDER_MEASURE } from './perf.ts';
 import { type QuadPane, QuadView } from './quad-view.ts';
 import type { RenderCamera } from './render-out.ts';
+import { SceneImage } from './scene-image.ts';
 import { SelectionOutline } from './selection-outline.ts';
 import './viewport.css';
 
@@ -69,6 +70,8 @@ export class Viewport {
   readonly #onionSkin: OnionSkin;
   /** Drawn after the outline, so handles stay on top of it. */
   readonly #overlay = new THREE.Scene();
+  /** The scene as last drawn, before the overlays: selection-only frames start from it. */
+  readonly #sceneImage = new SceneImage();
   readonly #grid: THREE.Group;
   readonly #navigator: AxisNavigator;
   readonly #hud: HTMLElement;
@@ -100,6 +103,12 @@ export class Viewport {
    * of every object (~3 ms at 1000 nodes).
    */
   #matricesCurrent = false;
+  /**
+   * Whether #sceneImage shows the scene as the next frame would draw it: it
+   * was captured by the last frame, and, as with #matricesCurrent, only the
+   * selection changed since.
+   */
+  #imageCurrent = false;
   #frameAllPending = true;
   #lastScene: ReadonlyScene | null = null;
   #down: { x: number; y: number; onGizmo: boolean; id: number } | null = null;
@@ -352,6 +361,7 @@ export class Viewport {
     this.#gizmo.dispose();
     this.#orbit.dispose();
     this.#outline.dispose();
+    this.#sceneImage.dispose();
     this.#motionPath.dispose();
     this.#onionSkin.dispose();
     this.#graph.dispose();
@@ -463,10 +473,24 @@ export class Viewport {
     // A selection-only change moves nothing: draw with the matrices as they are
     // (ghosts and a gizmo drag may move objects outside the editor's events).
     const reuse = this.#matricesCurrent && !this.#onionSkin.on && !this.#gizmo.engaged;
+    // Nor does it change the scene's picture: put the last one back and draw
+    // only what goes over it (scene-image.ts).
+    const fromImage = reuse && this.#imageCurrent;
     this.#scene.matrixWorldAutoUpdate = !reuse;
     this.#renderTiming.start();
-    if (this.#quad === null) this.#draw(this.#camera, true);
-    else this.#quad.render(renderer, (pane, active) => this.#draw(pane.camera, active));
+    const quad = this.#quad;
+    if (!fromImage) {
+      if (quad === null) this.#renderer.render(this.#scene, this.#camera);
+      else quad.render(renderer, (pane) => renderer.render(this.#scene, pane.camera));
+      // A frame of playback is followed by another: no copy.
+      this.#imageCurrent = !this.#editor.playing;
+      if (this.#imageCurrent) this.#sceneImage.capture(renderer);
+    }
+    // The overlays (the selection's) go over the copy, in every frame that
+    // has one, so that a state looks the same however the frame was reached.
+    if (this.#imageCurrent && this.#editor.selection.length > 0) this.#sceneImage.draw(renderer);
+    if (quad === null) this.#drawOverlays(this.#camera, true);
+    else quad.render(renderer, (pane, active) => this.#drawOverlays(pane.camera, active));
     this.#renderTiming.end();
     this.#scene.matrixWorldAutoUpdate = true;
     this.#matricesCurrent = true;
@@ -474,10 +498,9 @@ export class Viewport {
     this.#updateHud();
   };
 
-  /** One view of the scene: the document, the selection outline, and the gizmo when `withGizmo`. */
-  #draw(camera: THREE.Camera, withGizmo: boolean): void {
+  /** What one view draws over the scene: the selection outline, the motion path, and the gizmo when `withGizmo`. */
+  #drawOverlays(camera: THREE.Camera, withGizmo: boolean): void {
     const renderer = this.#renderer;
-    renderer.render(this.#scene, camera);
     this.#outline.render(renderer, this.#scene, camera);
     this.#motionPath.render(renderer, camera, this.#quad === null);
     if (withGizmo && this.#gizmo.controls.object !== undefined) {

@@ -10,6 +10,7 @@
 // in the page (see pixels.ts), so no image library is needed.
 
 import { expect, type Locator, type Page, test } from '@playwright/test';
+import { region, viewCheck } from './classic-helpers.ts';
 import { distinctColours } from './pixels.ts';
 
 type Rgb = readonly [number, number, number];
@@ -239,6 +240,43 @@ test('a selection change draws the viewport once, gizmo and outline included', a
     await expect(item).toHaveAttribute('aria-selected', 'true');
   }
   await expect(canvas).toBeVisible();
+  expect(errors).toEqual([]);
+});
+
+test('after a selection change the viewport shows what a full redraw shows, in one view and in Four views', async ({
+  page,
+}) => {
+  // A selection change puts back a copy of the last drawn scene and draws the
+  // outline and gizmo over it (src/view/scene-image.ts); a resize draws all of
+  // it again. The two pictures must be the same, pixel for pixel.
+  const { canvas, errors } = await openApp(page);
+  const frames = () =>
+    page.evaluate(async () => {
+      for (let i = 0; i < 3; i++) await new Promise((r) => requestAnimationFrame(r));
+    });
+  const size = page.viewportSize()!;
+  for (const layout of ['one view', 'Four views']) {
+    if (layout === 'Four views') {
+      await viewCheck(page, 'Four views');
+      await expect(region(page, 'Top view')).toBeVisible();
+    }
+    for (const name of [BALL, 'Upper Arm']) {
+      await frames();
+      const before = await canvas.screenshot();
+      await treeItem(page, name).click();
+      await expect(treeItem(page, name)).toHaveAttribute('aria-selected', 'true');
+      await frames();
+      const selected = await canvas.screenshot();
+      expect(selected.equals(before), `${layout}, ${name}: the outline moved`).toBe(false);
+      await page.setViewportSize({ width: size.width + 20, height: size.height });
+      await frames();
+      await page.setViewportSize(size);
+      await frames();
+      const redrawn = await canvas.screenshot();
+
+      expect(redrawn.equals(selected), `${layout}, ${name}: as a full redraw`).toBe(true);
+    }
+  }
   expect(errors).toEqual([]);
 });
 
