@@ -104,9 +104,9 @@ export class Viewport {
    */
   #matricesCurrent = false;
   /**
-   * Whether #sceneImage shows the scene as the next frame would draw it: it
-   * was captured by the last frame, and, as with #matricesCurrent, only the
-   * selection changed since.
+   * Whether #sceneImage shows the scene as the next frame would draw it: a
+   * frame captured it and, as with #matricesCurrent, only the selection
+   * changed since. Playback frames capture nothing, so they clear it.
    */
   #imageCurrent = false;
   #frameAllPending = true;

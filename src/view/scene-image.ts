@@ -44,18 +44,18 @@ export class SceneImage {
     blending: THREE.NoBlending,
     toneMapped: false,
   });
+  /** One triangle that covers the clip square. */
+  readonly #geometry = new THREE.BufferGeometry();
   readonly #scene = new THREE.Scene();
   readonly #camera = new THREE.OrthographicCamera();
   readonly #size = new THREE.Vector2();
 
   constructor() {
-    // One triangle that covers the clip square.
-    const geometry = new THREE.BufferGeometry();
-    geometry.setAttribute(
+    this.#geometry.setAttribute(
       'position',
       new THREE.Float32BufferAttribute([-1, -1, 0, 3, -1, 0, -1, 3, 0], 3),
     );
-    const quad = new THREE.Mesh(geometry, this.#material);
+    const quad = new THREE.Mesh(this.#geometry, this.#material);
     quad.frustumCulled = false;
     this.#scene.add(quad);
     this.#scene.matrixWorldAutoUpdate = false;
@@ -93,6 +93,6 @@ export class SceneImage {
     this.#texture?.dispose();
     this.#texture = null;
     this.#material.dispose();
-    for (const child of this.#scene.children) (child as THREE.Mesh).geometry.dispose();
+    this.#geometry.dispose();
   }
 }
