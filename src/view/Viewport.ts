@@ -160,7 +160,9 @@ export class Viewport {
     this.#outline = new SelectionOutline(this.#graph);
     this.#onionSkin = new OnionSkin(editor, this.#graph);
     this.#scene.add(this.#onionSkin.root);
-    this.#motionPath = new MotionPath(editor, this.dom, canvas, () => this.requestRender());
+    // The path is drawn over the scene: showing it or changing its range
+    // leaves the scene's picture as it is (#matricesCurrent, #imageCurrent).
+    this.#motionPath = new MotionPath(editor, this.dom, canvas, () => this.#scheduleRender());
 
     // The gizmo listens first, so a press on a handle disables orbiting before OrbitControls sees it.
     this.#gizmo = new Gizmo(editor, this.#camera, canvas, (dragging) => {
@@ -169,8 +171,10 @@ export class Viewport {
     });
     // Attaching the gizmo in #sync changes its object, which it reports as a
     // change: that frame is drawn right after, so it must not ask for another.
+    // Its other changes (a handle highlighted under the pointer) are its own
+    // drawing; while it drags, the frame draws everything (see #renderFrame).
     this.#gizmo.controls.addEventListener('change', () => {
-      if (!this.#syncing) this.requestRender();
+      if (!this.#syncing) this.#scheduleRender();
     });
     this.#overlay.add(this.#gizmo.helper);
 

@@ -243,6 +243,23 @@ test('a selection change draws the viewport once, gizmo and outline included', a
   expect(errors).toEqual([]);
 });
 
+/** Waits for three animation frames: a change asked for before has been drawn. */
+async function frames(page: Page): Promise<void> {
+  await page.evaluate(async () => {
+    for (let i = 0; i < 3; i++) await new Promise((r) => requestAnimationFrame(r));
+  });
+}
+
+/** The viewport after a resize there and back, which draws everything again. */
+async function fullyRedrawn(page: Page, canvas: Locator): Promise<Buffer> {
+  const size = page.viewportSize()!;
+  await page.setViewportSize({ width: size.width + 20, height: size.height });
+  await frames(page);
+  await page.setViewportSize(size);
+  await frames(page);
+  return canvas.screenshot();
+}
+
 test('after a selection change the viewport shows what a full redraw shows, in one view and in Four views', async ({
   page,
 }) => {
@@ -250,33 +267,37 @@ test('after a selection change the viewport shows what a full redraw shows, in o
   // outline and gizmo over it (src/view/scene-image.ts); a resize draws all of
   // it again. The two pictures must be the same, pixel for pixel.
   const { canvas, errors } = await openApp(page);
-  const frames = () =>
-    page.evaluate(async () => {
-      for (let i = 0; i < 3; i++) await new Promise((r) => requestAnimationFrame(r));
-    });
-  const size = page.viewportSize()!;
   for (const layout of ['one view', 'Four views']) {
     if (layout === 'Four views') {
       await viewCheck(page, 'Four views');
       await expect(region(page, 'Top view')).toBeVisible();
     }
     for (const name of [BALL, 'Upper Arm']) {
-      await frames();
+      await frames(page);
       const before = await canvas.screenshot();
       await treeItem(page, name).click();
       await expect(treeItem(page, name)).toHaveAttribute('aria-selected', 'true');
-      await frames();
+      await frames(page);
       const selected = await canvas.screenshot();
       expect(selected.equals(before), `${layout}, ${name}: the outline moved`).toBe(false);
-      await page.setViewportSize({ width: size.width + 20, height: size.height });
-      await frames();
-      await page.setViewportSize(size);
-      await frames();
-      const redrawn = await canvas.screenshot();
-
+      const redrawn = await fullyRedrawn(page, canvas);
       expect(redrawn.equals(selected), `${layout}, ${name}: as a full redraw`).toBe(true);
     }
   }
+  expect(errors).toEqual([]);
+});
+
+test('a gizmo handle under the pointer lights up, as a full redraw shows it', async ({ page }) => {
+  // The highlight is the gizmo's own drawing: it is drawn over the copy of the scene.
+  const { canvas, errors } = await openApp(page);
+  const { grab } = await xHandle(page, canvas, BALL);
+  await frames(page);
+  const before = await canvas.screenshot();
+  await page.mouse.move(grab.x, grab.y);
+  await frames(page);
+  const hovered = await canvas.screenshot();
+  expect(hovered.equals(before), 'the handle lit up').toBe(false);
+  expect((await fullyRedrawn(page, canvas)).equals(hovered), 'as a full redraw').toBe(true);
   expect(errors).toEqual([]);
 });
 
