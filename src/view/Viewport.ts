@@ -484,7 +484,7 @@ export class Viewport {
     this.#renderTiming.start();
     const quad = this.#quad;
     if (!fromImage) {
-      if (quad === null) this.#renderer.render(this.#scene, this.#camera);
+      if (quad === null) renderer.render(this.#scene, this.#camera);
       else quad.render(renderer, (pane) => renderer.render(this.#scene, pane.camera));
       // A frame of playback is followed by another: no copy.
       this.#imageCurrent = !this.#editor.playing;

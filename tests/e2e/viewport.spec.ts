@@ -105,6 +105,13 @@ async function newPixels(
   return found.map((p) => ({ x: box.x + p.x + 0.5, y: box.y + p.y + 0.5 }));
 }
 
+/** Waits for `count` animation frames: a change asked for before has been drawn. */
+async function frames(page: Page, count = 3): Promise<void> {
+  await page.evaluate(async (n) => {
+    for (let i = 0; i < n; i++) await new Promise((r) => requestAnimationFrame(r));
+  }, count);
+}
+
 function centreOf(points: readonly Point[]): Point {
   const xs = points.map((p) => p.x);
   const ys = points.map((p) => p.y);
@@ -229,9 +236,7 @@ test('a selection change draws the viewport once, gizmo and outline included', a
     });
     await action();
     // Ten frames later nothing is still on its way.
-    await page.evaluate(async () => {
-      for (let i = 0; i < 10; i++) await new Promise((r) => requestAnimationFrame(r));
-    });
+    await frames(page, 10);
     return page.evaluate(() => (window as unknown as { drawn: number }).drawn);
   };
   const other = tree(page).getByRole('treeitem').nth(2);
@@ -242,13 +247,6 @@ test('a selection change draws the viewport once, gizmo and outline included', a
   await expect(canvas).toBeVisible();
   expect(errors).toEqual([]);
 });
-
-/** Waits for three animation frames: a change asked for before has been drawn. */
-async function frames(page: Page): Promise<void> {
-  await page.evaluate(async () => {
-    for (let i = 0; i < 3; i++) await new Promise((r) => requestAnimationFrame(r));
-  });
-}
 
 /** The viewport after a resize there and back, which draws everything again. */
 async function fullyRedrawn(page: Page, canvas: Locator): Promise<Buffer> {
